@@ -1,0 +1,22 @@
+find_package(GTest REQUIRED)
+
+# One executable per test file; all its cases run in one process (PETSc/MPI start-up is
+# paid once per file, deps.md section 5). Label from the file name prefix:
+# unit_*, conformance_*, verification_*, validation_*, cli_*.
+file(GLOB COLIBRI_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER COLIBRI_TEST_SOURCES EXCLUDE REGEX "test_main.cpp$")
+foreach(src ${COLIBRI_TEST_SOURCES})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src} test_main.cpp)
+  target_compile_options(${name} PRIVATE ${COLIBRI_WARNINGS})
+  target_link_libraries(${name} PRIVATE colibri_core GTest::gtest)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  add_test(NAME ${name} COMMAND ${name})
+  string(REGEX MATCH "^[a-z]+" label ${name})
+  set_tests_properties(${name} PROPERTIES LABELS ${label}
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
+    ENVIRONMENT "OMPI_MCA_ess_singleton_isolated=1;OMPI_MCA_mca_base_component_disable_dlclose=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp;ASAN_OPTIONS=fast_unwind_on_malloc=0:detect_leaks=1")
+endforeach()
+
+# Command-line tests (exit status and messages) are added in cli_tests.cmake.
+include(${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake OPTIONAL)
