@@ -1,0 +1,350 @@
+#include "io/results_writer.hpp"
+
+#include <H5Cpp.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+namespace colibri {
+
+namespace {
+
+constexpr hsize_t kLabelChars = 16;    // fixed-length label strings in /sweep/label
+constexpr hsize_t kChunkRows = 16;     // /sweep chunk: rows (points) ...
+constexpr hsize_t kChunkCols = 32;     // ... and columns (modes)
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// The reason for an HDF5 failure, from the innermost entry of HDF5's error stack (read before
+// any other HDF5 call clears it): the system's message when there is one ("No such file or
+// directory"), else HDF5's own description. The C++ exception only names the failing call.
+herr_t innermost_error(unsigned n, const H5E_error2_t* err, void* client) {
+  if (n == 0 && err->desc != nullptr) *static_cast<std::string*>(client) = err->desc;
+  return 0;
+}
+
+std::string describe(const H5::Exception& e) {
+  std::string desc;
+  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, innermost_error, &desc);
+  const std::string key = "error message = '";
+  const std::size_t start = desc.find(key);
+  if (start != std::string::npos) {
+    const std::size_t end = desc.find('\'', start + key.size());
+    desc = desc.substr(start + key.size(), end == std::string::npos ? end : end - start - key.size());
+  }
+  std::replace(desc.begin(), desc.end(), '\n', ' ');
+  const std::string call = e.getDetailMsg();
+  if (desc.empty()) return call;
+  return desc + " (" + call + ")";
+}
+
+H5::StrType vlen_string() {
+  H5::StrType t(H5::PredType::C_S1, H5T_VARIABLE);
+  t.setCset(H5T_CSET_UTF8);
+  return t;
+}
+
+H5::StrType label_string() {
+  H5::StrType t(H5::PredType::C_S1, kLabelChars);
+  t.setStrpad(H5T_STR_NULLPAD);  // all 16 characters usable; h5py strips the padding
+  t.setCset(H5T_CSET_UTF8);
+  return t;
+}
+
+void write_attr(H5::H5Object& obj, const std::string& name, double value) {
+  H5::Attribute a = obj.createAttribute(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace());
+  a.write(H5::PredType::NATIVE_DOUBLE, &value);
+}
+
+void write_attr(H5::H5Object& obj, const std::string& name, int value) {
+  H5::Attribute a = obj.createAttribute(name, H5::PredType::NATIVE_INT, H5::DataSpace());
+  a.write(H5::PredType::NATIVE_INT, &value);
+}
+
+void write_attr(H5::H5Object& obj, const std::string& name, const std::string& value) {
+  H5::StrType t = vlen_string();
+  H5::Attribute a = obj.createAttribute(name, t, H5::DataSpace());
+  a.write(t, value);
+}
+
+void write_string(H5::Group& g, const std::string& name, const std::string& value) {
+  H5::StrType t = vlen_string();
+  H5::DataSet d = g.createDataSet(name, t, H5::DataSpace());
+  d.write(value, t);
+}
+
+// A contiguous double dataset of the given shape; `data` is row-major (C order).
+void write_doubles(H5::Group& g, const std::string& name, const std::vector<hsize_t>& dims,
+                   const double* data) {
+  H5::DataSpace space(static_cast<int>(dims.size()), dims.data());
+  H5::DataSet d = g.createDataSet(name, H5::PredType::NATIVE_DOUBLE, space);
+  if (space.getSimpleExtentNpoints() > 0) d.write(data, H5::PredType::NATIVE_DOUBLE);
+}
+
+void write_matrix(H5::Group& g, const std::string& name, const Eigen::MatrixXd& m,
+                  hsize_t cols_if_empty) {
+  const RowMajor rm = m;
+  const hsize_t cols = m.size() == 0 ? cols_if_empty : static_cast<hsize_t>(m.cols());
+  write_doubles(g, name, {static_cast<hsize_t>(m.rows()), cols}, rm.data());
+}
+
+H5::DataSet create_extendible(H5::Group& g, const std::string& name, const H5::DataType& type,
+                              int rank, const void* fill) {
+  const hsize_t dims[2] = {0, 0};
+  const hsize_t maxdims[2] = {H5S_UNLIMITED, H5S_UNLIMITED};
+  const hsize_t chunk[2] = {rank == 1 ? 4 * kChunkRows : kChunkRows, kChunkCols};
+  H5::DataSpace space(rank, dims, maxdims);
+  H5::DSetCreatPropList props;
+  props.setChunk(rank, chunk);
+  props.setFillValue(type, fill);
+  return g.createDataSet(name, type, space, props);
+}
+
+// Writes `data` (rows x cols, row-major) into the block of `d` starting at (row0, col0).
+void write_block(H5::DataSet& d, const H5::DataType& type, hsize_t row0, hsize_t col0,
+                 hsize_t rows, hsize_t cols, const void* data) {
+  if (rows == 0 || cols == 0) return;
+  H5::DataSpace file_space = d.getSpace();
+  const hsize_t start[2] = {row0, col0};
+  const hsize_t count[2] = {rows, cols};
+  file_space.selectHyperslab(H5S_SELECT_SET, count, start);
+  H5::DataSpace mem_space(2, count);
+  d.write(data, type, mem_space, file_space);
+}
+
+}  // namespace
+
+struct ResultsWriter::Impl {
+  std::string path;
+  H5::H5File file;
+  bool open = false;
+  int points = 0;
+  hsize_t columns = 0;  // current n_modes_max of /sweep
+  H5::DataSet omega, frequency, damping_ratio, real, imag, label;
+
+  void write_point(const SweepPoint& p);
+  void append_sweep(const SweepPoint& p);
+};
+
+ResultsWriter::ResultsWriter(const std::string& path, const std::string& case_path,
+                             const std::string& case_text, const std::string& analysis)
+    : impl_(std::make_unique<Impl>()) {
+  H5::Exception::dontPrint();
+  impl_->path = path;
+  try {
+    impl_->file = H5::H5File(path, H5F_ACC_TRUNC);
+    impl_->open = true;
+    H5::Group root = impl_->file.openGroup("/");
+    write_attr(root, "format", std::string("colibri-results"));
+    write_attr(root, "format_version", 1);
+
+    H5::Group c = impl_->file.createGroup("/case");
+    write_string(c, "path", case_path);
+    write_string(c, "text", case_text);
+    write_attr(c, "analysis", analysis);
+    write_attr(c, "colibri_version", std::string(COLIBRI_VERSION));
+
+    impl_->file.createGroup("/points");
+    H5::Group s = impl_->file.createGroup("/sweep");
+    const double nan = kNaN;
+    const char empty[kLabelChars] = {};
+    const H5::PredType& dbl = H5::PredType::NATIVE_DOUBLE;
+    impl_->omega = create_extendible(s, "omega", dbl, 1, &nan);
+    impl_->frequency = create_extendible(s, "frequency", dbl, 2, &nan);
+    impl_->damping_ratio = create_extendible(s, "damping_ratio", dbl, 2, &nan);
+    impl_->real = create_extendible(s, "real", dbl, 2, &nan);
+    impl_->imag = create_extendible(s, "imag", dbl, 2, &nan);
+    impl_->label = create_extendible(s, "label", label_string(), 2, empty);
+    impl_->file.flush(H5F_SCOPE_GLOBAL);
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error("cannot create results file '" + path + "': " + describe(e));
+  }
+}
+
+ResultsWriter::~ResultsWriter() {
+  try {
+    close();
+  } catch (...) {
+    // A destructor must not throw; call close() explicitly to see the error.
+  }
+}
+
+ResultsWriter::ResultsWriter(ResultsWriter&&) noexcept = default;
+ResultsWriter& ResultsWriter::operator=(ResultsWriter&& other) noexcept {
+  if (this != &other) {
+    try {
+      close();
+    } catch (...) {
+    }
+    impl_ = std::move(other.impl_);
+  }
+  return *this;
+}
+
+int ResultsWriter::points_written() const { return impl_ ? impl_->points : 0; }
+
+const std::string& ResultsWriter::path() const {
+  static const std::string none;
+  return impl_ ? impl_->path : none;
+}
+
+void ResultsWriter::write_point(const SweepPoint& point) {
+  if (!impl_ || !impl_->open) throw std::logic_error("ResultsWriter::write_point after close()");
+  // Check the mode shapes before writing anything, so a bad point leaves no partial group.
+  const std::vector<Mode>& modes = point.modes;
+  for (std::size_t m = 0; m < modes.size(); ++m) {
+    const Mode& first = modes[0];
+    const Mode& mode = modes[m];
+    const bool same = mode.shape_real.rows() == first.shape_real.rows() &&
+                      mode.shape_imag.rows() == first.shape_real.rows();
+    const bool six = (mode.shape_real.rows() == 0 || mode.shape_real.cols() == 6) &&
+                     (mode.shape_imag.rows() == 0 || mode.shape_imag.cols() == 6);
+    if (!same || !six) {
+      throw std::invalid_argument(
+          "results file '" + impl_->path + "', point " + std::to_string(impl_->points) +
+          ", mode " + std::to_string(m) + ": shape_real and shape_imag must be n_nodes x 6 with " +
+          "the same n_nodes for every mode (mode 0 has " +
+          std::to_string(first.shape_real.rows()) + " rows, this one " +
+          std::to_string(mode.shape_real.rows()) + "x" + std::to_string(mode.shape_real.cols()) +
+          " and " + std::to_string(mode.shape_imag.rows()) + "x" +
+          std::to_string(mode.shape_imag.cols()) + ")");
+    }
+  }
+  try {
+    impl_->write_point(point);
+    impl_->append_sweep(point);
+    impl_->file.flush(H5F_SCOPE_GLOBAL);
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error("cannot write point " + std::to_string(impl_->points) +
+                             " to results file '" + impl_->path + "': " + describe(e));
+  }
+  ++impl_->points;
+}
+
+void ResultsWriter::Impl::write_point(const SweepPoint& p) {
+  char name[32];
+  std::snprintf(name, sizeof name, "/points/%04d", points);
+  H5::Group g = file.createGroup(name);
+  write_attr(g, "omega", p.omega);
+  write_attr(g, "seconds", p.seconds);
+
+  const Equilibrium& eq = p.equilibrium;
+  H5::Group ge = g.createGroup("equilibrium");
+  write_matrix(ge, "positions", eq.positions, 3);
+  write_matrix(ge, "rotations", eq.rotations, 9);
+  write_attr(ge, "converged", eq.converged ? 1 : 0);
+  write_attr(ge, "continuation_steps", eq.continuation_steps);
+  write_attr(ge, "newton_iterations", eq.newton_iterations);
+  write_attr(ge, "residual_norm", eq.residual_norm);
+
+  const std::vector<Mode>& modes = p.modes;
+  const hsize_t n = modes.size();
+  const hsize_t nodes = modes.empty() ? 0 : static_cast<hsize_t>(modes[0].shape_real.rows());
+  std::vector<double> re(n), im(n), freq(n), zeta(n), share(4 * n);
+  std::vector<double> shape_re(n * nodes * 6), shape_im(n * nodes * 6);
+  std::vector<const char*> labels(n);
+  for (hsize_t m = 0; m < n; ++m) {
+    const Mode& mode = modes[m];
+    re[m] = mode.real;
+    im[m] = mode.imag;
+    freq[m] = mode.frequency;
+    zeta[m] = mode.damping_ratio;
+    std::copy(mode.share, mode.share + 4, share.begin() + 4 * m);
+    labels[m] = mode.label.c_str();
+    for (hsize_t i = 0; i < nodes; ++i) {
+      for (hsize_t j = 0; j < 6; ++j) {
+        const auto r = static_cast<Eigen::Index>(i);
+        const auto c = static_cast<Eigen::Index>(j);
+        shape_re[(m * nodes + i) * 6 + j] = mode.shape_real(r, c);
+        shape_im[(m * nodes + i) * 6 + j] = mode.shape_imag(r, c);
+      }
+    }
+  }
+  H5::Group gm = g.createGroup("modes");
+  write_doubles(gm, "real", {n}, re.data());
+  write_doubles(gm, "imag", {n}, im.data());
+  write_doubles(gm, "frequency", {n}, freq.data());
+  write_doubles(gm, "damping_ratio", {n}, zeta.data());
+  write_doubles(gm, "share", {n, 4}, share.data());
+  write_doubles(gm, "shape_real", {n, nodes, 6}, shape_re.data());
+  write_doubles(gm, "shape_imag", {n, nodes, 6}, shape_im.data());
+  H5::StrType t = vlen_string();
+  const hsize_t dims[1] = {n};
+  H5::DataSpace space(1, dims);
+  H5::DataSet d = gm.createDataSet("label", t, space);
+  if (n > 0) d.write(labels.data(), t);
+}
+
+// Row `points` of every /sweep dataset, NaN-padded to the current number of columns. When this
+// point has more modes than any before, the columns grow and the earlier rows get NaN there.
+void ResultsWriter::Impl::append_sweep(const SweepPoint& p) {
+  const hsize_t row = static_cast<hsize_t>(points);
+  const hsize_t n = p.modes.size();
+  const hsize_t old_columns = columns;
+  columns = std::max(columns, n);
+
+  const hsize_t dims1[1] = {row + 1};
+  omega.extend(dims1);
+  {
+    H5::DataSpace file_space = omega.getSpace();
+    const hsize_t start[1] = {row};
+    const hsize_t count[1] = {1};
+    file_space.selectHyperslab(H5S_SELECT_SET, count, start);
+    H5::DataSpace mem_space(1, count);
+    omega.write(&p.omega, H5::PredType::NATIVE_DOUBLE, mem_space, file_space);
+  }
+
+  const hsize_t dims2[2] = {row + 1, columns};
+  const H5::PredType& dbl = H5::PredType::NATIVE_DOUBLE;
+  const H5::StrType lab = label_string();
+  H5::DataSet* numeric[4] = {&frequency, &damping_ratio, &real, &imag};
+  for (H5::DataSet* d : numeric) d->extend(dims2);
+  label.extend(dims2);
+
+  if (columns > old_columns && row > 0) {
+    const hsize_t added = columns - old_columns;
+    const std::vector<double> nan(row * added, kNaN);
+    const std::vector<char> blank(row * added * kLabelChars, '\0');
+    for (H5::DataSet* d : numeric) write_block(*d, dbl, 0, old_columns, row, added, nan.data());
+    write_block(label, lab, 0, old_columns, row, added, blank.data());
+  }
+
+  std::vector<double> values[4];
+  for (std::vector<double>& v : values) v.assign(columns, kNaN);
+  std::vector<char> labels(columns * kLabelChars, '\0');
+  for (hsize_t m = 0; m < n; ++m) {
+    const Mode& mode = p.modes[m];
+    values[0][m] = mode.frequency;
+    values[1][m] = mode.damping_ratio;
+    values[2][m] = mode.real;
+    values[3][m] = mode.imag;
+    const std::size_t len = std::min<std::size_t>(mode.label.size(), kLabelChars);
+    std::memcpy(&labels[m * kLabelChars], mode.label.data(), len);
+  }
+  for (int k = 0; k < 4; ++k) write_block(*numeric[k], dbl, row, 0, 1, columns, values[k].data());
+  write_block(label, lab, row, 0, 1, columns, labels.data());
+}
+
+void ResultsWriter::close() {
+  if (!impl_ || !impl_->open) return;
+  impl_->open = false;  // even if closing fails: a second close() must not retry
+  try {
+    impl_->omega.close();
+    impl_->frequency.close();
+    impl_->damping_ratio.close();
+    impl_->real.close();
+    impl_->imag.close();
+    impl_->label.close();
+    impl_->file.flush(H5F_SCOPE_GLOBAL);
+    impl_->file.close();
+  } catch (const H5::Exception& e) {
+    throw std::runtime_error("cannot close results file '" + impl_->path + "': " + describe(e));
+  }
+}
+
+}  // namespace colibri

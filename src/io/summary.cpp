@@ -1,0 +1,128 @@
+#include "io/summary.hpp"
+
+#include <cerrno>
+#include <cstdarg>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace colibri {
+
+namespace {
+
+constexpr double kTwoPi = 6.283185307179586;
+
+// NaN and infinity are not JSON numbers; nlohmann would write null anyway, but say so here.
+nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+
+std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+
+std::string format(const char* fmt, ...) {
+  char buf[512];
+  va_list args;
+  va_start(args, fmt);
+  std::vsnprintf(buf, sizeof buf, fmt, args);
+  va_end(args);
+  return buf;
+}
+
+}  // namespace
+
+nlohmann::json summary_json(const Results& r) {
+  nlohmann::json points = nlohmann::json::array();
+  for (const SweepPoint& p : r.points) {
+    nlohmann::json modes = nlohmann::json::array();
+    for (const Mode& m : p.modes) {
+      modes.push_back({{"frequency_rad_s", number(m.frequency)},
+                       {"frequency_hz", number(m.frequency / kTwoPi)},
+                       {"damping_ratio", number(m.damping_ratio)},
+                       {"real", number(m.real)},
+                       {"imag", number(m.imag)},
+                       {"label", m.label},
+                       {"share",
+                        {{"flap", number(m.share[0])},
+                         {"lag", number(m.share[1])},
+                         {"torsion", number(m.share[2])},
+                         {"axial", number(m.share[3])}}}});
+    }
+    const Equilibrium& eq = p.equilibrium;
+    points.push_back({{"omega", number(p.omega)},
+                      {"converged", eq.converged},
+                      {"continuation_steps", eq.continuation_steps},
+                      {"newton_iterations", eq.newton_iterations},
+                      {"residual_norm", number(eq.residual_norm)},
+                      {"seconds", number(p.seconds)},
+                      {"modes", std::move(modes)}});
+  }
+  return {{"case", r.case_path},
+          {"analysis", r.analysis},
+          {"colibri_version", COLIBRI_VERSION},
+          {"points", std::move(points)}};
+}
+
+std::string summary_json_text(const Results& r) { return summary_json(r).dump(2) + "\n"; }
+
+void write_summary_json(const Results& r, const std::string& path) {
+  const std::string text = summary_json_text(r);
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) {
+      throw std::runtime_error("cannot write summary '" + path + "': cannot create '" + tmp +
+                               "': " + std::strerror(errno));
+    }
+    out << text;
+    out.close();
+    if (!out) {
+      const int err = errno;
+      std::remove(tmp.c_str());
+      throw std::runtime_error("cannot write summary '" + path + "': " + std::strerror(err));
+    }
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+    const int err = errno;
+    std::remove(tmp.c_str());
+    throw std::runtime_error("cannot write summary '" + path + "': rename from '" + tmp +
+                             "' failed: " + std::strerror(err));
+  }
+}
+
+std::string summary_table(const Results& r) {
+  std::string s;
+  s += "case: " + (r.case_path.empty() ? std::string("(none)") : r.case_path) + "\n";
+  s += "analysis: " + r.analysis + ", " + std::to_string(r.points.size()) + " point" +
+       (r.points.size() == 1 ? "" : "s") + "\n";
+  for (std::size_t k = 0; k < r.points.size(); ++k) {
+    const SweepPoint& p = r.points[k];
+    const Equilibrium& eq = p.equilibrium;
+    s += "\n";
+    s += format("point %zu: Omega = %.6g rad/s (%.6g rpm), %.3g s\n", k, p.omega,
+                p.omega * 60.0 / kTwoPi, p.seconds);
+    s += format("  equilibrium: %s, %d continuation step%s, %d Newton iteration%s, "
+                "residual %.3e\n",
+                eq.converged ? "converged" : "NOT CONVERGED", eq.continuation_steps,
+                eq.continuation_steps == 1 ? "" : "s", eq.newton_iterations,
+                eq.newton_iterations == 1 ? "" : "s", eq.residual_norm);
+    if (p.modes.empty()) {
+      s += "  no modes\n";
+      continue;
+    }
+    s += "  mode  freq [rad/s]   freq [Hz]  per-rev     damping  label      flap   lag  "
+         "tors  axial\n";
+    for (std::size_t i = 0; i < p.modes.size(); ++i) {
+      const Mode& m = p.modes[i];
+      const std::string per_rev =
+          p.omega > 0.0 ? format("%7.4g", m.frequency / p.omega) : std::string("      -");
+      s += format("  %4zu  %12.6g  %10.6g  %s  %10.3e  %-9s  %4.2f  %4.2f  %4.2f  %5.2f\n",
+                  i + 1, m.frequency, m.frequency / kTwoPi, per_rev.c_str(), m.damping_ratio,
+                  m.label.c_str(), m.share[0], m.share[1], m.share[2], m.share[3]);
+    }
+  }
+  return s;
+}
+
+}  // namespace colibri
