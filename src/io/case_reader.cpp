@@ -1,0 +1,605 @@
+// Case reader: each map of the case is read through a MapReader, which knows its file, its
+// line and its dotted key path, rejects unknown and duplicate keys on construction, and reads
+// each value with its type, range and unit. Values are converted to SI and radians here only.
+#include "io/case_reader.hpp"
+
+#include <algorithm>
+#include <cassert>
+#include <cctype>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "structure/section_law.hpp"
+
+namespace colibri {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kDegree = 3.14159265358979323846 / 180.0;  // [rad/deg]
+constexpr int kNoLimit = std::numeric_limits<int>::max();
+constexpr int kMaxElements = 10000;
+constexpr int kMaxModes = 500;
+constexpr int kMaxSweepPoints = 100000;
+constexpr double kStationTolerance = 1e-9;  // relative to the blade length
+constexpr double kMinNodeSpacing = 1e-9;    // [m]
+
+const std::vector<std::string> kCaseKeys = {"title",  "analysis", "omega",       "sweep", "rotor",
+                                            "loads",  "equilibrium", "eigen",    "output"};
+const std::vector<std::string> kSweepKeys = {"omega", "omega_range"};
+const std::vector<std::string> kRangeKeys = {"from", "to", "points"};
+const std::vector<std::string> kRotorKeys = {"blades", "hub_radius", "precone_deg", "blade"};
+const std::vector<std::string> kBladeKeys = {"length",         "elements",      "root",
+                                             "curvature_flap", "curvature_lag", "sections"};
+const std::vector<std::string> kEngineeringKeys = {"EA",      "GA_lag", "GA_flap",
+                                                   "GJ",      "EI_flap", "EI_lag",
+                                                   "elastic_axis", "shear_centre"};
+const std::vector<std::string> kSectionKeys = {
+    "r",    "EA", "GA_lag",       "GA_flap",     "GJ",          "EI_flap",       "EI_lag",
+    "elastic_axis", "shear_centre", "stiffness_matrix", "mass", "cg", "inertia_flap",
+    "inertia_lag",  "inertia_polar", "twist_deg"};
+const std::vector<std::string> kLoadKeys = {"r", "force", "moment"};
+const std::vector<std::string> kEquilibriumKeys = {"steps", "max_steps", "tolerance",
+                                                   "max_iterations"};
+const std::vector<std::string> kEigenKeys = {"modes", "target"};
+const std::vector<std::string> kOutputKeys = {"file"};
+const std::vector<std::string> kBladeFileKeys = {"blade"};
+
+std::string format(double x) {
+  std::ostringstream s;
+  s.precision(12);
+  s << x;
+  return s.str();
+}
+
+std::string join(const std::vector<std::string>& words, const std::string& separator) {
+  std::string s;
+  for (std::size_t i = 0; i < words.size(); ++i) s += (i > 0 ? separator : "") + words[i];
+  return s;
+}
+
+std::string map_with_keys(const std::vector<std::string>& keys) {
+  return "a map with keys: " + join(keys, ", ");
+}
+
+// Accepted interval of a number; infinite bounds are absent.
+struct Range {
+  double lo = -kInf;
+  double hi = kInf;
+  bool lo_open = false;
+  bool hi_open = false;
+
+  bool contains(double x) const {
+    return (lo_open ? x > lo : x >= lo) && (hi_open ? x < hi : x <= hi);
+  }
+  std::string text() const {
+    const bool has_lo = lo > -kInf;
+    const bool has_hi = hi < kInf;
+    if (has_lo && has_hi) {
+      return std::string("in ") + (lo_open ? "(" : "[") + format(lo) + ", " + format(hi) +
+             (hi_open ? ")" : "]");
+    }
+    if (has_lo) return (lo_open ? "> " : ">= ") + format(lo);
+    if (has_hi) return (hi_open ? "< " : "<= ") + format(hi);
+    return "";
+  }
+};
+
+Range finite() { return {}; }
+Range positive() { return {0.0, kInf, true, false}; }
+Range non_negative() { return {0.0, kInf, false, false}; }
+Range closed(double lo, double hi) { return {lo, hi, false, false}; }
+Range above(double lo) { return {lo, kInf, true, false}; }
+
+std::string expected_number(const Range& range, const std::string& unit) {
+  std::string s = "a finite number";
+  const std::string interval = range.text();
+  if (!interval.empty()) s += " " + interval;
+  if (!unit.empty()) s += " [" + unit + "]";
+  return s;
+}
+
+std::string expected_integer(int lo, int hi) {
+  if (hi == kNoLimit) return "an integer >= " + std::to_string(lo);
+  return "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+}
+
+std::string expected_numbers(int n, const Range& range, const std::string& unit) {
+  return "a list of " + std::to_string(n) + " numbers, each " + expected_number(range, unit);
+}
+
+// yaml-cpp marks are 0-based; a node without a mark (an empty document) is put on line 1.
+int line_of(const YAML::Node& node) {
+  const int line = node.Mark().line;
+  return line >= 0 ? line + 1 : 1;
+}
+
+std::string at(const std::string& file, int line) { return file + ":" + std::to_string(line); }
+
+std::string found(const YAML::Node& node) {
+  switch (node.Type()) {
+    case YAML::NodeType::Scalar:
+      // A quoted scalar carries the non-specific tag "!": it is text, never a number.
+      return node.Tag() == "!" ? "the quoted text \"" + node.Scalar() + "\""
+                               : "'" + node.Scalar() + "'";
+    case YAML::NodeType::Sequence:
+      return "a list";
+    case YAML::NodeType::Map:
+      return "a map";
+    case YAML::NodeType::Null:
+      return "an empty value";
+    default:
+      return "nothing";
+  }
+}
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+std::size_t edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above_left = diagonal;
+      diagonal = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, above_left + (a[i - 1] != b[j - 1])});
+    }
+  }
+  return row[b.size()];
+}
+
+// " (did you mean 'x'?)" for the accepted keys closest to a misspelt one, or "".
+std::string suggestion(const std::string& key, const std::vector<std::string>& accepted) {
+  std::size_t best = 3;  // suggest only within two edits
+  std::vector<std::string> closest;
+  for (const std::string& candidate : accepted) {
+    const std::size_t d = edit_distance(lower(key), lower(candidate));
+    if (d < best) {
+      best = d;
+      closest.clear();
+    }
+    if (d == best) closest.push_back("'" + candidate + "'");
+  }
+  return closest.empty() ? "" : " (did you mean " + join(closest, " or ") + "?)";
+}
+
+// One value of the case: its node, file, line and dotted key path.
+struct Value {
+  YAML::Node node;
+  std::string file;
+  std::string path;
+  int line = 1;
+
+  std::string where() const { return at(file, line); }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(where(), path, what);
+  }
+  [[noreturn]] void wrong(const std::string& expected) const {
+    fail("found " + found(node) + "; expected " + expected);
+  }
+
+  double number(const Range& range, const std::string& unit) const {
+    double x = 0.0;
+    if (!node.IsScalar() || node.Tag() == "!" || !YAML::convert<double>::decode(node, x) ||
+        !std::isfinite(x) || !range.contains(x)) {
+      wrong(expected_number(range, unit));
+    }
+    return x;
+  }
+
+  int integer(int lo, int hi) const {
+    double x = 0.0;
+    if (!node.IsScalar() || node.Tag() == "!" || !YAML::convert<double>::decode(node, x) ||
+        !std::isfinite(x) || std::floor(x) != x || x < lo || x > hi) {
+      wrong(expected_integer(lo, hi));
+    }
+    return static_cast<int>(x);
+  }
+
+  std::string text() const {
+    if (!node.IsScalar()) wrong("a text");
+    return node.Scalar();
+  }
+
+  std::string choice(const std::vector<std::string>& choices) const {
+    const std::string s = node.IsScalar() ? node.Scalar() : std::string();
+    if (!node.IsScalar() || std::find(choices.begin(), choices.end(), s) == choices.end()) {
+      wrong("one of: " + join(choices, " | "));
+    }
+    return s;
+  }
+
+  // The entries of a list of at least `min_size` entries, each with its own line and path.
+  std::vector<Value> list(const std::string& expected, std::size_t min_size) const {
+    if (!node.IsSequence()) wrong(expected);
+    if (node.size() < min_size) {
+      fail("found a list of " + std::to_string(node.size()) + " entries; expected " + expected);
+    }
+    std::vector<Value> entries;
+    for (std::size_t i = 0; i < node.size(); ++i) {
+      const YAML::Node entry = node[i];
+      entries.push_back({entry, file, path + "[" + std::to_string(i) + "]",
+                         entry.IsNull() ? line : line_of(entry)});
+    }
+    return entries;
+  }
+
+  template <int N>
+  Eigen::Matrix<double, N, 1> vec(const Range& range, const std::string& unit) const {
+    if (!node.IsSequence() || node.size() != static_cast<std::size_t>(N)) {
+      wrong(expected_numbers(N, range, unit));
+    }
+    Eigen::Matrix<double, N, 1> v;
+    const std::vector<Value> entries = list(expected_numbers(N, range, unit), N);
+    for (int i = 0; i < N; ++i) v(i) = entries[i].number(range, unit);
+    return v;
+  }
+};
+
+// A map of the case. Construction rejects a non-map, duplicate keys and keys not in
+// `accepted` (listing the accepted ones); the accessors read one key each.
+class MapReader {
+public:
+  MapReader(const Value& self, const std::vector<std::string>& accepted)
+      : self_(self), accepted_(accepted) {
+    if (!self.node.IsMap()) self.wrong(map_with_keys(accepted));
+    for (YAML::const_iterator it = self.node.begin(); it != self.node.end(); ++it) {
+      const YAML::Node key_node = it->first;
+      const std::string key = key_node.IsScalar() ? key_node.Scalar() : found(key_node);
+      const Value entry{it->second, self.file, path(key), line_of(key_node)};
+      if (!key_node.IsScalar() ||
+          std::find(accepted.begin(), accepted.end(), key) == accepted.end()) {
+        entry.fail("unknown key; accepted keys here: " + join(accepted, ", ") +
+                   suggestion(key, accepted));
+      }
+      const auto previous = entries_.find(key);
+      if (previous != entries_.end()) {
+        entry.fail("duplicate key (first given on line " +
+                   std::to_string(previous->second.line) + "); expected each key once");
+      }
+      entries_.emplace(key, entry);
+    }
+  }
+
+  const Value& self() const { return self_; }
+  bool has(const std::string& key) const {
+    assert(std::find(accepted_.begin(), accepted_.end(), key) != accepted_.end());
+    return entries_.count(key) > 0;
+  }
+  std::string path(const std::string& key) const {
+    return self_.path.empty() ? key : self_.path + "." + key;
+  }
+
+  // The value of a key that must be present; a missing key is reported at the map's line.
+  const Value& get(const std::string& key, const std::string& expected) const {
+    if (!has(key)) {
+      throw InputError(self_.where(), path(key), "missing required key; expected " + expected);
+    }
+    return entries_.at(key);
+  }
+
+  double number(const std::string& key, const Range& range, const std::string& unit) const {
+    return get(key, expected_number(range, unit)).number(range, unit);
+  }
+  double number(const std::string& key, double fallback, const Range& range,
+                const std::string& unit) const {
+    return has(key) ? number(key, range, unit) : fallback;
+  }
+  int integer(const std::string& key, int lo, int hi) const {
+    return get(key, expected_integer(lo, hi)).integer(lo, hi);
+  }
+  int integer(const std::string& key, int fallback, int lo, int hi) const {
+    return has(key) ? integer(key, lo, hi) : fallback;
+  }
+  std::string choice(const std::string& key, const std::vector<std::string>& choices) const {
+    return get(key, "one of: " + join(choices, " | ")).choice(choices);
+  }
+  std::string choice(const std::string& key, const std::string& fallback,
+                     const std::vector<std::string>& choices) const {
+    return has(key) ? choice(key, choices) : fallback;
+  }
+  std::string text(const std::string& key, const std::string& fallback) const {
+    return has(key) ? entries_.at(key).text() : fallback;
+  }
+  // A list of N numbers, zeros when absent.
+  template <int N>
+  Eigen::Matrix<double, N, 1> vec(const std::string& key, const Range& range,
+                                  const std::string& unit) const {
+    if (!has(key)) return Eigen::Matrix<double, N, 1>::Zero();
+    return entries_.at(key).template vec<N>(range, unit);
+  }
+
+private:
+  Value self_;
+  std::vector<std::string> accepted_;
+  std::map<std::string, Value> entries_;
+};
+
+std::string read_text(const std::string& file, const std::string& where, const std::string& key,
+                      const std::string& what) {
+  std::ifstream in(file, std::ios::binary);
+  if (!std::filesystem::is_regular_file(file) || !in) {
+    throw InputError(where, key, "cannot open the " + what + " '" + file + "'");
+  }
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The single YAML document of a file (a null node when the file is empty).
+YAML::Node parse(const std::string& file, const std::string& text) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(at(file, std::max(e.mark.line, 0) + 1), "", "YAML syntax error: " + e.msg);
+  }
+  if (documents.size() > 1) {
+    throw InputError(at(file, line_of(documents[1])), "",
+                     "found " + std::to_string(documents.size()) +
+                         " YAML documents (separated by '---'); expected one");
+  }
+  return documents.empty() ? YAML::Node() : documents.front();
+}
+
+Mat6 read_matrix6(const Value& value) {
+  const std::string expected = "a list of 6 rows, each a list of 6 finite numbers [N, N m, N m^2]";
+  Mat6 d;
+  const std::vector<Value> rows = value.list(expected, 6);
+  if (rows.size() != 6) value.fail("found a list of " + std::to_string(rows.size()) +
+                                   " rows; expected " + expected);
+  for (int i = 0; i < 6; ++i) d.row(i) = rows[i].vec<6>(finite(), "N, N m, N m^2").transpose();
+  return d;
+}
+
+SectionSpec read_section(const MapReader& m) {
+  SectionSpec s;
+  s.line = m.self().line;
+  if (m.has("stiffness_matrix")) {
+    for (const std::string& key : kEngineeringKeys) {
+      if (m.has(key)) {
+        m.get(key, "").fail("found both '" + key +
+                            "' and 'stiffness_matrix'; expected either the engineering "
+                            "properties (" + join(kEngineeringKeys, ", ") +
+                            ") or a stiffness_matrix, not both");
+      }
+    }
+    const Value& matrix = m.get("stiffness_matrix", "");
+    s.stiffness = read_matrix6(matrix);
+    check_section_stiffness(s.stiffness, matrix.where(), matrix.path);
+  } else {
+    if (std::none_of(kEngineeringKeys.begin(), kEngineeringKeys.end(),
+                     [&](const std::string& key) { return m.has(key); })) {
+      m.self().fail("missing the section stiffness; expected the engineering properties "
+                    "EA, GA_lag, GA_flap, GJ, EI_flap, EI_lag (with optional elastic_axis and "
+                    "shear_centre) or a 6x6 stiffness_matrix");
+    }
+    const double ea = m.number("EA", positive(), "N");
+    const double ga_lag = m.number("GA_lag", positive(), "N");
+    const double ga_flap = m.number("GA_flap", positive(), "N");
+    const double gj = m.number("GJ", positive(), "N m^2");
+    const double ei_flap = m.number("EI_flap", positive(), "N m^2");
+    const double ei_lag = m.number("EI_lag", positive(), "N m^2");
+    const Eigen::Vector2d elastic_axis = m.vec<2>("elastic_axis", finite(), "m");
+    const Eigen::Vector2d shear_centre = m.vec<2>("shear_centre", finite(), "m");
+    s.stiffness = stiffness_from_engineering(ea, ga_lag, ga_flap, gj, ei_flap, ei_lag,
+                                             elastic_axis(0), elastic_axis(1), shear_centre(0),
+                                             shear_centre(1));
+    check_section_stiffness(s.stiffness, m.self().where(), m.self().path);
+  }
+  s.mass = m.number("mass", positive(), "kg/m");
+  const Eigen::Vector2d cg = m.vec<2>("cg", finite(), "m");
+  s.cg_lag = cg(0);
+  s.cg_flap = cg(1);
+  const double inertia_flap = m.number("inertia_flap", 0.0, non_negative(), "kg m");
+  const double inertia_lag = m.number("inertia_lag", 0.0, non_negative(), "kg m");
+  double inertia_polar = inertia_flap + inertia_lag;
+  if (m.has("inertia_polar")) {
+    inertia_polar = m.number("inertia_polar", positive(), "kg m");
+  } else if (!(inertia_polar > 0.0)) {
+    throw InputError(m.self().where(), m.path("inertia_polar"),
+                     "found no inertia_polar and inertia_flap + inertia_lag = " +
+                         format(inertia_polar) +
+                         "; expected a polar inertia > 0 [kg m]: give inertia_polar, or "
+                         "inertia_flap and inertia_lag");
+  }
+  s.inertia = Eigen::Vector3d(inertia_polar, inertia_flap, inertia_lag).asDiagonal();
+  s.twist = m.number("twist_deg", 0.0, finite(), "deg") * kDegree;
+  return s;
+}
+
+BladeSpec read_blade(const Value& value) {
+  const MapReader m(value, kBladeKeys);
+  BladeSpec b;
+  b.length = m.number("length", positive(), "m");
+  b.elements = m.integer("elements", 1, kMaxElements);
+  // Three-node elements: 2 elements + 1 equally spaced nodes.
+  const double spacing = b.length / (2.0 * b.elements);
+  if (spacing < kMinNodeSpacing) {
+    m.get("elements", "").fail("coincident nodes: length / (2 elements) = " + format(spacing) +
+                               " m between nodes (length " + format(b.length) + " m, " +
+                               std::to_string(b.elements) +
+                               " three-node elements); expected a node spacing >= " +
+                               format(kMinNodeSpacing) + " m");
+  }
+  b.root = m.choice("root", "clamped", {"clamped", "free"});
+  b.curvature_flap = m.number("curvature_flap", 0.0, finite(), "1/m");
+  b.curvature_lag = m.number("curvature_lag", 0.0, finite(), "1/m");
+
+  const std::vector<Value> entries =
+      m.get("sections", "a list of section maps").list("a list of at least one section map", 1);
+  const double tolerance = kStationTolerance * b.length;
+  std::vector<Value> stations;  // the r of each section, for the order checks below
+  for (const Value& entry : entries) {
+    const MapReader section(entry, kSectionKeys);
+    b.sections.push_back(read_section(section));
+    if (entries.size() == 1) {
+      // A uniform blade: r is optional and must be 0.
+      if (section.has("r") && std::abs(section.number("r", finite(), "m")) > tolerance) {
+        section.get("r", "").wrong(
+            "0 [m]: a single section describes a uniform blade (for a varying blade give "
+            "sections from r = 0 to r = length = " + format(b.length) + " m)");
+      }
+      b.sections.back().r = 0.0;
+    } else {
+      b.sections.back().r = section.number("r", finite(), "m");
+      stations.push_back(section.get("r", ""));
+    }
+  }
+  if (entries.size() > 1) {
+    std::vector<SectionSpec>& s = b.sections;
+    if (std::abs(s.front().r) > tolerance) {
+      stations.front().wrong("the first section at r = 0 [m] (sections span 0..length = " +
+                             format(b.length) + " m)");
+    }
+    if (std::abs(s.back().r - b.length) > tolerance) {
+      stations.back().wrong("the last section at r = length = " + format(b.length) +
+                            " [m] (within 1e-9 length)");
+    }
+    s.front().r = 0.0;
+    s.back().r = b.length;
+    for (std::size_t i = 1; i < s.size(); ++i) {
+      if (!(s[i].r > s[i - 1].r)) {
+        stations[i].wrong("a span station > " + format(s[i - 1].r) + " m, the r of " +
+                          stations[i - 1].path + " (stations must be strictly increasing)");
+      }
+    }
+  }
+  return b;
+}
+
+RotorSpec read_rotor(const Value& value, const std::filesystem::path& case_directory) {
+  const MapReader m(value, kRotorKeys);
+  RotorSpec rotor;
+  rotor.blades = m.integer("blades", 1, 1, kNoLimit);
+  rotor.hub_radius = m.number("hub_radius", 0.0, non_negative(), "m");
+  rotor.precone = m.number("precone_deg", 0.0, closed(-30.0, 30.0), "deg") * kDegree;
+  const Value& blade = m.get("blade", map_with_keys(kBladeKeys) + ", or the path of a blade file");
+  if (!blade.node.IsScalar()) {
+    rotor.blade = read_blade(blade);
+    return rotor;
+  }
+  const std::filesystem::path name = blade.text();
+  const std::string file = (name.is_absolute() ? name : case_directory / name).string();
+  const std::string text = read_text(file, blade.where(), blade.path, "blade file");
+  const YAML::Node root = parse(file, text);
+  const MapReader top(Value{root, file, "", line_of(root)}, kBladeFileKeys);
+  rotor.blade = read_blade(top.get("blade", map_with_keys(kBladeKeys)));
+  return rotor;
+}
+
+std::vector<double> read_sweep(const Value& value) {
+  const MapReader m(value, kSweepKeys);
+  std::vector<double> omega;
+  if (m.has("omega") && m.has("omega_range")) {
+    m.get("omega_range", "").fail(
+        "found both 'omega' and 'omega_range'; expected exactly one of them");
+  }
+  if (m.has("omega")) {
+    const std::string expected = "a list of at least one rotor speed >= 0 [rad/s]";
+    for (const Value& entry : m.get("omega", "").list(expected, 1)) {
+      omega.push_back(entry.number(non_negative(), "rad/s"));
+    }
+  } else if (m.has("omega_range")) {
+    const MapReader range(m.get("omega_range", ""), kRangeKeys);
+    const double from = range.number("from", non_negative(), "rad/s");
+    const double to = range.number("to", above(from), "rad/s");
+    const int points = range.integer("points", 2, kMaxSweepPoints);
+    for (int i = 0; i < points; ++i) {
+      omega.push_back(i + 1 == points ? to : from + (to - from) * i / (points - 1));
+    }
+  } else {
+    throw InputError(value.where(), value.path,
+                     "missing the rotor speeds; expected exactly one of 'omega' (a list of "
+                     "rotor speeds >= 0 [rad/s]) or 'omega_range' (" +
+                         map_with_keys(kRangeKeys) + ")");
+  }
+  return omega;
+}
+
+LoadSpec read_load(const Value& value, double length) {
+  const MapReader m(value, kLoadKeys);
+  LoadSpec load;
+  load.r = m.number("r", closed(0.0, length), "m");
+  load.force = m.vec<3>("force", finite(), "N");
+  load.moment = m.vec<3>("moment", finite(), "N m");
+  return load;
+}
+
+EquilibriumSpec read_equilibrium(const Value& value) {
+  const MapReader m(value, kEquilibriumKeys);
+  EquilibriumSpec e;
+  e.steps = m.integer("steps", e.steps, 1, kNoLimit);
+  e.max_steps = m.integer("max_steps", e.max_steps, 1, kNoLimit);
+  if (e.max_steps < e.steps) {
+    const Value& where = m.has("max_steps") ? m.get("max_steps", "") : m.get("steps", "");
+    where.fail("found max_steps = " + std::to_string(e.max_steps) + " < steps = " +
+               std::to_string(e.steps) + "; expected max_steps >= steps");
+  }
+  e.tolerance = m.number("tolerance", e.tolerance, {0.0, 1e-2, true, false}, "dimensionless");
+  e.max_iterations = m.integer("max_iterations", e.max_iterations, 1, kNoLimit);
+  return e;
+}
+
+EigenSpec read_eigen(const Value& value) {
+  const MapReader m(value, kEigenKeys);
+  EigenSpec e;
+  e.modes = m.integer("modes", e.modes, 1, kMaxModes);
+  e.target = m.number("target", e.target, non_negative(), "rad/s");
+  return e;
+}
+
+}  // namespace
+
+CaseSpec read_case(const std::string& path) {
+  CaseSpec c;
+  c.path = path;
+  c.text = read_text(path, path, "", "case file");
+  const YAML::Node root = parse(path, c.text);
+  const MapReader m(Value{root, path, "", line_of(root)}, kCaseKeys);
+
+  c.title = m.text("title", "");
+  c.analysis = m.choice("analysis", {"equilibrium", "eigen", "fan_plot"});
+  if (c.analysis == "fan_plot") {
+    if (m.has("omega")) {
+      m.get("omega", "").fail("found omega with analysis fan_plot; expected the rotor speeds "
+                              "of a fan plot in sweep.omega or sweep.omega_range");
+    }
+    c.sweep_omega = read_sweep(m.get("sweep", map_with_keys(kSweepKeys) +
+                                                  " (required by analysis fan_plot)"));
+  } else {
+    c.omega = m.number("omega", 0.0, non_negative(), "rad/s");
+    if (m.has("sweep")) {
+      m.get("sweep", "").fail("found a sweep with analysis " + c.analysis +
+                              "; expected a sweep only with analysis fan_plot");
+    }
+  }
+  c.rotor = read_rotor(m.get("rotor", map_with_keys(kRotorKeys)),
+                       std::filesystem::path(path).parent_path());
+  if (m.has("loads")) {
+    const std::string expected = "a list of load maps (" + map_with_keys(kLoadKeys) + ")";
+    for (const Value& entry : m.get("loads", "").list(expected, 0)) {
+      c.loads.push_back(read_load(entry, c.rotor.blade.length));
+    }
+  }
+  if (m.has("equilibrium")) c.equilibrium = read_equilibrium(m.get("equilibrium", ""));
+  if (m.has("eigen")) c.eigen = read_eigen(m.get("eigen", ""));
+  if (m.has("output")) c.output = MapReader(m.get("output", ""), kOutputKeys).text("file", "");
+  return c;
+}
+
+}  // namespace colibri

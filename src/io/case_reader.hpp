@@ -1,0 +1,28 @@
+// The case file reader: YAML in, a validated CaseSpec (SI units, radians) out.
+//
+// Every key is checked: unknown keys (the message lists the accepted ones), wrong types,
+// missing required keys, numbers out of range (NaN and inf are never accepted), the final
+// 6x6 stiffness of every section (symmetric, positive definite), the span stations, the node
+// spacing, and YAML syntax. Every failure is an InputError whose message names the file and
+// line (1-based), the dotted key path (e.g. rotor.blade.sections[2].EA), the value found and
+// what is accepted, with its unit. The schema, key by key: docs/case_schema.md.
+#pragma once
+
+#include <string>
+
+#include "io/case_spec.hpp"
+#include "io/input_error.hpp"
+
+namespace colibri {
+
+// Reads and validates the case file at `path`. A blade given as a file name is read from that
+// file (relative to the case file's directory); errors inside it name that file, with key paths
+// starting at its top-level key `blade`. Throws InputError on any bad input, including a
+// missing or unreadable file.
+CaseSpec read_case(const std::string& path);
+
+// The text of a complete, valid case file in which every key appears (alternatives commented
+// out) with its default, unit, accepted range and meaning. Printed by `colibri template`.
+std::string case_template();
+
+}  // namespace colibri

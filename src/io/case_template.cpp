@@ -1,0 +1,111 @@
+// The commented case printed by `colibri template`. It is a valid case (a test reads it back
+// through read_case), so every default and range written here is checked against the reader.
+#include "io/case_reader.hpp"
+
+namespace colibri {
+
+std::string case_template() {
+  return R"yaml(# colibri case file: every key, with its default, unit, accepted range and meaning.
+# SI units throughout; keys ending in _deg are in degrees (converted to radians on input).
+# Check a case with `colibri check CASE`. Full reference: docs/case_schema.md.
+#
+# Section frame S: axis 1 along the blade reference line (span), axis 2 in the rotor plane
+# towards the leading edge (lag), axis 3 normal to it (flap). Offsets are given as
+# [lag, flap] = components along axes 2 and 3.
+
+title: "Two-station rotating cantilever"  # optional text, default ""
+
+analysis: fan_plot   # required: equilibrium | eigen | fan_plot
+                     #   equilibrium: static equilibrium in the rotating hub frame at omega
+                     #   eigen:       equilibrium at omega, then the modes about it
+                     #   fan_plot:    eigen at every rotor speed of the sweep
+
+# omega: 0.0         # rad/s, >= 0, default 0: rotor speed (equilibrium and eigen only;
+                     # a fan_plot takes its speeds from sweep)
+
+sweep:               # required for fan_plot, not accepted otherwise; exactly one of:
+  omega_range: {from: 0.0, to: 12.0, points: 13}
+                     # rad/s: `points` (integer 2..100000) equally spaced speeds,
+                     # from `from` (>= 0) to `to` (> from), both ends included
+  # omega: [0.0, 4.0, 8.0, 12.0]   # rad/s: an explicit list, >= 1 entries, each >= 0
+
+rotor:               # required
+  blades: 1          # integer >= 1, default 1: identical blades, equally spaced in azimuth
+  hub_radius: 0.0    # m, >= 0, default 0: blade root offset from the shaft axis
+  precone_deg: 0.0   # deg, -30..30, default 0: precone angle, positive tip up
+  blade:             # required: a map as below, or the path of a blade file (text, relative
+                     # to this case file's directory) whose only top-level key is `blade:`
+    length: 10.0     # m, > 0, required: length of the blade reference line
+    elements: 16     # integer 1..10000, required: three-node beam elements (2 elements + 1
+                     # nodes, spaced at least 1e-9 m apart)
+    root: clamped    # clamped | free, default clamped (free: a free-free beam)
+    curvature_flap: 0.0  # 1/m, default 0: initial curvature of the reference line about axis 2
+    curvature_lag: 0.0   # 1/m, default 0: initial curvature about axis 3
+    sections:        # required list of >= 1 sections, properties about the reference line.
+                     # One entry: a uniform blade (its r is optional and must be 0).
+                     # Several: r strictly increasing, the first at 0, the last at length
+                     # (both within 1e-9 length).
+      - r: 0.0       # m: span station along the reference line
+        # Stiffness: either the six engineering properties (all required) and two offsets...
+        EA: 1.0e9        # N, > 0: axial stiffness, acting at the elastic axis
+        GA_lag: 3.0e8    # N, > 0: shear stiffness along axis 2, at the shear centre
+        GA_flap: 3.0e8   # N, > 0: shear stiffness along axis 3, at the shear centre
+        GJ: 2.0e5        # N m^2, > 0: torsional stiffness, about the shear centre
+        EI_flap: 1.0e5   # N m^2, > 0: bending stiffness about axis 2 (flap deflection)
+        EI_lag: 2.0e6    # N m^2, > 0: bending stiffness about axis 3 (lag deflection)
+        elastic_axis: [0.0, 0.0]  # m, default [0, 0]: [lag, flap] offset of the
+                                  # tension and bending centre from the reference line
+        shear_centre: [0.0, 0.0]  # m, default [0, 0]: [lag, flap] offset of the shear centre
+        # ...or a full symmetric positive definite 6x6 about the reference line (not together
+        # with the eight keys above), strain order (nu1, nu2, nu3, kappa1, kappa2, kappa3),
+        # units N (rows/columns 1-3), N m (coupling), N m^2 (rows/columns 4-6):
+        # stiffness_matrix:
+        #   - [1.0e9, 0,     0,     0,     0,     0    ]
+        #   - [0,     3.0e8, 0,     0,     0,     0    ]
+        #   - [0,     0,     3.0e8, 0,     0,     0    ]
+        #   - [0,     0,     0,     2.0e5, 0,     0    ]
+        #   - [0,     0,     0,     0,     1.0e5, 0    ]
+        #   - [0,     0,     0,     0,     0,     2.0e6]
+        mass: 10.0       # kg/m, > 0, required: mass per unit length
+        cg: [0.0, 0.0]   # m, default [0, 0]: [lag, flap] offset of the centre of mass
+        inertia_flap: 0.01  # kg m, >= 0, default 0: rotary inertia per unit length about
+                            # axis 2, through the centre of mass
+        inertia_lag: 0.2    # kg m, >= 0, default 0: the same about axis 3
+        # inertia_polar: 0.21  # kg m, > 0, default inertia_flap + inertia_lag: the same
+                               # about axis 1; the final value must be > 0
+        twist_deg: 0.0   # deg, default 0: pretwist, rotation of the section about axis 1
+      - r: 10.0
+        EA: 1.0e9
+        GA_lag: 3.0e8
+        GA_flap: 3.0e8
+        GJ: 2.0e5
+        EI_flap: 1.0e5
+        EI_lag: 2.0e6
+        mass: 10.0
+        inertia_flap: 0.01
+        inertia_lag: 0.2
+        twist_deg: -8.0
+
+loads:               # optional list, default none: dead (fixed-direction) loads,
+                     # components in the blade root frame
+  - r: 10.0          # m, 0..length, required: span station (the load goes to the nearest node)
+    force: [0.0, 0.0, 0.0]   # N, default [0, 0, 0]
+    moment: [0.0, 0.0, 0.0]  # N m, default [0, 0, 0]
+
+equilibrium:         # optional: Newton with continuation on the load factor
+  steps: 1           # integer >= 1, default 1: initial number of continuation steps
+  max_steps: 64      # integer >= steps, default 64: give up after this many (cut) steps
+  tolerance: 1.0e-10 # dimensionless, in (0, 0.01], default 1e-10: on the scaled residual
+  max_iterations: 30 # integer >= 1, default 30: Newton iterations per continuation step
+
+eigen:               # optional
+  modes: 10          # integer 1..500, default 10: number of modes
+  target: 0.0        # rad/s, >= 0, default 0: shift-invert target frequency
+
+output:              # optional
+  file: results.h5   # text, default "" (no results file): HDF5 results file; a relative
+                     # path is used as written (relative to the working directory)
+)yaml";
+}
+
+}  // namespace colibri
