@@ -1,0 +1,189 @@
+#include "analysis/eigen_analysis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <complex>
+#include <stdexcept>
+#include <string>
+
+#include <Eigen/SparseCore>
+#include <slepceps.h>
+
+namespace colibri {
+
+namespace {
+
+using RowSparse = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
+
+void check(PetscErrorCode ierr, const char* what) {
+  if (ierr) throw std::runtime_error(std::string("eigen analysis: PETSc/SLEPc error in ") + what);
+}
+
+// A PETSc matrix that owns a copy of a row-major Eigen matrix.
+Mat to_petsc(const RowSparse& A) {
+  Mat m;
+  const PetscInt n = static_cast<PetscInt>(A.rows());
+  std::vector<PetscInt> nnz(static_cast<size_t>(n));
+  for (PetscInt i = 0; i < n; ++i) nnz[static_cast<size_t>(i)] = A.outerIndexPtr()[i + 1] - A.outerIndexPtr()[i];
+  check(MatCreateSeqAIJ(PETSC_COMM_SELF, n, n, 0, nnz.data(), &m), "MatCreateSeqAIJ");
+  for (PetscInt i = 0; i < n; ++i) {
+    const int b = A.outerIndexPtr()[i], e = A.outerIndexPtr()[i + 1];
+    check(MatSetValues(m, 1, &i, e - b, A.innerIndexPtr() + b, A.valuePtr() + b, INSERT_VALUES),
+          "MatSetValues");
+  }
+  check(MatAssemblyBegin(m, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
+  check(MatAssemblyEnd(m, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
+  return m;
+}
+
+// Displacement/energy share of a mode shape: flap, lag, torsion, axial, with the nodes'
+// lumped mass and rotary inertia (diagonal blocks of M) in each node's own frame.
+void classify(const RotorModel& rotor, const State& state, const SparseMatrix& M,
+              const Eigen::VectorXcd& q, Mode& mode) {
+  const Model& model = rotor.model;
+  double e[4] = {0, 0, 0, 0};
+  const Eigen::Index nn = static_cast<Eigen::Index>(model.nodes().size());
+  mode.shape_real = Eigen::MatrixXd::Zero(nn, 6);
+  mode.shape_imag = Eigen::MatrixXd::Zero(nn, 6);
+  double max_disp = 0.0;
+  for (Eigen::Index i = 0; i < nn; ++i) {
+    const int k = model.first_dof(static_cast<int>(i));
+    if (k < 0) continue;
+    for (int j = 0; j < 6; ++j) {
+      mode.shape_real(i, j) = q[k + j].real();
+      mode.shape_imag(i, j) = q[k + j].imag();
+    }
+    max_disp = std::max(max_disp, q.segment<3>(k).norm());
+    const Mat3 Rt = state.nodes[static_cast<size_t>(i)].R.transpose();
+    const Eigen::Vector3cd dx = Rt * q.segment<3>(k);
+    const Eigen::Vector3cd dphi = Rt * q.segment<3>(k + 3);
+    Mat3 Jr;
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) Jr(a, b) = M.coeff(k + 3 + a, k + 3 + b);
+    const Mat3 Jn = Rt * Jr * Rt.transpose();
+    const double m = M.coeff(k, k);
+    e[0] += m * std::norm(dx[2]) + Jn(1, 1) * std::norm(dphi[1]);  // flap: w and its slope
+    e[1] += m * std::norm(dx[1]) + Jn(2, 2) * std::norm(dphi[2]);  // lag: v and its slope
+    e[2] += Jn(0, 0) * std::norm(dphi[0]);                         // torsion
+    e[3] += m * std::norm(dx[0]);                                  // axial
+  }
+  const double total = e[0] + e[1] + e[2] + e[3];
+  static const char* names[4] = {"flap", "lag", "torsion", "axial"};
+  int best = 0;
+  for (int j = 0; j < 4; ++j) {
+    mode.share[j] = total > 0.0 ? e[j] / total : 0.0;
+    if (mode.share[j] > mode.share[best]) best = j;
+  }
+  mode.label = names[best];
+  if (max_disp > 0.0) {
+    mode.shape_real /= max_disp;
+    mode.shape_imag /= max_disp;
+  }
+}
+
+}  // namespace
+
+LinearizedSystem linearize(Assembler& assembler, const State& state) {
+  LinearizedSystem sys;
+  sys.K = assembler.pattern();
+  sys.G = assembler.pattern();
+  sys.M = assembler.pattern();
+  Eigen::VectorXd r(assembler.pattern().rows());
+  assembler.assemble(state, JacobianCoefficients{1.0, 0.0, 0.0}, r, &sys.K);
+  assembler.assemble(state, JacobianCoefficients{0.0, 1.0, 0.0}, r, &sys.G);
+  assembler.assemble(state, JacobianCoefficients{0.0, 0.0, 1.0}, r, &sys.M);
+  return sys;
+}
+
+std::vector<Mode> eigen_modes(const RotorModel& rotor, const State& state,
+                              const LinearizedSystem& sys, const EigenSpec& options) {
+  const Eigen::Index n = sys.K.rows();
+  // Block balance: w_ref^2 ~ |K| / |M| on the diagonals.
+  double kmax = 0.0, mmax = 0.0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    kmax = std::max(kmax, std::abs(sys.K.coeff(i, i)));
+    mmax = std::max(mmax, std::abs(sys.M.coeff(i, i)));
+  }
+  const double w_ref = (kmax > 0.0 && mmax > 0.0) ? std::sqrt(kmax / mmax) : 1.0;
+
+  std::vector<Eigen::Triplet<double, int>> ta, tb;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const int ii = static_cast<int>(i);
+    ta.emplace_back(ii, static_cast<int>(n) + ii, w_ref);
+    tb.emplace_back(ii, ii, 1.0);
+    ta.emplace_back(static_cast<int>(n) + ii, ii, 0.0);  // keep the diagonal structure full
+  }
+  for (int c = 0; c < sys.K.outerSize(); ++c) {
+    for (SparseMatrix::InnerIterator it(sys.K, c); it; ++it)
+      ta.emplace_back(static_cast<int>(n) + it.row(), c, -it.value() / w_ref);
+    for (SparseMatrix::InnerIterator it(sys.G, c); it; ++it)
+      ta.emplace_back(static_cast<int>(n + it.row()), static_cast<int>(n) + c, -it.value());
+    for (SparseMatrix::InnerIterator it(sys.M, c); it; ++it)
+      tb.emplace_back(static_cast<int>(n + it.row()), static_cast<int>(n) + c, it.value());
+  }
+  RowSparse A(2 * n, 2 * n), B(2 * n, 2 * n);
+  A.setFromTriplets(ta.begin(), ta.end());
+  B.setFromTriplets(tb.begin(), tb.end());
+  Mat pa = to_petsc(A), pb = to_petsc(B);
+
+  EPS eps;
+  ST st;
+  KSP ksp;
+  PC pc;
+  check(EPSCreate(PETSC_COMM_SELF, &eps), "EPSCreate");
+  check(EPSSetOperators(eps, pa, pb), "EPSSetOperators");
+  check(EPSSetProblemType(eps, EPS_GNHEP), "EPSSetProblemType");
+  const int nev = std::min<int>(2 * options.modes + 2, static_cast<int>(2 * n));
+  check(EPSSetDimensions(eps, nev, PETSC_DEFAULT, PETSC_DEFAULT), "EPSSetDimensions");
+  const double shift = -(options.target > 0.0 ? options.target : 1e-3);
+  check(EPSSetTarget(eps, shift / w_ref), "EPSSetTarget");
+  check(EPSSetWhichEigenpairs(eps, EPS_TARGET_MAGNITUDE), "EPSSetWhichEigenpairs");
+  check(EPSSetTolerances(eps, 1e-12, 500), "EPSSetTolerances");
+  check(EPSGetST(eps, &st), "EPSGetST");
+  check(STSetType(st, STSINVERT), "STSetType");
+  check(STGetKSP(st, &ksp), "STGetKSP");
+  check(KSPSetType(ksp, KSPPREONLY), "KSPSetType");
+  check(KSPGetPC(ksp, &pc), "KSPGetPC");
+  check(PCSetType(pc, PCLU), "PCSetType");
+  check(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS), "PCFactorSetMatSolverType");
+  check(EPSSetFromOptions(eps), "EPSSetFromOptions");
+  check(EPSSolve(eps), "EPSSolve (is the linearized system singular at the shift?)");
+  PetscInt nconv = 0;
+  check(EPSGetConverged(eps, &nconv), "EPSGetConverged");
+
+  Vec xr, xi;
+  check(MatCreateVecs(pa, &xr, nullptr), "MatCreateVecs");
+  check(VecDuplicate(xr, &xi), "VecDuplicate");
+  std::vector<Mode> modes;
+  for (PetscInt j = 0; j < nconv; ++j) {
+    PetscScalar kr, ki;
+    check(EPSGetEigenpair(eps, j, &kr, &ki, xr, xi), "EPSGetEigenpair");
+    const std::complex<double> s(kr * w_ref, ki * w_ref);
+    if (s.imag() < 0.0) continue;  // one of each conjugate pair
+    Mode mode;
+    mode.real = s.real();
+    mode.imag = s.imag();
+    mode.frequency = std::abs(s);
+    mode.damping_ratio = mode.frequency > 0.0 ? -s.real() / mode.frequency : 0.0;
+    const PetscScalar *ar, *ai;
+    check(VecGetArrayRead(xr, &ar), "VecGetArrayRead");
+    check(VecGetArrayRead(xi, &ai), "VecGetArrayRead");
+    Eigen::VectorXcd q(n);
+    for (Eigen::Index i = 0; i < n; ++i) q[i] = std::complex<double>(ar[i], ai[i]);
+    check(VecRestoreArrayRead(xr, &ar), "VecRestoreArrayRead");
+    check(VecRestoreArrayRead(xi, &ai), "VecRestoreArrayRead");
+    classify(rotor, state, sys.M, q, mode);
+    modes.push_back(std::move(mode));
+  }
+  VecDestroy(&xr);
+  VecDestroy(&xi);
+  EPSDestroy(&eps);
+  MatDestroy(&pa);
+  MatDestroy(&pb);
+  std::sort(modes.begin(), modes.end(),
+            [](const Mode& a, const Mode& b) { return a.frequency < b.frequency; });
+  if (static_cast<int>(modes.size()) > options.modes) modes.resize(static_cast<size_t>(options.modes));
+  return modes;
+}
+
+}  // namespace colibri

@@ -1,0 +1,29 @@
+// Linearization about an equilibrium into M, G (gyroscopic + damping), K, and the modes of
+//   M s^2 + G s + K = 0
+// from SLEPc on the first-order pencil A z = s B z, z = (q, s q / w_ref),
+//   A = [0, w_ref I; -K / w_ref, -G],  B = [I, 0; 0, M]
+// (w_ref balances the blocks), with shift-invert about a real shift and MUMPS for the LU
+// (PETSc's own LU does not pivot: deps.md, pitfall 6).
+#pragma once
+
+#include <vector>
+
+#include "analysis/results.hpp"
+#include "io/case_spec.hpp"
+#include "model/assembly.hpp"
+#include "rotor/rotor_model.hpp"
+
+namespace colibri {
+
+struct LinearizedSystem {
+  SparseMatrix M, G, K;
+};
+
+LinearizedSystem linearize(Assembler& assembler, const State& state);
+
+// Modes sorted by |s|, upper half plane only (one per conjugate pair). Throws
+// std::runtime_error with SLEPc's reason when the eigen solver fails.
+std::vector<Mode> eigen_modes(const RotorModel& rotor, const State& state,
+                              const LinearizedSystem& system, const EigenSpec& options);
+
+}  // namespace colibri

@@ -1,0 +1,97 @@
+#include "analysis/equilibrium.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace colibri {
+
+double model_length_scale(const Model& model) {
+  double L = 0.0;
+  for (const Node& n : model.nodes()) L = std::max(L, n.x0.norm());
+  return std::max(L, 1e-3);
+}
+
+ContinuationStatus continue_equilibrium(const RotorModel& rotor, NewtonSolver& newton,
+                                        State& state, double omega_from, double omega_to,
+                                        double load_from, double load_to,
+                                        const EquilibriumSpec& options) {
+  const Model& model = rotor.model;
+  ContinuationStatus status;
+  // Force scale: the residual of the reference configuration under the target loads.
+  double force_scale = 0.0;
+  {
+    State probe = model.reference_state();
+    probe.frame = hub_motion(rotor, omega_to);
+    probe.load_factor = load_to;
+    Eigen::VectorXd r(model.dof_count());
+    newton.assembler().assemble(probe, JacobianCoefficients{0.0, 0.0, 0.0}, r, nullptr);
+    force_scale = std::max(r.norm(), 1e-300);
+  }
+  const double length_scale = model_length_scale(model);
+  NewtonOptions newton_options;
+  newton_options.tolerance = options.tolerance;
+  newton_options.max_iterations = options.max_iterations;
+
+  double t = 0.0;  // path parameter 0..1
+  double dt = 1.0 / std::max(1, options.steps);
+  State saved = state;
+  int attempts = 0;
+  while (t < 1.0) {
+    if (attempts++ >= options.max_steps) {
+      std::ostringstream os;
+      os << "continuation stopped after " << options.max_steps << " steps at "
+         << 100.0 * t << " % of the path (omega " << omega_from + t * (omega_to - omega_from)
+         << " rad/s); raise equilibrium.max_steps or equilibrium.steps";
+      status.message = os.str();
+      return status;
+    }
+    const double t_next = std::min(1.0, t + dt);
+    state.frame = hub_motion(rotor, omega_from + t_next * (omega_to - omega_from));
+    state.load_factor = load_from + t_next * (load_to - load_from);
+    saved.nodes = state.nodes;
+    const NewtonStatus ns = newton.solve(state, newton_options, force_scale, length_scale);
+    status.iterations += ns.iterations;
+    status.residual = ns.residual;
+    if (ns.converged) {
+      t = t_next;
+      ++status.steps;
+      if (ns.iterations <= 4) dt *= 2.0;  // easy step: lengthen
+      continue;
+    }
+    state.nodes = saved.nodes;
+    dt *= 0.5;
+    if (dt < 1e-6) {
+      std::ostringstream os;
+      os << "Newton failed at " << 100.0 * t_next << " % of the path (omega "
+         << omega_from + t_next * (omega_to - omega_from) << " rad/s, load factor "
+         << state.load_factor << ") even with a step of 1e-6: " << ns.message;
+      status.message = os.str();
+      return status;
+    }
+  }
+  status.converged = true;
+  return status;
+}
+
+Equilibrium record_equilibrium(const RotorModel& rotor, const State& state, double omega,
+                               const ContinuationStatus& status) {
+  Equilibrium eq;
+  eq.omega = omega;
+  eq.converged = status.converged;
+  eq.continuation_steps = status.steps;
+  eq.newton_iterations = status.iterations;
+  eq.residual_norm = status.residual;
+  const size_t n = state.nodes.size();
+  eq.positions.resize(static_cast<Eigen::Index>(n), 3);
+  eq.rotations.resize(static_cast<Eigen::Index>(n), 9);
+  for (size_t i = 0; i < n; ++i) {
+    const Eigen::Index k = static_cast<Eigen::Index>(i);
+    eq.positions.row(k) = state.nodes[i].x.transpose();
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b) eq.rotations(k, 3 * a + b) = state.nodes[i].R(a, b);
+  }
+  return eq;
+}
+
+}  // namespace colibri

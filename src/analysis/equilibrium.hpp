@@ -1,0 +1,36 @@
+// Static equilibrium in the rotating hub frame, by Newton with continuation: the rotor
+// speed and the load factor move linearly from a start to a target in steps; a step whose
+// Newton fails is halved and retried, so the path is followed as far as it exists.
+#pragma once
+
+#include <string>
+
+#include "analysis/results.hpp"
+#include "io/case_spec.hpp"
+#include "rotor/rotor_model.hpp"
+#include "solve/newton.hpp"
+
+namespace colibri {
+
+struct ContinuationStatus {
+  bool converged = false;
+  int steps = 0;            // accepted continuation steps
+  int iterations = 0;       // Newton iterations, all steps
+  double residual = 0.0;
+  std::string message;      // when it failed: where and why, and what to change
+};
+
+// Moves `state` from (omega_from, load_from) to (omega_to, load_to).
+ContinuationStatus continue_equilibrium(const RotorModel& rotor, NewtonSolver& newton,
+                                        State& state, double omega_from, double omega_to,
+                                        double load_from, double load_to,
+                                        const EquilibriumSpec& options);
+
+// Copies the node positions and orientations of `state` into the results record.
+Equilibrium record_equilibrium(const RotorModel& rotor, const State& state, double omega,
+                               const ContinuationStatus& status);
+
+// A length scale of the model (its largest node distance from the hub) [m].
+double model_length_scale(const Model& model);
+
+}  // namespace colibri

@@ -1,0 +1,129 @@
+// colibri: the command-line program.
+//   colibri run CASE [--output FILE.h5] [--summary FILE.json] [--quiet]
+//   colibri check CASE
+//   colibri template
+// Exit status: 0 success, 1 an analysis failed (results so far are kept), 2 bad input.
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <memory>
+#include <stdexcept>
+#include <string>
+
+#include <slepcsys.h>
+
+#include "analysis/run_case.hpp"
+#include "io/case_reader.hpp"
+#include "io/input_error.hpp"
+#include "io/results_writer.hpp"
+#include "io/summary.hpp"
+
+namespace {
+
+const char* kUsage =
+    "usage: colibri run CASE [--output FILE.h5] [--summary FILE.json] [--quiet]\n"
+    "       colibri check CASE      validate a case file without running it\n"
+    "       colibri template        print every case key with its default, unit and meaning\n"
+    "       colibri --help | --version\n"
+    "Exit status: 0 ok, 1 analysis failed (results so far are kept), 2 bad input.\n";
+
+int usage_error(const std::string& what) {
+  std::cerr << "error: " << what << "\n" << kUsage;
+  return 2;
+}
+
+int run(const std::string& case_path, std::string output, const std::string& summary,
+        bool quiet) {
+  const colibri::CaseSpec spec = colibri::read_case(case_path);
+  if (output.empty()) output = spec.output;
+  std::unique_ptr<colibri::ResultsWriter> writer;
+  if (!output.empty())
+    writer = std::make_unique<colibri::ResultsWriter>(output, spec.path, spec.text, spec.analysis);
+  colibri::Results partial;
+  partial.case_path = spec.path;
+  partial.case_text = spec.text;
+  partial.analysis = spec.analysis;
+  auto observer = [&](const colibri::SweepPoint& point, int index, int count) {
+    if (writer) writer->write_point(point);
+    partial.points.push_back(point);
+    if (!quiet)
+      std::fprintf(stderr, "point %d/%d  omega %.4g rad/s  %d Newton iterations  %zu modes  %.3f s\n",
+                   index + 1, count, point.omega, point.equilibrium.newton_iterations,
+                   point.modes.size(), point.seconds);
+  };
+  int status = 0;
+  try {
+    colibri::run_case(spec, observer);
+  } catch (const colibri::InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    if (writer) std::cerr << "results of the " << partial.points.size() << " completed points are in " << output << "\n";
+    status = 1;
+  }
+  if (writer) writer->close();
+  std::cout << colibri::summary_table(partial);
+  if (!summary.empty()) colibri::write_summary_json(partial, summary);
+  return status;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) return usage_error("no command given");
+  const std::string command = argv[1];
+  if (command == "--help" || command == "-h" || command == "help") {
+    std::cout << kUsage;
+    return 0;
+  }
+  if (command == "--version") {
+    std::cout << "colibri " << COLIBRI_VERSION << "\n";
+    return 0;
+  }
+  try {
+    if (command == "template") {
+      std::cout << colibri::case_template();
+      return 0;
+    }
+    if (command == "check") {
+      if (argc != 3) return usage_error("check takes exactly one case file");
+      colibri::read_case(argv[2]);
+      std::cout << "ok: " << argv[2] << "\n";
+      return 0;
+    }
+    if (command == "run") {
+      std::string case_path, output, summary;
+      bool quiet = false;
+      for (int i = 2; i < argc; ++i) {
+        const std::string a = argv[i];
+        if ((a == "--output" || a == "-o") && i + 1 < argc) output = argv[++i];
+        else if (a == "--summary" && i + 1 < argc) summary = argv[++i];
+        else if (a == "--quiet" || a == "-q") quiet = true;
+        else if (!a.empty() && a[0] == '-') return usage_error("unknown option '" + a + "'");
+        else if (case_path.empty()) case_path = a;
+        else return usage_error("more than one case file given");
+      }
+      if (case_path.empty()) return usage_error("run needs a case file");
+      // PETSc/SLEPc only for analyses; no PETSc options are read from the command line.
+      int pargc = 1;
+      char** pargv = argv;
+      SlepcInitialize(&pargc, &pargv, nullptr, nullptr);
+      int status = 1;
+      try {
+        status = run(case_path, output, summary, quiet);
+      } catch (...) {
+        SlepcFinalize();
+        throw;
+      }
+      SlepcFinalize();
+      return status;
+    }
+    return usage_error("unknown command '" + command + "'");
+  } catch (const colibri::InputError& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,37 @@
+// Sparse assembly with the pattern built once and filled in place (STYLE.md).
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/SparseCore>
+
+#include "model/model.hpp"
+
+namespace colibri {
+
+using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+
+class Assembler {
+public:
+  explicit Assembler(const Model& model);
+
+  // A matrix with the model's pattern (all blocks any element touches), values zero.
+  const SparseMatrix& pattern() const { return pattern_; }
+
+  // r = sum of element residuals; if J is not null it must have the pattern() structure
+  // and is overwritten with the scaled Jacobian. Allocates nothing.
+  void assemble(const State& state, const JacobianCoefficients& c, Eigen::VectorXd& r,
+                SparseMatrix* J);
+
+private:
+  const Model& model_;
+  SparseMatrix pattern_;
+  // Per element, per (row node a, column node b, column c) the value index of the block's
+  // first row in column 6*b_global+c, or -1 when either node is clamped.
+  std::vector<std::vector<int>> block_offsets_;
+  Eigen::VectorXd r_local_;
+  Eigen::MatrixXd J_local_;
+};
+
+}  // namespace colibri

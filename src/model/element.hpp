@@ -1,0 +1,39 @@
+// The element interface: an element knows physics, not time (STYLE.md).
+//
+// It adds its residual r (inertial minus internal minus applied loads, so that r = 0 is
+// equilibrium and the stiffness block is positive for a stable structure) and, on request,
+//   J = c.stiffness * dr/dq + c.damping * dr/dv + c.mass * dr/da
+// where q holds per node the tangent-space increment (dx, dphi) with the left perturbation
+// R <- exp(dphi) R (math/rotation.hpp), v = (v, w) and a = (a, wd). The caller chooses the
+// coefficients: (1,0,0) for statics, (1,0,0),(0,1,0),(0,0,1) to extract K, G, M, and the
+// integrator's own for time marching.
+#pragma once
+
+#include <string>
+
+#include <Eigen/Core>
+
+#include "model/state.hpp"
+
+namespace colibri {
+
+struct JacobianCoefficients {
+  double stiffness = 1.0;
+  double damping = 0.0;
+  double mass = 0.0;
+};
+
+class Element {
+public:
+  virtual ~Element() = default;
+  virtual const std::string& label() const = 0;
+  virtual int node_count() const = 0;
+  virtual int node(int i) const = 0;  // model index of local node i; 6 local dofs per node
+
+  // Adds the residual to r (size 6 * node_count()) and, when J is not null, the scaled
+  // Jacobian to *J (square, same size). Must not allocate.
+  virtual void add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
+                   Eigen::Ref<Eigen::MatrixXd>* J, const JacobianCoefficients& c) const = 0;
+};
+
+}  // namespace colibri

@@ -1,0 +1,48 @@
+#include "model/model.hpp"
+
+#include <algorithm>
+
+#include "math/rotation.hpp"
+
+namespace colibri {
+
+int Model::add_node(const Node& node) {
+  nodes_.push_back(node);
+  return static_cast<int>(nodes_.size()) - 1;
+}
+
+void Model::add_element(std::unique_ptr<Element> element) { elements_.push_back(std::move(element)); }
+
+void Model::finalize() {
+  first_dof_.assign(nodes_.size(), -1);
+  dof_count_ = 0;
+  for (size_t i = 0; i < nodes_.size(); ++i) {
+    if (!nodes_[i].clamped) {
+      first_dof_[i] = dof_count_;
+      dof_count_ += 6;
+    }
+  }
+  max_element_dofs_ = 0;
+  for (const auto& e : elements_) max_element_dofs_ = std::max(max_element_dofs_, 6 * e->node_count());
+}
+
+State Model::reference_state() const {
+  State s;
+  s.nodes.resize(nodes_.size());
+  for (size_t i = 0; i < nodes_.size(); ++i) {
+    s.nodes[i].x = nodes_[i].x0;
+    s.nodes[i].R = nodes_[i].R0;
+  }
+  return s;
+}
+
+void Model::retract(State& state, const Eigen::VectorXd& dq) const {
+  for (size_t i = 0; i < nodes_.size(); ++i) {
+    const int k = first_dof_[i];
+    if (k < 0) continue;
+    state.nodes[i].x += dq.segment<3>(k);
+    state.nodes[i].R = colibri::retract(state.nodes[i].R, dq.segment<3>(k + 3));
+  }
+}
+
+}  // namespace colibri

@@ -1,0 +1,46 @@
+// The model: nodes, elements and the dof map. Immutable once built (STYLE.md).
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "model/element.hpp"
+
+namespace colibri {
+
+struct Node {
+  std::string label;
+  Vec3 x0 = Vec3::Zero();     // reference position in H [m]
+  Mat3 R0 = Mat3::Identity(); // reference orientation
+  bool clamped = false;       // fixed to the hub frame: no unknowns
+};
+
+class Model {
+public:
+  int add_node(const Node& node);
+  void add_element(std::unique_ptr<Element> element);
+  // Assigns dof numbers; call once after the last node/element is added.
+  void finalize();
+
+  const std::vector<Node>& nodes() const { return nodes_; }
+  const std::vector<std::unique_ptr<Element>>& elements() const { return elements_; }
+  int dof_count() const { return dof_count_; }
+  // First global dof of node i (6 consecutive), or -1 when the node is clamped.
+  int first_dof(int node) const { return first_dof_[node]; }
+  int max_element_dofs() const { return max_element_dofs_; }
+
+  // A state at the reference configuration, at rest.
+  State reference_state() const;
+  // Applies the tangent-space increment dq (size dof_count) to positions and orientations.
+  void retract(State& state, const Eigen::VectorXd& dq) const;
+
+private:
+  std::vector<Node> nodes_;
+  std::vector<std::unique_ptr<Element>> elements_;
+  std::vector<int> first_dof_;
+  int dof_count_ = 0;
+  int max_element_dofs_ = 0;
+};
+
+}  // namespace colibri

@@ -1,0 +1,37 @@
+// The state of a model: plain data (STYLE.md: Model, State, Workspace).
+//
+// Node kinematics are relative to the hub frame H, in H components: position x, orientation
+// R (maps node-frame components to H), velocity v = dx/dt, angular velocity w with
+// dR/dt R^T = [w x], and their time derivatives. The hub frame itself moves with `frame`.
+#pragma once
+
+#include <vector>
+
+#include "math/types.hpp"
+
+namespace colibri {
+
+struct NodeState {
+  Vec3 x = Vec3::Zero();
+  Mat3 R = Mat3::Identity();
+  Vec3 v = Vec3::Zero();
+  Vec3 w = Vec3::Zero();
+  Vec3 a = Vec3::Zero();   // d v / dt
+  Vec3 wd = Vec3::Zero();  // d w / dt
+};
+
+// Motion of the hub frame H relative to the inertial frame I, in H components.
+struct HubFrameMotion {
+  Vec3 omega = Vec3::Zero();         // angular velocity of H [rad/s]
+  Vec3 omega_dot = Vec3::Zero();     // its derivative [rad/s^2]
+  Vec3 acceleration = Vec3::Zero();  // acceleration of H's origin [m/s^2]
+};
+
+struct State {
+  double time = 0.0;
+  double load_factor = 1.0;  // scales applied loads (load continuation)
+  HubFrameMotion frame;
+  std::vector<NodeState> nodes;
+};
+
+}  // namespace colibri

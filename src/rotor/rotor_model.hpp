@@ -1,0 +1,41 @@
+// Builds the model a case names: N blades of three-node finite-volume beams in the hub
+// frame H (z along the shaft, rotor turning counter-clockwise seen from above), with root
+// offset (hub radius) and precone, plus the dead loads. Only what the case names is built.
+//
+// Blade root frame B of blade k: R_B = Rz(2 pi k / N) Ry(-precone): x along span, y towards
+// the leading edge (in-plane, lag), z up (flap). The reference line is a circular arc of
+// constant curvature (curvature_flap, curvature_lag) in B; the section frames carry the
+// pretwist about the span axis.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "io/case_spec.hpp"
+#include "model/model.hpp"
+
+namespace colibri {
+
+struct BladeNodes {
+  Mat3 root_frame = Mat3::Identity();  // R_B
+  std::vector<int> nodes;              // root to tip
+  std::vector<double> span;            // reference arc length of each node [m]
+};
+
+struct RotorModel {
+  Model model;
+  std::vector<BladeNodes> blades;
+  Vec3 shaft_axis = Vec3::UnitZ();
+};
+
+// Throws InputError for geometry problems found while building (e.g. coincident nodes).
+std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec);
+
+// Hub-frame motion for a rotor speed Omega [rad/s].
+inline HubFrameMotion hub_motion(const RotorModel& rotor, double omega) {
+  HubFrameMotion m;
+  m.omega = omega * rotor.shaft_axis;
+  return m;
+}
+
+}  // namespace colibri

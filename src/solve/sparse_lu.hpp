@@ -1,0 +1,28 @@
+// Sparse LU (Eigen's SparseLU with COLAMD ordering) behind a small non-template interface,
+// so the heavy template instantiation lives in one translation unit (deps.md, section 7).
+// The symbolic analysis is done once per pattern and reused by every factorization.
+#pragma once
+
+#include <memory>
+
+#include "model/assembly.hpp"
+
+namespace colibri {
+
+class SparseLU {
+public:
+  SparseLU();
+  ~SparseLU();
+  // Numeric factorization; the first call (or a pattern change) also analyzes the pattern.
+  // Returns false when the matrix is singular (the message says where).
+  bool factorize(const SparseMatrix& A);
+  // Solves A x = b in place, with the last factorization.
+  void solve(Eigen::VectorXd& b) const;
+  const std::string& message() const;
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace colibri

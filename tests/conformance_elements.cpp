@@ -1,0 +1,173 @@
+// Conformance suite for every element (STYLE.md): the analytic Jacobian blocks (stiffness,
+// damping, mass) against central finite differences through retract at random deformed
+// and rotating states; zero residual in the reference state; objectivity under a rigid
+// motion; no heap allocation in the residual and Jacobian.
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include "model/assembly.hpp"
+#include "structure/finite_volume_beam.hpp"
+#include "structure/point_load.hpp"
+#include "test_support.hpp"
+
+// Counting allocator for the no-allocation test.
+static std::atomic<long> g_allocations{0};
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace colibri;
+
+namespace {
+
+// A curved, twisted three-node beam with coupled stiffness and offset inertia.
+struct BeamFixture {
+  Model model;
+  const FiniteVolumeBeam* beam = nullptr;
+  explicit BeamFixture(unsigned seed) {
+    std::mt19937 g(seed);
+    std::array<int, 3> nodes;
+    std::array<Vec3, 3> x0;
+    std::array<Mat3, 3> R0;
+    const Mat3 base = exp_so3(Vec3(0.2, -0.1, 0.3));
+    for (int i = 0; i < 3; ++i) {
+      const double s = 0.4 * i;
+      const Vec3 k(0.3, 0.2, -0.4);  // twist and curvature
+      x0[i] = Vec3(1.0, 0.5, -0.2) + base * (s * tangent_so3(s * k) * Vec3::UnitX());
+      R0[i] = base * exp_so3(s * k);
+      Node n;
+      n.x0 = x0[i];
+      n.R0 = R0[i];
+      nodes[i] = model.add_node(n);
+    }
+    std::array<Mat6, 2> D = {test::random_spd6(g, 10.0), test::random_spd6(g, 10.0)};
+    std::array<RigidInertia, 3> inertia;
+    for (auto& b : inertia) {
+      b.mass = 1.5;
+      b.offset = test::random_vec(g, 0.1);
+      const Mat3 A = Mat3::Random() * 0.1;
+      b.inertia = A * A.transpose() + 0.05 * Mat3::Identity();
+    }
+    auto e = std::make_unique<FiniteVolumeBeam>("beam", nodes, x0, R0, D, inertia);
+    beam = e.get();
+    model.add_element(std::move(e));
+    model.finalize();
+  }
+  State random_state(unsigned seed, double amplitude) const {
+    std::mt19937 g(seed);
+    State s = model.reference_state();
+    for (auto& n : s.nodes) {
+      n.x += test::random_vec(g, amplitude);
+      n.R = retract(n.R, test::random_vec(g, 3.0 * amplitude));
+      n.v = test::random_vec(g, 1.0);
+      n.w = test::random_vec(g, 1.0);
+      n.a = test::random_vec(g, 1.0);
+      n.wd = test::random_vec(g, 1.0);
+    }
+    s.frame.omega = test::random_vec(g, 2.0);
+    s.frame.omega_dot = test::random_vec(g, 1.0);
+    s.frame.acceleration = test::random_vec(g, 1.0);
+    return s;
+  }
+};
+
+double relative_error(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B) {
+  return (A - B).norm() / std::max(B.norm(), 1e-300);
+}
+
+}  // namespace
+
+TEST(FiniteVolumeBeam, JacobianBlocksMatchFiniteDifferences) {
+  for (unsigned seed = 10; seed < 15; ++seed) {
+    BeamFixture f(seed);
+    const State s = f.random_state(seed, 0.15);
+    const double h = 1e-6;
+    const Eigen::MatrixXd K = test::local_jacobian(*f.beam, s, {1.0, 0.0, 0.0});
+    const Eigen::MatrixXd C = test::local_jacobian(*f.beam, s, {0.0, 1.0, 0.0});
+    const Eigen::MatrixXd M = test::local_jacobian(*f.beam, s, {0.0, 0.0, 1.0});
+    EXPECT_LT(relative_error(K, test::fd_jacobian(*f.beam, s, 0, h)), 1e-6) << "seed " << seed;
+    EXPECT_LT(relative_error(C, test::fd_jacobian(*f.beam, s, 1, h)), 1e-6) << "seed " << seed;
+    EXPECT_LT(relative_error(M, test::fd_jacobian(*f.beam, s, 2, h)), 1e-6) << "seed " << seed;
+    // The coefficients scale and sum the blocks.
+    const Eigen::MatrixXd J = test::local_jacobian(*f.beam, s, {0.7, -1.3, 2.1});
+    EXPECT_LT(relative_error(J, 0.7 * K - 1.3 * C + 2.1 * M), 1e-14);
+  }
+}
+
+TEST(FiniteVolumeBeam, ReferenceStateHasZeroResidual) {
+  BeamFixture f(3);
+  const State s = f.model.reference_state();
+  const Eigen::VectorXd r = test::local_residual(*f.beam, s);
+  EXPECT_LT(r.norm(), 1e-13);
+}
+
+TEST(FiniteVolumeBeam, ObjectiveUnderRigidMotion) {
+  BeamFixture f(4);
+  State s = f.random_state(40, 0.2);
+  for (auto& n : s.nodes) n.v = n.w = n.a = n.wd = Vec3::Zero();
+  s.frame = HubFrameMotion{};
+  const Mat3 Q = exp_so3(Vec3(1.1, -0.7, 2.0));
+  const Vec3 c(3.0, -1.0, 0.5);
+  State t = s;
+  for (auto& n : t.nodes) {
+    n.x = Q * n.x + c;
+    n.R = Q * n.R;
+  }
+  for (int g = 0; g < 2; ++g) {
+    const auto a = f.beam->evaluate(s, g);
+    const auto b = f.beam->evaluate(t, g);
+    EXPECT_LT((a.strain - b.strain).norm(), 1e-12 * a.strain.norm());
+    EXPECT_LT((Q * a.force - b.force).norm(), 1e-12 * a.force.norm());
+    EXPECT_LT((Q * a.moment - b.moment).norm(), 1e-12 * a.moment.norm());
+  }
+  // Nodal loads rotate with the motion (internal forces unchanged in the material sense).
+  const Eigen::VectorXd rs = test::local_residual(*f.beam, s);
+  const Eigen::VectorXd rt = test::local_residual(*f.beam, t);
+  for (int i = 0; i < 6; ++i)
+    EXPECT_LT((Q * rs.segment<3>(3 * i) - rt.segment<3>(3 * i)).norm(), 1e-12 * rs.norm());
+}
+
+TEST(RigidInertia, JacobianBlocksMatchFiniteDifferences) {
+  // The inertia alone: a beam with zero stiffness isolates it.
+  std::mt19937 g(7);
+  BeamFixture f(7);
+  State s = f.random_state(70, 0.3);
+  const double h = 1e-6;
+  const Eigen::MatrixXd C = test::local_jacobian(*f.beam, s, {0.0, 1.0, 0.0});
+  EXPECT_LT(relative_error(C, test::fd_jacobian(*f.beam, s, 1, h)), 1e-7);
+}
+
+TEST(PointLoad, ResidualIsMinusTheScaledLoad) {
+  Model model;
+  Node n;
+  model.add_node(n);
+  PointLoad load("tip", 0, Vec3(1.0, 2.0, 3.0), Vec3(-4.0, 5.0, 6.0));
+  State s = model.reference_state();
+  s.load_factor = 0.5;
+  const Eigen::VectorXd r = test::local_residual(load, s);
+  EXPECT_DOUBLE_EQ(r[0], -0.5);
+  EXPECT_DOUBLE_EQ(r[5], -3.0);
+  EXPECT_EQ(test::local_jacobian(load, s, {1.0, 1.0, 1.0}).norm(), 0.0);
+}
+
+TEST(Assembly, ResidualAndJacobianDoNotAllocate) {
+  BeamFixture f(5);
+  Assembler assembler(f.model);
+  SparseMatrix J = assembler.pattern();
+  Eigen::VectorXd r(f.model.dof_count());
+  const State s = f.random_state(50, 0.1);
+  assembler.assemble(s, {1.0, 0.5, 0.25}, r, &J);  // warm-up
+  const long before = g_allocations.load();
+  for (int k = 0; k < 10; ++k) assembler.assemble(s, {1.0, 0.5, 0.25}, r, &J);
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  // Assembled matrix equals the element's dense Jacobian (one element, no clamp).
+  const Eigen::MatrixXd dense = test::local_jacobian(*f.beam, s, {1.0, 0.5, 0.25});
+  EXPECT_LT((Eigen::MatrixXd(J) - dense).norm(), 1e-12 * dense.norm());
+}

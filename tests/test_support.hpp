@@ -1,0 +1,68 @@
+// Shared helpers for the tests: seeded random states, finite differences through retract.
+#pragma once
+
+#include <random>
+
+#include "math/rotation.hpp"
+#include "model/element.hpp"
+
+namespace colibri::test {
+
+inline Vec3 random_vec(std::mt19937& g, double scale) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  return scale * Vec3(u(g), u(g), u(g));
+}
+
+// A random symmetric positive definite 6x6 (coupled terms included).
+inline Mat6 random_spd6(std::mt19937& g, double diag_scale) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Mat6 A;
+  for (int i = 0; i < 6; ++i)
+    for (int j = 0; j < 6; ++j) A(i, j) = u(g);
+  Mat6 D = A * A.transpose() * 0.3 + 2.0 * Mat6::Identity();
+  return diag_scale * D;
+}
+
+// Evaluates an element's local residual (no Jacobian) for a state.
+inline Eigen::VectorXd local_residual(const Element& e, const State& s) {
+  Eigen::VectorXd r = Eigen::VectorXd::Zero(6 * e.node_count());
+  e.add(s, r, nullptr, JacobianCoefficients{});
+  return r;
+}
+
+inline Eigen::MatrixXd local_jacobian(const Element& e, const State& s, const JacobianCoefficients& c) {
+  const int n = 6 * e.node_count();
+  Eigen::VectorXd r = Eigen::VectorXd::Zero(n);
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n, n);
+  Eigen::Ref<Eigen::MatrixXd> Jr(J);
+  e.add(s, r, &Jr, c);
+  return J;
+}
+
+// Central finite differences of the residual with respect to block b:
+// 0 = positions/orientations (through retract), 1 = velocities, 2 = accelerations.
+inline Eigen::MatrixXd fd_jacobian(const Element& e, const State& s, int block, double h) {
+  const int n = 6 * e.node_count();
+  Eigen::MatrixXd J(n, n);
+  for (int a = 0; a < e.node_count(); ++a) {
+    for (int j = 0; j < 6; ++j) {
+      State sp = s, sm = s;
+      NodeState& np = sp.nodes[static_cast<size_t>(e.node(a))];
+      NodeState& nm = sm.nodes[static_cast<size_t>(e.node(a))];
+      Vec3 d = Vec3::Zero();
+      d[j % 3] = h;
+      if (block == 0) {
+        if (j < 3) { np.x += d; nm.x -= d; }
+        else { np.R = retract(np.R, d); nm.R = retract(nm.R, -d); }
+      } else if (block == 1) {
+        if (j < 3) { np.v += d; nm.v -= d; } else { np.w += d; nm.w -= d; }
+      } else {
+        if (j < 3) { np.a += d; nm.a -= d; } else { np.wd += d; nm.wd -= d; }
+      }
+      J.col(6 * a + j) = (local_residual(e, sp) - local_residual(e, sm)) / (2.0 * h);
+    }
+  }
+  return J;
+}
+
+}  // namespace colibri::test
