@@ -131,7 +131,8 @@ std::string found(const YAML::Node& node) {
       return node.Tag() == "!" ? "the quoted text \"" + node.Scalar() + "\""
                                : "'" + node.Scalar() + "'";
     case YAML::NodeType::Sequence:
-      return "a list";
+      return "a list of " + std::to_string(node.size()) +
+             (node.size() == 1 ? " entry" : " entries");
     case YAML::NodeType::Map:
       return "a map";
     case YAML::NodeType::Null:
@@ -225,10 +226,7 @@ struct Value {
 
   // The entries of a list of at least `min_size` entries, each with its own line and path.
   std::vector<Value> list(const std::string& expected, std::size_t min_size) const {
-    if (!node.IsSequence()) wrong(expected);
-    if (node.size() < min_size) {
-      fail("found a list of " + std::to_string(node.size()) + " entries; expected " + expected);
-    }
+    if (!node.IsSequence() || node.size() < min_size) wrong(expected);
     std::vector<Value> entries;
     for (std::size_t i = 0; i < node.size(); ++i) {
       const YAML::Node entry = node[i];
@@ -360,8 +358,7 @@ Mat6 read_matrix6(const Value& value) {
   const std::string expected = "a list of 6 rows, each a list of 6 finite numbers [N, N m, N m^2]";
   Mat6 d;
   const std::vector<Value> rows = value.list(expected, 6);
-  if (rows.size() != 6) value.fail("found a list of " + std::to_string(rows.size()) +
-                                   " rows; expected " + expected);
+  if (rows.size() != 6) value.wrong(expected);
   for (int i = 0; i < 6; ++i) d.row(i) = rows[i].vec<6>(finite(), "N, N m, N m^2").transpose();
   return d;
 }
@@ -474,8 +471,8 @@ BladeSpec read_blade(const Value& value) {
     s.back().r = b.length;
     for (std::size_t i = 1; i < s.size(); ++i) {
       if (!(s[i].r > s[i - 1].r)) {
-        stations[i].wrong("a span station > " + format(s[i - 1].r) + " m, the r of " +
-                          stations[i - 1].path + " (stations must be strictly increasing)");
+        stations[i].wrong("r > " + format(s[i - 1].r) + " [m], the r of the previous section " +
+                          "(span stations must be strictly increasing)");
       }
     }
   }

@@ -1,0 +1,20 @@
+# Bad case: a key given twice.
+# expect-line: 20
+# expect-key: rotor.blade.sections[0].mass
+analysis: eigen
+omega: 10.0
+rotor:
+  blade:
+    length: 10.0
+    elements: 8
+    sections:
+      - EA: 1.0e9
+        GA_lag: 3.0e8
+        GA_flap: 3.0e8
+        GJ: 2.0e5
+        EI_flap: 1.0e5
+        EI_lag: 2.0e6
+        mass: 10.0
+        inertia_flap: 0.01
+        inertia_lag: 0.2
+        mass: 12.0  # <- error

@@ -1,0 +1,22 @@
+# Bad case: max_steps smaller than steps.
+# expect-line: 22
+# expect-key: equilibrium.max_steps
+analysis: eigen
+omega: 10.0
+rotor:
+  blade:
+    length: 10.0
+    elements: 8
+    sections:
+      - EA: 1.0e9
+        GA_lag: 3.0e8
+        GA_flap: 3.0e8
+        GJ: 2.0e5
+        EI_flap: 1.0e5
+        EI_lag: 2.0e6
+        mass: 10.0
+        inertia_flap: 0.01
+        inertia_lag: 0.2
+equilibrium:
+  steps: 8
+  max_steps: 4  # <- error

@@ -1,0 +1,17 @@
+# Bad case: a section without rotary inertia (polar inertia 0).
+# expect-line: 11
+# expect-key: rotor.blade.sections[0].inertia_polar
+analysis: eigen
+omega: 10.0
+rotor:
+  blade:
+    length: 10.0
+    elements: 8
+    sections:
+      - EA: 1.0e9  # <- error
+        GA_lag: 3.0e8
+        GA_flap: 3.0e8
+        GJ: 2.0e5
+        EI_flap: 1.0e5
+        EI_lag: 2.0e6
+        mass: 10.0
