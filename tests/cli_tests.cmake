@@ -10,8 +10,12 @@
 # Each tests/data/good/*.yaml must pass `colibri check` with status 0.
 set(COLIBRI_CLI_CHECK ${CMAKE_CURRENT_LIST_DIR}/cli_check.cmake)
 set(COLIBRI_CLI_DATA ${CMAKE_CURRENT_LIST_DIR}/data)
+# The same environment as the other tests (colibri starts MPI/PETSc; sanitizer builds).
 set(COLIBRI_CLI_ENVIRONMENT
-  "OMPI_MCA_ess_singleton_isolated=1;OMPI_MCA_mca_base_component_disable_dlclose=1;LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_LIST_DIR}/lsan.supp;ASAN_OPTIONS=fast_unwind_on_malloc=0:detect_leaks=1")
+  OMPI_MCA_ess_singleton_isolated=1
+  OMPI_MCA_mca_base_component_disable_dlclose=1
+  LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_LIST_DIR}/lsan.supp
+  ASAN_OPTIONS=fast_unwind_on_malloc=0:detect_leaks=1)
 
 # Escapes the characters that are special in a CMake regex.
 function(colibri_regex_escape out text)

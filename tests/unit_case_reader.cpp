@@ -330,7 +330,8 @@ TEST(CaseReader, MessagesStateTheValueFoundAndTheAcceptedValues) {
   contains("string_for_number.yaml", {"found 'stiff'; expected a finite number > 0 [N]"});
   contains("quoted_number.yaml", {"found the quoted text \"10.0\"", "> 0 [m]"});
   contains("map_for_list.yaml", {"found a map; expected a list"});
-  contains("list_for_map.yaml", {"found a list of 2 entries; expected a map with keys: blades, hub_radius"});
+  contains("list_for_map.yaml",
+           {"found a list of 2 entries; expected a map with keys: blades, hub_radius"});
   contains("missing_mass.yaml", {"missing required key; expected a finite number > 0 [kg/m]"});
   contains("negative_stiffness.yaml", {"found '-2.0e6'; expected a finite number > 0 [N m^2]"});
   contains("zero_length.yaml", {"found '0'; expected a finite number > 0 [m]"});

@@ -32,20 +32,20 @@ constexpr int kMaxSweepPoints = 100000;
 constexpr double kStationTolerance = 1e-9;  // relative to the blade length
 constexpr double kMinNodeSpacing = 1e-9;    // [m]
 
-const std::vector<std::string> kCaseKeys = {"title",  "analysis", "omega",       "sweep", "rotor",
-                                            "loads",  "equilibrium", "eigen",    "output"};
+const std::vector<std::string> kCaseKeys = {"title", "analysis", "omega", "sweep", "rotor",
+                                            "loads", "equilibrium", "eigen", "output"};
 const std::vector<std::string> kSweepKeys = {"omega", "omega_range"};
 const std::vector<std::string> kRangeKeys = {"from", "to", "points"};
 const std::vector<std::string> kRotorKeys = {"blades", "hub_radius", "precone_deg", "blade"};
-const std::vector<std::string> kBladeKeys = {"length",         "elements",      "root",
+const std::vector<std::string> kBladeKeys = {"length", "elements", "root",
                                              "curvature_flap", "curvature_lag", "sections"};
-const std::vector<std::string> kEngineeringKeys = {"EA",      "GA_lag", "GA_flap",
-                                                   "GJ",      "EI_flap", "EI_lag",
-                                                   "elastic_axis", "shear_centre"};
+const std::vector<std::string> kEngineeringKeys = {"EA", "GA_lag", "GA_flap", "GJ",
+                                                   "EI_flap", "EI_lag", "elastic_axis",
+                                                   "shear_centre"};
 const std::vector<std::string> kSectionKeys = {
-    "r",    "EA", "GA_lag",       "GA_flap",     "GJ",          "EI_flap",       "EI_lag",
-    "elastic_axis", "shear_centre", "stiffness_matrix", "mass", "cg", "inertia_flap",
-    "inertia_lag",  "inertia_polar", "twist_deg"};
+    "r", "EA", "GA_lag", "GA_flap", "GJ", "EI_flap", "EI_lag", "elastic_axis", "shear_centre",
+    "stiffness_matrix", "mass", "cg", "inertia_flap", "inertia_lag", "inertia_polar",
+    "twist_deg"};
 const std::vector<std::string> kLoadKeys = {"r", "force", "moment"};
 const std::vector<std::string> kEquilibriumKeys = {"steps", "max_steps", "tolerance",
                                                    "max_iterations"};
@@ -122,7 +122,9 @@ int line_of(const YAML::Node& node) {
   return line >= 0 ? line + 1 : 1;
 }
 
-std::string at(const std::string& file, int line) { return file + ":" + std::to_string(line); }
+std::string location(const std::string& file, int line) {
+  return file + ":" + std::to_string(line);
+}
 
 std::string found(const YAML::Node& node) {
   switch (node.Type()) {
@@ -185,7 +187,7 @@ struct Value {
   std::string path;
   int line = 1;
 
-  std::string where() const { return at(file, line); }
+  std::string where() const { return location(file, line); }
   [[noreturn]] void fail(const std::string& what) const {
     throw InputError(where(), path, what);
   }
@@ -282,6 +284,11 @@ public:
     return self_.path.empty() ? key : self_.path + "." + key;
   }
 
+  // The value of a key known to be present.
+  const Value& at(const std::string& key) const {
+    assert(has(key));
+    return entries_.at(key);
+  }
   // The value of a key that must be present; a missing key is reported at the map's line.
   const Value& get(const std::string& key, const std::string& expected) const {
     if (!has(key)) {
@@ -311,14 +318,14 @@ public:
     return has(key) ? choice(key, choices) : fallback;
   }
   std::string text(const std::string& key, const std::string& fallback) const {
-    return has(key) ? entries_.at(key).text() : fallback;
+    return has(key) ? at(key).text() : fallback;
   }
   // A list of N numbers, zeros when absent.
   template <int N>
   Eigen::Matrix<double, N, 1> vec(const std::string& key, const Range& range,
                                   const std::string& unit) const {
     if (!has(key)) return Eigen::Matrix<double, N, 1>::Zero();
-    return entries_.at(key).template vec<N>(range, unit);
+    return at(key).template vec<N>(range, unit);
   }
 
 private:
@@ -344,10 +351,11 @@ YAML::Node parse(const std::string& file, const std::string& text) {
   try {
     documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
-    throw InputError(at(file, std::max(e.mark.line, 0) + 1), "", "YAML syntax error: " + e.msg);
+    throw InputError(location(file, std::max(e.mark.line, 0) + 1), "",
+                     "YAML syntax error: " + e.msg);
   }
   if (documents.size() > 1) {
-    throw InputError(at(file, line_of(documents[1])), "",
+    throw InputError(location(file, line_of(documents[1])), "",
                      "found " + std::to_string(documents.size()) +
                          " YAML documents (separated by '---'); expected one");
   }
@@ -357,8 +365,8 @@ YAML::Node parse(const std::string& file, const std::string& text) {
 Mat6 read_matrix6(const Value& value) {
   const std::string expected = "a list of 6 rows, each a list of 6 finite numbers [N, N m, N m^2]";
   Mat6 d;
+  if (!value.node.IsSequence() || value.node.size() != 6) value.wrong(expected);
   const std::vector<Value> rows = value.list(expected, 6);
-  if (rows.size() != 6) value.wrong(expected);
   for (int i = 0; i < 6; ++i) d.row(i) = rows[i].vec<6>(finite(), "N, N m, N m^2").transpose();
   return d;
 }
@@ -369,13 +377,13 @@ SectionSpec read_section(const MapReader& m) {
   if (m.has("stiffness_matrix")) {
     for (const std::string& key : kEngineeringKeys) {
       if (m.has(key)) {
-        m.get(key, "").fail("found both '" + key +
+        m.at(key).fail("found both '" + key +
                             "' and 'stiffness_matrix'; expected either the engineering "
                             "properties (" + join(kEngineeringKeys, ", ") +
                             ") or a stiffness_matrix, not both");
       }
     }
-    const Value& matrix = m.get("stiffness_matrix", "");
+    const Value& matrix = m.at("stiffness_matrix");
     s.stiffness = read_matrix6(matrix);
     check_section_stiffness(s.stiffness, matrix.where(), matrix.path);
   } else {
@@ -427,11 +435,11 @@ BladeSpec read_blade(const Value& value) {
   // Three-node elements: 2 elements + 1 equally spaced nodes.
   const double spacing = b.length / (2.0 * b.elements);
   if (spacing < kMinNodeSpacing) {
-    m.get("elements", "").fail("coincident nodes: length / (2 elements) = " + format(spacing) +
-                               " m between nodes (length " + format(b.length) + " m, " +
-                               std::to_string(b.elements) +
-                               " three-node elements); expected a node spacing >= " +
-                               format(kMinNodeSpacing) + " m");
+    m.at("elements").fail("coincident nodes: length / (2 elements) = " + format(spacing) +
+                          " m between nodes (length " + format(b.length) + " m, " +
+                          std::to_string(b.elements) +
+                          " three-node elements); expected a node spacing >= " +
+                          format(kMinNodeSpacing) + " m");
   }
   b.root = m.choice("root", "clamped", {"clamped", "free"});
   b.curvature_flap = m.number("curvature_flap", 0.0, finite(), "1/m");
@@ -447,14 +455,14 @@ BladeSpec read_blade(const Value& value) {
     if (entries.size() == 1) {
       // A uniform blade: r is optional and must be 0.
       if (section.has("r") && std::abs(section.number("r", finite(), "m")) > tolerance) {
-        section.get("r", "").wrong(
+        section.at("r").wrong(
             "0 [m]: a single section describes a uniform blade (for a varying blade give "
             "sections from r = 0 to r = length = " + format(b.length) + " m)");
       }
       b.sections.back().r = 0.0;
     } else {
       b.sections.back().r = section.number("r", finite(), "m");
-      stations.push_back(section.get("r", ""));
+      stations.push_back(section.at("r"));
     }
   }
   if (entries.size() > 1) {
@@ -503,16 +511,15 @@ std::vector<double> read_sweep(const Value& value) {
   const MapReader m(value, kSweepKeys);
   std::vector<double> omega;
   if (m.has("omega") && m.has("omega_range")) {
-    m.get("omega_range", "").fail(
-        "found both 'omega' and 'omega_range'; expected exactly one of them");
+    m.at("omega_range").fail("found both 'omega' and 'omega_range'; expected exactly one of them");
   }
   if (m.has("omega")) {
     const std::string expected = "a list of at least one rotor speed >= 0 [rad/s]";
-    for (const Value& entry : m.get("omega", "").list(expected, 1)) {
+    for (const Value& entry : m.at("omega").list(expected, 1)) {
       omega.push_back(entry.number(non_negative(), "rad/s"));
     }
   } else if (m.has("omega_range")) {
-    const MapReader range(m.get("omega_range", ""), kRangeKeys);
+    const MapReader range(m.at("omega_range"), kRangeKeys);
     const double from = range.number("from", non_negative(), "rad/s");
     const double to = range.number("to", above(from), "rad/s");
     const int points = range.integer("points", 2, kMaxSweepPoints);
@@ -543,7 +550,7 @@ EquilibriumSpec read_equilibrium(const Value& value) {
   e.steps = m.integer("steps", e.steps, 1, kNoLimit);
   e.max_steps = m.integer("max_steps", e.max_steps, 1, kNoLimit);
   if (e.max_steps < e.steps) {
-    const Value& where = m.has("max_steps") ? m.get("max_steps", "") : m.get("steps", "");
+    const Value& where = m.has("max_steps") ? m.at("max_steps") : m.at("steps");
     where.fail("found max_steps = " + std::to_string(e.max_steps) + " < steps = " +
                std::to_string(e.steps) + "; expected max_steps >= steps");
   }
@@ -573,7 +580,7 @@ CaseSpec read_case(const std::string& path) {
   c.analysis = m.choice("analysis", {"equilibrium", "eigen", "fan_plot"});
   if (c.analysis == "fan_plot") {
     if (m.has("omega")) {
-      m.get("omega", "").fail("found omega with analysis fan_plot; expected the rotor speeds "
+      m.at("omega").fail("found omega with analysis fan_plot; expected the rotor speeds "
                               "of a fan plot in sweep.omega or sweep.omega_range");
     }
     c.sweep_omega = read_sweep(m.get("sweep", map_with_keys(kSweepKeys) +
@@ -581,7 +588,7 @@ CaseSpec read_case(const std::string& path) {
   } else {
     c.omega = m.number("omega", 0.0, non_negative(), "rad/s");
     if (m.has("sweep")) {
-      m.get("sweep", "").fail("found a sweep with analysis " + c.analysis +
+      m.at("sweep").fail("found a sweep with analysis " + c.analysis +
                               "; expected a sweep only with analysis fan_plot");
     }
   }
@@ -589,13 +596,13 @@ CaseSpec read_case(const std::string& path) {
                        std::filesystem::path(path).parent_path());
   if (m.has("loads")) {
     const std::string expected = "a list of load maps (" + map_with_keys(kLoadKeys) + ")";
-    for (const Value& entry : m.get("loads", "").list(expected, 0)) {
+    for (const Value& entry : m.at("loads").list(expected, 0)) {
       c.loads.push_back(read_load(entry, c.rotor.blade.length));
     }
   }
-  if (m.has("equilibrium")) c.equilibrium = read_equilibrium(m.get("equilibrium", ""));
-  if (m.has("eigen")) c.eigen = read_eigen(m.get("eigen", ""));
-  if (m.has("output")) c.output = MapReader(m.get("output", ""), kOutputKeys).text("file", "");
+  if (m.has("equilibrium")) c.equilibrium = read_equilibrium(m.at("equilibrium"));
+  if (m.has("eigen")) c.eigen = read_eigen(m.at("eigen"));
+  if (m.has("output")) c.output = MapReader(m.at("output"), kOutputKeys).text("file", "");
   return c;
 }
 

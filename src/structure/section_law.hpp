@@ -7,8 +7,10 @@
 // the strains at a point d = (0, d_lag, d_flap) of the section plane are T_d e with
 //   T_d = [[I, -skew(d)], [0, I]]          (3x3 blocks; nu_d = nu - d x kappa),
 // so the axial strain at d is nu1 + d_flap kappa2 - d_lag kappa3. The tension and bending
-// stiffnesses act at the elastic axis e, the shear and torsion stiffnesses at the shear centre s:
-//   D = T_e^T diag(EA, 0, 0, 0, EI_flap, EI_lag) T_e + T_s^T diag(0, GA_lag, GA_flap, GJ, 0, 0) T_s.
+// stiffnesses act at the elastic axis e, the shear and torsion stiffnesses at the shear
+// centre s:
+//   D = T_e^T diag(EA, 0, 0, 0, EI_flap, EI_lag) T_e
+//     + T_s^T diag(0, GA_lag, GA_flap, GJ, 0, 0) T_s.
 // It follows from the strain energy of a rigid section: 2U = EA (nu1 + e_f k2 - e_l k3)^2
 // + EI_flap k2^2 + EI_lag k3^2 + GA_lag (nu2 - s_f k1)^2 + GA_flap (nu3 + s_l k1)^2 + GJ k1^2.
 #pragma once
