@@ -136,7 +136,7 @@ std::vector<Mode> eigen_modes(const RotorModel& rotor, const State& state,
   const int nev = std::min<int>(2 * options.modes + 2, static_cast<int>(2 * n));
   check(EPSSetDimensions(eps, nev, PETSC_DEFAULT, PETSC_DEFAULT), "EPSSetDimensions");
   const double shift = -(options.target > 0.0 ? options.target : 1e-3);
-  check(EPSSetTarget(eps, shift / w_ref), "EPSSetTarget");
+  check(EPSSetTarget(eps, shift), "EPSSetTarget");
   check(EPSSetWhichEigenpairs(eps, EPS_TARGET_MAGNITUDE), "EPSSetWhichEigenpairs");
   check(EPSSetTolerances(eps, 1e-12, 500), "EPSSetTolerances");
   check(EPSGetST(eps, &st), "EPSGetST");
@@ -145,7 +145,7 @@ std::vector<Mode> eigen_modes(const RotorModel& rotor, const State& state,
   check(KSPSetType(ksp, KSPPREONLY), "KSPSetType");
   check(KSPGetPC(ksp, &pc), "KSPGetPC");
   check(PCSetType(pc, PCLU), "PCSetType");
-  check(PCFactorSetMatSolverType(pc, MATSOLVERMUMPS), "PCFactorSetMatSolverType");
+  check(PCFactorSetMatSolverType(pc, MATSOLVERUMFPACK), "PCFactorSetMatSolverType");
   check(EPSSetFromOptions(eps), "EPSSetFromOptions");
   check(EPSSolve(eps), "EPSSolve (is the linearized system singular at the shift?)");
   PetscInt nconv = 0;
@@ -158,8 +158,19 @@ std::vector<Mode> eigen_modes(const RotorModel& rotor, const State& state,
   for (PetscInt j = 0; j < nconv; ++j) {
     PetscScalar kr, ki;
     check(EPSGetEigenpair(eps, j, &kr, &ki, xr, xi), "EPSGetEigenpair");
-    const std::complex<double> s(kr * w_ref, ki * w_ref);
+    const std::complex<double> s(kr, ki);
     if (s.imag() < 0.0) continue;  // one of each conjugate pair
+    // A real pair +-sigma (a rigid-body mode's defective zero pair split by rounding, or a
+    // divergence of a conservative system) is one mode: keep its non-negative member.
+    if (s.imag() == 0.0 && s.real() < 0.0) {
+      bool paired = false;
+      for (PetscInt k = 0; k < nconv && !paired; ++k) {
+        PetscScalar pr, pi;
+        check(EPSGetEigenvalue(eps, k, &pr, &pi), "EPSGetEigenvalue");
+        paired = k != j && pi == 0.0 && std::abs(pr + s.real()) <= 1e-3 * std::abs(s.real());
+      }
+      if (paired) continue;
+    }
     Mode mode;
     mode.real = s.real();
     mode.imag = s.imag();

@@ -56,7 +56,7 @@ ContinuationStatus continue_equilibrium(const RotorModel& rotor, NewtonSolver& n
     if (ns.converged) {
       t = t_next;
       ++status.steps;
-      if (ns.iterations <= 4) dt *= 2.0;  // easy step: lengthen
+      if (ns.iterations <= options.max_iterations / 3) dt *= 2.0;  // easy step: lengthen
       continue;
     }
     state.nodes = saved.nodes;

@@ -1,6 +1,8 @@
 #include "solve/newton.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace colibri {
@@ -18,6 +20,13 @@ NewtonStatus NewtonSolver::solve(State& state, const NewtonOptions& options, dou
   const JacobianCoefficients statics{1.0, 0.0, 0.0};
   assembler_.assemble(state, statics, r_, &K_);
   double norm = r_.norm();
+  // Rounding floor of |r|: internal loads carry a relative error of eps, so residuals below
+  // about 64 eps |K|_diag L (measured: 10-20 eps) cannot be resolved; counting them as converged avoids stalls on stiff
+  // (large EA) members.
+  double k_diag = 0.0;
+  for (Eigen::Index i = 0; i < K_.rows(); ++i) k_diag = std::max(k_diag, std::abs(K_.coeff(i, i)));
+  const double floor = 64.0 * std::numeric_limits<double>::epsilon() * k_diag * length_scale;
+  const double target = std::max(options.tolerance * force_scale, floor);
   State trial = state;
   for (int it = 0; it <= options.max_iterations; ++it) {
     status.iterations = it;
@@ -26,7 +35,7 @@ NewtonStatus NewtonSolver::solve(State& state, const NewtonOptions& options, dou
       status.message = "residual is not finite (NaN or inf) at iteration " + std::to_string(it);
       return status;
     }
-    if (norm <= options.tolerance * force_scale) {
+    if (norm <= target) {
       status.converged = true;
       return status;
     }
@@ -39,37 +48,46 @@ NewtonStatus NewtonSolver::solve(State& state, const NewtonOptions& options, dou
     dq_ = -r_;
     lu_.solve(dq_);
     const double step = dq_.lpNorm<Eigen::Infinity>();
-    // Backtracking: accept the first trial that reduces |r|.
-    double alpha = 1.0;
-    double trial_norm = 0.0;
+    // Increment test first: near the rounding floor of |r| a line search cannot improve it.
+    if (step <= options.tolerance * length_scale) {
+      model_.retract(state, dq_);
+      assembler_.assemble(state, statics, r_, &K_);
+      status.converged = true;
+      status.iterations = it + 1;
+      status.residual = r_.norm();
+      return status;
+    }
+    // Full Newton steps, safeguarded: far from the solution a linear step can turn a node
+    // by more than half a turn, where the exponential map folds back, so the largest
+    // rotation increment is capped at 1 rad; a step whose residual is not finite is halved.
+    // A monotone |r| line search is not used: after a large rotation step the residual of
+    // stiff axial and shear terms jumps although the step is good, and such a search stalls.
+    // Failure is left to the continuation, which cuts the load step.
+    double max_rotation = 0.0;
+    for (Eigen::Index k = 3; k < dq_.size(); k += 6)
+      max_rotation = std::max(max_rotation, dq_.segment<3>(k).norm());
+    double alpha = std::min(1.0, 1.0 / std::max(max_rotation, 1e-300));
     int back = 0;
     for (; back <= options.max_backtracks; ++back) {
       trial.nodes = state.nodes;
       model_.retract(trial, alpha * dq_);
-      assembler_.assemble(trial, statics, r_trial_, &K_);
-      trial_norm = r_trial_.norm();
-      if (std::isfinite(trial_norm) && trial_norm < norm) break;
+      assembler_.assemble(trial, statics, r_trial_, nullptr);
+      if (std::isfinite(r_trial_.norm())) break;
       alpha *= 0.5;
     }
     if (back > options.max_backtracks) {
       std::ostringstream os;
-      os << "line search failed at iteration " << it << " (|r| = " << norm << ")";
+      os << "residual not finite along the Newton step at iteration " << it << " (|r| = " << norm << ")";
       status.message = os.str();
       return status;
     }
     state.nodes.swap(trial.nodes);
-    r_.swap(r_trial_);
-    norm = trial_norm;
-    if (alpha == 1.0 && step <= options.tolerance * length_scale) {
-      status.converged = true;
-      status.iterations = it + 1;
-      status.residual = norm;
-      return status;
-    }
+    assembler_.assemble(state, statics, r_, &K_);
+    norm = r_.norm();
   }
   std::ostringstream os;
   os << "no convergence in " << options.max_iterations << " iterations (|r| = " << norm
-     << ", tolerance " << options.tolerance * force_scale << ")";
+     << ", tolerance " << target << ")";
   status.message = os.str();
   return status;
 }

@@ -1,5 +1,5 @@
 // Newton's method on the static residual r(q) = 0 (velocities and accelerations zero),
-// with a backtracking line search on |r|. Returns a status; never aborts.
+// with safeguarded full steps (see newton.cpp). Returns a status; never aborts.
 #pragma once
 
 #include <string>
@@ -12,7 +12,7 @@ namespace colibri {
 struct NewtonOptions {
   double tolerance = 1e-10;  // on |r| relative to the reference force, or on |dq| (see below)
   int max_iterations = 30;
-  int max_backtracks = 8;
+  int max_backtracks = 8;  // halvings of a step whose residual is not finite
 };
 
 struct NewtonStatus {

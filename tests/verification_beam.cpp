@@ -1,0 +1,133 @@
+// Exact large-rotation and closed-form checks of the finite-volume beam:
+// - roll-up of a cantilever under a tip moment k pi EI / L (exact elastica: tip at
+//   L (sin(k pi), 1 - cos(k pi)) / (k pi)); 16 elements within 1e-5 L, order >= 2 over
+//   4, 8, 16 elements, reached in at most 10 continuation steps;
+// - path independence: 3, 30 and 300 continuation steps give the same configuration;
+// - first torsion frequency of the non-rotating cantilever, pi/(2L) sqrt(GJ/I_p), 0.01 %;
+// - free-free beam: six rigid-body modes (a near-zero cluster of rank 6, each below 1e-4
+//   of the first elastic frequency) and the elastic frequencies (beta L)^2 sqrt(EI/(m L^4)),
+//   beta L = 4.73004, 7.85320, within 0.05 %.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <Eigen/SVD>
+
+#include "beam_cases.hpp"
+
+using namespace colibri;
+
+namespace {
+
+struct RollUp {
+  Vec3 tip, mid;
+  ContinuationStatus status;
+};
+
+RollUp roll_up(int elements, double k, int steps) {
+  test::UniformBeam b;
+  b.elements = elements;
+  CaseSpec spec = test::uniform_case(b);
+  LoadSpec load;
+  load.r = b.length;
+  load.moment = Vec3(0.0, 0.0, k * M_PI * b.EI_lag / b.length);
+  spec.loads.push_back(load);
+  spec.equilibrium.steps = steps;
+  spec.equilibrium.max_steps = 1000;
+  spec.equilibrium.tolerance = 1e-10;
+  const test::Solved s = test::solve(spec, 0.0, 0);
+  RollUp out;
+  const auto& nodes = s.rotor->blades[0].nodes;
+  out.tip = s.state.nodes[static_cast<size_t>(nodes.back())].x;
+  out.mid = s.state.nodes[static_cast<size_t>(nodes[nodes.size() / 2])].x;
+  out.status = s.status;
+  return out;
+}
+
+Vec3 elastica(double k, double s_over_L) {
+  const double a = k * M_PI * s_over_L;
+  return Vec3(std::sin(a), 1.0 - std::cos(a), 0.0) / (k * M_PI);
+}
+
+}  // namespace
+
+TEST(RollUp, HalfCircleTipAndFullCircleMidSpan) {
+  for (double k : {1.0, 2.0}) {
+    double err[3];
+    const int n[3] = {4, 8, 16};
+    for (int j = 0; j < 3; ++j) {
+      const RollUp r = roll_up(n[j], k, k == 1.0 ? 1 : 2);
+      ASSERT_TRUE(r.status.converged) << r.status.message;
+      EXPECT_LE(r.status.steps, 10) << "iterations " << r.status.iterations;
+      err[j] = k == 1.0 ? (r.tip - elastica(1.0, 1.0)).norm() : (r.mid - elastica(2.0, 0.5)).norm();
+      if (k == 2.0) {
+        EXPECT_LT(r.tip.norm(), 1e-4);  // the circle closes
+      }
+    }
+    EXPECT_LT(err[2], 1e-5) << "k = " << k;
+    EXPECT_GE(std::log2(err[0] / err[1]), 2.0) << "k = " << k << " errors " << err[0] << " " << err[1];
+    EXPECT_GE(std::log2(err[1] / err[2]), 2.0) << "k = " << k << " errors " << err[1] << " " << err[2];
+    RecordProperty(k == 1.0 ? "tip_error_16" : "mid_error_16", std::to_string(err[2]));
+  }
+}
+
+TEST(RollUp, PathIndependent) {
+  const RollUp a = roll_up(8, 2.0, 3), b = roll_up(8, 2.0, 30), c = roll_up(8, 2.0, 300);
+  ASSERT_TRUE(a.status.converged && b.status.converged && c.status.converged);
+  EXPECT_LT((a.tip - b.tip).norm(), 1e-10);
+  EXPECT_LT((a.tip - c.tip).norm(), 1e-10);
+  EXPECT_LT((a.mid - c.mid).norm(), 1e-10);
+}
+
+TEST(Torsion, NonRotatingCantileverFirstFrequency) {
+  test::UniformBeam b;
+  b.elements = 32;
+  b.GJ = 2.0;
+  b.inertia_polar = 0.02;
+  b.inertia_flap = 0.01;
+  b.inertia_lag = 0.01;
+  b.EI_flap = b.EI_lag = 1e4;  // bending far above torsion
+  const test::Solved s = test::solve(test::uniform_case(b), 0.0, 6);
+  const double exact = M_PI / (2.0 * b.length) * std::sqrt(b.GJ / b.inertia_polar);
+  const Mode* torsion = nullptr;
+  for (const Mode& m : s.modes)
+    if (m.label == "torsion") { torsion = &m; break; }
+  ASSERT_NE(torsion, nullptr);
+  EXPECT_NEAR(torsion->frequency / exact - 1.0, 0.0, 1e-4);
+}
+
+TEST(FreeFree, SixRigidBodyModesAndElasticFrequencies) {
+  test::UniformBeam b;
+  b.elements = 32;
+  b.root = "free";
+  b.EI_flap = 1.0;
+  b.EI_lag = 4.0;
+  b.EA = b.GA = 1e6;  // shear-rigid, as the Euler-Bernoulli closed form assumes
+  b.GJ = 1.0;
+  b.inertia_polar = 1e-4;
+  const test::Solved s = test::solve(test::uniform_case(b), 0.0, 16, 1.0);
+  const double flap1 = 4.73004074 * 4.73004074, flap2 = 7.85320462 * 7.85320462;
+  // The zero eigenvalues of a free body are defective pairs, which rounding splits into
+  // near-zero real or complex pairs of size sqrt(eps) w_max: count the rigid-body modes as
+  // the rank of the near-zero cluster's shapes, and bound their size.
+  std::vector<const Mode*> rigid, elastic;
+  for (const Mode& m : s.modes) (m.frequency < 1e-3 * flap1 ? rigid : elastic).push_back(&m);
+  ASSERT_GE(rigid.size(), 6u);
+  ASSERT_GE(elastic.size(), 3u);
+  Eigen::MatrixXd shapes(s.modes[0].shape_real.size(), 2 * static_cast<Eigen::Index>(rigid.size()));
+  for (size_t i = 0; i < rigid.size(); ++i) {
+    shapes.col(static_cast<Eigen::Index>(2 * i)) = rigid[i]->shape_real.reshaped();
+    shapes.col(static_cast<Eigen::Index>(2 * i + 1)) = rigid[i]->shape_imag.reshaped();
+  }
+  const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(shapes).singularValues();
+  int rank = 0;
+  for (Eigen::Index i = 0; i < sv.size(); ++i) rank += sv[i] > 1e-6 * sv[0] ? 1 : 0;
+  EXPECT_EQ(rank, 6);
+  for (const Mode* m : rigid) EXPECT_LT(m->frequency, 1e-4 * flap1);
+  EXPECT_NEAR(elastic[0]->frequency / flap1 - 1.0, 0.0, 5e-4);
+  EXPECT_EQ(elastic[0]->label, "flap");
+  EXPECT_NEAR(elastic[1]->frequency / (2.0 * flap1) - 1.0, 0.0, 5e-4);  // lag: sqrt(4) x
+  EXPECT_EQ(elastic[1]->label, "lag");
+  EXPECT_NEAR(elastic[2]->frequency / flap2 - 1.0, 0.0, 5e-4);
+  EXPECT_EQ(elastic[2]->label, "flap");
+}
