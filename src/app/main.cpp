@@ -4,6 +4,7 @@
 //   colibri template
 // Exit status: 0 success, 1 an analysis failed (results so far are kept), 2 bad input.
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <iostream>
 #include <memory>
@@ -105,6 +106,8 @@ int main(int argc, char** argv) {
       }
       if (case_path.empty()) return usage_error("run needs a case file");
       // PETSc/SLEPc only for analyses; no PETSc options are read from the command line.
+      // A lone process skips Open MPI's singleton server start-up (about 0.2 s).
+      setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
       int pargc = 1;
       char** pargv = argv;
       SlepcInitialize(&pargc, &pargv, nullptr, nullptr);
