@@ -20,3 +20,19 @@ endforeach()
 
 # Command-line tests (exit status and messages) are added in cli_tests.cmake.
 include(${CMAKE_CURRENT_SOURCE_DIR}/cli_tests.cmake OPTIONAL)
+
+# Every case in cases/ runs end to end through the command line (results in the build dir).
+file(GLOB COLIBRI_CASES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cases/*.yaml)
+foreach(case ${COLIBRI_CASES})
+  get_filename_component(name ${case} NAME_WE)
+  colibri_cli_test(cli_case_${name}
+    COMMAND $<TARGET_FILE:colibri> run ${case} --quiet --output ${CMAKE_CURRENT_BINARY_DIR}/${name}.h5
+            --summary ${CMAKE_CURRENT_BINARY_DIR}/${name}.json
+    EXPECT_RC 0 EXPECT_REGEX "equilibrium: converged" EXPECT_STREAM stdout)
+endforeach()
+# A failing analysis (the roll-up with too few continuation steps allowed) exits with 1,
+# says why, and keeps the file.
+colibri_cli_test(cli_run_failure_is_reported
+  COMMAND $<TARGET_FILE:colibri> run ${CMAKE_CURRENT_SOURCE_DIR}/data/run/rollup_no_steps.yaml --quiet
+          --output ${CMAKE_CURRENT_BINARY_DIR}/rollup_no_steps.h5
+  EXPECT_RC 1 EXPECT_REGEX "error: equilibrium at omega = 0 rad/s .*did not converge" EXPECT_STREAM stderr)
