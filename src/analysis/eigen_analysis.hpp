@@ -2,7 +2,7 @@
 //   M s^2 + G s + K = 0
 // from SLEPc on the first-order pencil A z = s B z, z = (q, s q / w_ref),
 //   A = [0, w_ref I; -K / w_ref, -G],  B = [I, 0; 0, M]
-// (w_ref balances the blocks), with shift-invert about a real shift and MUMPS for the LU
+// (w_ref balances the blocks), with shift-invert about a real shift and UMFPACK for the LU
 // (PETSc's own LU does not pivot: deps.md, pitfall 6).
 #pragma once
 
