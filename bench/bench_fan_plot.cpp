@@ -8,8 +8,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -17,25 +15,18 @@
 
 #include "analysis/run_case.hpp"
 #include "io/case_reader.hpp"
+#include "io/reference_table.hpp"
 
 using namespace colibri;
 
 int main(int argc, char** argv) {
   SlepcInitialize(&argc, &argv, nullptr, nullptr);
   std::vector<std::vector<double>> table;
-  {
-    std::ifstream in("tests/data/rotating_beam_uniform_flap_wright1982.csv");
-    std::string line;
-    bool header = true;
-    while (std::getline(in, line)) {
-      if (line.empty() || line[0] == '#') continue;
-      if (header) { header = false; continue; }
-      std::vector<double> row;
-      std::stringstream ss(line);
-      std::string cell;
-      while (std::getline(ss, cell, ',')) row.push_back(std::stod(cell));
-      table.push_back(row);
-    }
+  try {
+    table = read_reference_table("tests/data/rotating_beam_uniform_flap_wright1982.csv");
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s (run from the repository root)\n", e.what());
+    return 2;
   }
   if (table.size() != 13) {
     std::fprintf(stderr, "run from the repository root (tests/data/ not found)\n");

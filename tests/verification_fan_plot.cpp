@@ -7,33 +7,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
-#include <sstream>
 
 #include "analysis/run_case.hpp"
 #include "io/case_reader.hpp"
+#include "io/reference_table.hpp"
 
 using namespace colibri;
 
 namespace {
-
-std::vector<std::vector<double>> read_csv(const std::string& path) {
-  std::ifstream in(path);
-  EXPECT_TRUE(in.good()) << path;
-  std::vector<std::vector<double>> rows;
-  std::string line;
-  bool header = true;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    if (header) { header = false; continue; }
-    std::vector<double> row;
-    std::stringstream ss(line);
-    std::string cell;
-    while (std::getline(ss, cell, ',')) row.push_back(std::stod(cell));
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 // The computed mode nearest to a reference frequency.
 const Mode& nearest(const std::vector<Mode>& modes, double f) {
@@ -54,8 +35,8 @@ Results run_with_elements(int elements, const std::vector<double>& omegas) {
 }  // namespace
 
 TEST(FanPlot, UniformCantileverMatchesPublishedTables) {
-  const auto flap = read_csv("tests/data/rotating_beam_uniform_flap_wright1982.csv");
-  const auto lag = read_csv("tests/data/rotating_beam_uniform_lag_derived.csv");
+  const auto flap = read_reference_table("tests/data/rotating_beam_uniform_flap_wright1982.csv");
+  const auto lag = read_reference_table("tests/data/rotating_beam_uniform_lag_derived.csv");
   ASSERT_EQ(flap.size(), 13u);
   ASSERT_EQ(lag.size(), 13u);
   std::vector<double> omegas;
@@ -89,7 +70,7 @@ TEST(FanPlot, FlapFrequenciesConvergeAtSecondOrder) {
   const Results r16 = run_with_elements(16, omegas);
   const Results r32 = run_with_elements(32, omegas);
   const Results r64 = run_with_elements(64, omegas);
-  const auto flap = read_csv("tests/data/rotating_beam_uniform_flap_wright1982.csv");
+  const auto flap = read_reference_table("tests/data/rotating_beam_uniform_flap_wright1982.csv");
   for (size_t p = 0; p < omegas.size(); ++p) {
     const size_t row = p == 0 ? 0 : 12;
     for (int k = 2; k <= 3; ++k) {
