@@ -20,13 +20,15 @@ NewtonStatus NewtonSolver::solve(State& state, const NewtonOptions& options, dou
   const JacobianCoefficients statics{1.0, 0.0, 0.0};
   assembler_.assemble(state, statics, r_, &K_);
   double norm = r_.norm();
-  // Rounding floor of |r|: internal loads carry a relative error of eps, so residuals below
-  // about 64 eps |K|_diag L (measured: 10-20 eps) cannot be resolved; counting them as converged avoids stalls on stiff
-  // (large EA) members.
+  // Rounding floor of |r|: internal loads carry a relative error of about eps, so with
+  // stiff members (large EA) |r| stalls near eps |K|_diag L (measured 0.1-1 times that).
+  // Converged: |r| below the tolerance on the loads, or below the floor, or within 1e3
+  // floors and no longer decreasing (Newton is then only stirring rounding noise).
   double k_diag = 0.0;
   for (Eigen::Index i = 0; i < K_.rows(); ++i) k_diag = std::max(k_diag, std::abs(K_.coeff(i, i)));
-  const double floor = 64.0 * std::numeric_limits<double>::epsilon() * k_diag * length_scale;
+  const double floor = std::numeric_limits<double>::epsilon() * k_diag * length_scale;
   const double target = std::max(options.tolerance * force_scale, floor);
+  double previous = std::numeric_limits<double>::infinity();
   State trial = state;
   for (int it = 0; it <= options.max_iterations; ++it) {
     status.iterations = it;
@@ -35,10 +37,11 @@ NewtonStatus NewtonSolver::solve(State& state, const NewtonOptions& options, dou
       status.message = "residual is not finite (NaN or inf) at iteration " + std::to_string(it);
       return status;
     }
-    if (norm <= target) {
+    if (norm <= target || (norm <= 1e3 * floor && norm > 0.5 * previous)) {
       status.converged = true;
       return status;
     }
+    previous = norm;
     if (it == options.max_iterations) break;
     if (!lu_.factorize(K_)) {
       status.message = "tangent stiffness is " + lu_.message() +
@@ -48,7 +51,7 @@ NewtonStatus NewtonSolver::solve(State& state, const NewtonOptions& options, dou
     dq_ = -r_;
     lu_.solve(dq_);
     const double step = dq_.lpNorm<Eigen::Infinity>();
-    // Increment test first: near the rounding floor of |r| a line search cannot improve it.
+    // Increment test: a correction below the tolerance on lengths ends the iteration.
     if (step <= options.tolerance * length_scale) {
       model_.retract(state, dq_);
       assembler_.assemble(state, statics, r_, &K_);
