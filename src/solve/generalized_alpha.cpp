@@ -1,0 +1,170 @@
+#include "solve/generalized_alpha.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "math/rotation.hpp"
+
+namespace colibri {
+
+namespace {
+
+void gather(const Model& model, const State& s, Eigen::VectorXd& v, Eigen::VectorXd& vdot) {
+  for (size_t i = 0; i < model.nodes().size(); ++i) {
+    const int k = model.first_dof(static_cast<int>(i));
+    if (k < 0) continue;
+    v.segment<3>(k) = s.nodes[i].v;
+    v.segment<3>(k + 3) = s.nodes[i].w;
+    vdot.segment<3>(k) = s.nodes[i].a;
+    vdot.segment<3>(k + 3) = s.nodes[i].wd;
+  }
+}
+
+double model_length(const Model& model) {
+  double L = 0.0;
+  for (const Node& n : model.nodes()) L = std::max(L, n.x0.norm());
+  return std::max(L, 1e-3);
+}
+
+}  // namespace
+
+GeneralizedAlpha::GeneralizedAlpha(const Model& model, const GeneralizedAlphaOptions& options)
+    : model_(model), opt_(options), assembler_(model), J_(assembler_.pattern()) {
+  const double rho = std::min(1.0, std::max(0.0, options.rho_inf));
+  alpha_m_ = (2.0 * rho - 1.0) / (rho + 1.0);
+  alpha_f_ = rho / (rho + 1.0);
+  gamma_ = 0.5 + alpha_f_ - alpha_m_;
+  beta_ = 0.25 * (gamma_ + 0.5) * (gamma_ + 0.5);
+  length_scale_ = model_length(model);
+  const Eigen::Index n = model.dof_count();
+  a_ = a_base_ = vdot_ = vdot_base_ = v_base_ = r_ = dv_ = Eigen::VectorXd::Zero(n);
+  scratch_ = a_start_ = vdot_start_ = Eigen::VectorXd::Zero(n);
+}
+
+bool GeneralizedAlpha::initialize(State& state, const TimeData& data) {
+  state.frame = data.frame(state.time);
+  state.load_factor = data.load_factor(state.time);
+  for (auto& n : state.nodes) n.a = n.wd = Vec3::Zero();
+  assembler_.assemble(state, JacobianCoefficients{0.0, 0.0, 1.0}, r_, &J_);
+  if (!lu_.factorize(J_)) return false;  // singular mass: no consistent acceleration
+  factor_valid_ = false;
+  dv_ = -r_;
+  lu_.solve(dv_);
+  for (size_t i = 0; i < model_.nodes().size(); ++i) {
+    const int k = model_.first_dof(static_cast<int>(i));
+    if (k < 0) continue;
+    state.nodes[i].a = dv_.segment<3>(k);
+    state.nodes[i].wd = dv_.segment<3>(k + 3);
+  }
+  gather(model_, state, scratch_, vdot_base_);
+  a_base_ = vdot_base_;
+  return true;
+}
+
+void GeneralizedAlpha::update_kinematics(State& state, double h) {
+  a_ = (alpha_f_ * vdot_base_ + (1.0 - alpha_f_) * vdot_ - alpha_m_ * a_base_) / (1.0 - alpha_m_);
+  for (size_t i = 0; i < model_.nodes().size(); ++i) {
+    const int k = model_.first_dof(static_cast<int>(i));
+    if (k < 0) continue;
+    const NodeState& b = base_.nodes[i];
+    NodeState& n = state.nodes[i];
+    const Vec6 vb = v_base_.segment<6>(k);
+    const Vec6 ab = a_base_.segment<6>(k);
+    const Vec6 an = a_.segment<6>(k);
+    const Vec6 dq = vb + h * (0.5 - beta_) * ab + h * beta_ * an;
+    const Vec6 v = vb + h * (1.0 - gamma_) * ab + h * gamma_ * an;
+    n.x = b.x + h * dq.head<3>();
+    n.R = retract(b.R, h * dq.tail<3>());
+    n.v = v.head<3>();
+    n.w = v.tail<3>();
+    n.a = vdot_.segment<3>(k);
+    n.wd = vdot_.segment<3>(k + 3);
+  }
+}
+
+bool GeneralizedAlpha::attempt(State& state, double h, const TimeData& data, StepStatus& status) {
+  base_.time = state.time;
+  base_.nodes = state.nodes;  // same size after the first step: no allocation
+  gather(model_, base_, v_base_, scratch_);
+  const double t = base_.time + h;
+  state.time = t;
+  state.frame = data.frame(t);
+  state.load_factor = data.load_factor(t);
+  vdot_ = vdot_base_;  // predictor: the last acceleration
+  update_kinematics(state, h);
+
+  const double scale = (1.0 - alpha_f_) / (1.0 - alpha_m_);
+  const JacobianCoefficients c{h * h * beta_ * scale, h * gamma_ * scale, 1.0};
+  const double dq_per_dvdot = h * h * beta_ * scale;  // position change per unit dvdot
+  double previous = std::numeric_limits<double>::infinity();
+  bool refactored_this_step = false;
+  for (int it = 0; it < opt_.max_iterations; ++it) {
+    const bool need_factor = !factor_valid_ || factor_h_ != h;
+    assembler_.assemble(state, c, r_, need_factor ? &J_ : nullptr);
+    if (!std::isfinite(r_.norm())) return false;
+    if (need_factor) {
+      if (!lu_.factorize(J_)) {
+        status.message = "iteration matrix is " + lu_.message();
+        return false;
+      }
+      factor_valid_ = true;
+      factor_h_ = h;
+      refactored_this_step = true;
+      ++status.factorizations;
+    }
+    dv_ = -r_;
+    lu_.solve(dv_);
+    vdot_ += dv_;
+    update_kinematics(state, h);
+    ++status.iterations;
+    const double change = dq_per_dvdot * dv_.lpNorm<Eigen::Infinity>();
+    if (change <= opt_.tolerance * length_scale_) return true;
+    // Slow convergence with an old factorization: rebuild it.
+    if (change > 0.25 * previous) {
+      if (refactored_this_step && change > previous) return false;
+      factor_valid_ = false;
+    }
+    previous = change;
+  }
+  return false;
+}
+
+StepStatus GeneralizedAlpha::step(State& state, double h, const TimeData& data) {
+  StepStatus status;
+  start_.time = state.time;
+  start_.nodes = state.nodes;
+  a_start_ = a_base_;
+  vdot_start_ = vdot_base_;
+  const double t_end = state.time + h;
+  for (int cut = 0; cut <= opt_.max_halvings; ++cut) {
+    const int pieces = 1 << cut;
+    const double hs = h / pieces;
+    bool ok = true;
+    for (int p = 0; p < pieces && ok; ++p) {
+      const double target = p == pieces - 1 ? t_end - state.time : hs;
+      ok = attempt(state, target, data, status);
+      if (ok) {
+        a_base_ = a_;
+        vdot_base_ = vdot_;
+      }
+    }
+    if (ok) {
+      status.converged = true;
+      status.substeps = pieces;
+      return status;
+    }
+    state.time = start_.time;
+    state.nodes = start_.nodes;
+    a_base_ = a_start_;
+    vdot_base_ = vdot_start_;
+    factor_valid_ = false;
+  }
+  std::ostringstream os;
+  os << "Newton did not converge at t = " << t_end << " s even with the step cut to h/"
+     << (1 << opt_.max_halvings) << (status.message.empty() ? "" : ": " + status.message);
+  status.message = os.str();
+  return status;
+}
+
+}  // namespace colibri

@@ -1,0 +1,80 @@
+// Lie-group generalized-alpha time integrator (Arnold and Bruls, Multibody Syst. Dyn. 18,
+// 2007; Chung and Hulbert, J. Appl. Mech. 60, 1993), written on the left (hub-frame)
+// perturbation of the node orientations used everywhere in colibri:
+//   x_{n+1} = x_n + h dx_n,   R_{n+1} = exp(h dphi_n) R_n,
+//   (dx, dphi)_n = v_n + h (1/2 - beta) a_n + h beta a_{n+1},
+//   v_{n+1} = v_n + h (1 - gamma) a_n + h gamma a_{n+1},
+//   (1 - alpha_m) a_{n+1} + alpha_m a_n = (1 - alpha_f) vdot_{n+1} + alpha_f vdot_n,
+// with the equations of motion r(q_{n+1}, v_{n+1}, vdot_{n+1}, t_{n+1}) = 0 solved by Newton
+// for vdot_{n+1}. Second order, A-stable (unconditionally stable for linear problems), with
+// the spectral radius at infinity rho_inf in [0, 1] setting the high-frequency dissipation:
+//   alpha_m = (2 rho - 1)/(rho + 1), alpha_f = rho/(rho + 1), gamma = 1/2 + alpha_f - alpha_m,
+//   beta = (gamma + 1/2)^2 / 4.
+// The iteration matrix is the elements' Jacobian with c_a = 1, c_v = h gamma', c_q = h^2 beta'
+// (gamma' = gamma (1 - alpha_f)/(1 - alpha_m), beta' = beta (1 - alpha_f)/(1 - alpha_m)),
+// the tangent of exp taken as the identity there (it changes the Newton rate, not the
+// solution). The factorization is reused across iterations and steps while Newton converges
+// fast, and rebuilt when it slows; a step whose Newton fails is retried in halves.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "model/assembly.hpp"
+#include "solve/sparse_lu.hpp"
+
+namespace colibri {
+
+struct GeneralizedAlphaOptions {
+  double rho_inf = 0.8;       // spectral radius at infinite frequency, 0..1
+  double tolerance = 1e-10;   // Newton: on the increment of the positions, relative to L
+  int max_iterations = 12;    // per attempt
+  int max_halvings = 6;       // step cutting before giving up
+};
+
+struct StepStatus {
+  bool converged = false;
+  int iterations = 0;         // Newton iterations of the accepted step (all sub-steps)
+  int factorizations = 0;
+  int substeps = 1;
+  std::string message;        // when it failed: time, and what Newton saw
+};
+
+// Time-dependent data of the problem: the hub-frame motion and the load factor at time t.
+struct TimeData {
+  std::function<HubFrameMotion(double)> frame;
+  std::function<double(double)> load_factor;
+};
+
+class GeneralizedAlpha {
+public:
+  GeneralizedAlpha(const Model& model, const GeneralizedAlphaOptions& options);
+  // Consistent initial accelerations: solves M vdot_0 = -r(q_0, v_0, 0, t_0) and sets the
+  // algorithmic accelerations to them.
+  bool initialize(State& state, const TimeData& data);
+  // Advances state from state.time to state.time + h.
+  StepStatus step(State& state, double h, const TimeData& data);
+
+  double length_scale() const { return length_scale_; }
+
+private:
+  bool attempt(State& state, double h, const TimeData& data, StepStatus& status);
+  void update_kinematics(State& state, double h);  // from base_, vdot_ -> q, v, vdot
+
+  const Model& model_;
+  GeneralizedAlphaOptions opt_;
+  double alpha_m_, alpha_f_, gamma_, beta_;
+  double length_scale_;
+  Assembler assembler_;
+  SparseMatrix J_;
+  SparseLU lu_;
+  bool factor_valid_ = false;
+  double factor_h_ = 0.0;
+  State base_;                      // state at t_n
+  State start_;                     // state at the start of step(), for step cutting
+  Eigen::VectorXd a_, a_base_;      // algorithmic accelerations at t_{n+1}, t_n
+  Eigen::VectorXd vdot_, vdot_base_, v_base_;
+  Eigen::VectorXd r_, dv_, scratch_, a_start_, vdot_start_;
+};
+
+}  // namespace colibri

@@ -1,0 +1,144 @@
+// The generalized-alpha integrator on the rotating cantilever:
+// - the frequency of a small free vibration (fit of the time response, zero crossings)
+//   agrees with the eigen analysis of the same model within 1e-4 relative;
+// - the observed order of accuracy in displacement is at least 1.9 for a large-amplitude
+//   (nonlinear) rotating free vibration, over four step sizes, against a reference at a
+//   256 times smaller step (the flap displacement: the unresolved axial vibration the launch
+//   excites, about 1e-6 m, is not the scheme's truncation error), for rho_inf 0, 0.5, 0.8.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <cstdio>
+
+#include "beam_cases.hpp"
+#include "solve/generalized_alpha.hpp"
+
+using namespace colibri;
+
+namespace {
+
+test::UniformBeam wright_beam(int elements) {
+  test::UniformBeam b;  // Wright et al. (1982): sqrt(m L^4 / EI) = 1 s
+  b.length = 31.623;
+  b.mass = 100.0;
+  b.EI_flap = b.EI_lag = 1e8;
+  b.EA = b.GA = 1e11;
+  b.GJ = 1e8;
+  b.inertia_polar = 2.0;
+  b.inertia_flap = b.inertia_lag = 1.0;
+  b.elements = elements;
+  return b;
+}
+
+TimeData constant_speed(const RotorModel& rotor, double omega) {
+  TimeData d;
+  d.frame = [&rotor, omega](double) { return hub_motion(rotor, omega); };
+  d.load_factor = [](double) { return 0.0; };
+  return d;
+}
+
+// The real, phase-aligned tangent vector of a mode, scaled to `tip_amplitude` in flap at the tip.
+Eigen::VectorXd mode_vector(const Model& model, const Mode& mode, int tip, double tip_amplitude) {
+  const std::complex<double> phase(mode.shape_real(tip, 2), mode.shape_imag(tip, 2));
+  Eigen::VectorXd dq = Eigen::VectorXd::Zero(model.dof_count());
+  for (size_t i = 0; i < model.nodes().size(); ++i) {
+    const int k = model.first_dof(static_cast<int>(i));
+    if (k < 0) continue;
+    for (int j = 0; j < 6; ++j) {
+      const std::complex<double> q(mode.shape_real(static_cast<Eigen::Index>(i), j),
+                                   mode.shape_imag(static_cast<Eigen::Index>(i), j));
+      dq[k + j] = tip_amplitude * (q / phase).real();
+    }
+  }
+  return dq;
+}
+
+const Mode* first(const std::vector<Mode>& modes, const std::string& label) {
+  for (const Mode& m : modes)
+    if (m.label == label) return &m;
+  return nullptr;
+}
+
+}  // namespace
+
+TEST(GeneralizedAlpha, SmallFreeVibrationMatchesEigenFrequency) {
+  const double omega = 6.0;
+  const CaseSpec spec = test::uniform_case(wright_beam(8));
+  test::Solved s = test::solve(spec, omega, 4);
+  ASSERT_TRUE(s.status.converged);
+  const Mode* flap = first(s.modes, "flap");
+  ASSERT_NE(flap, nullptr);
+  // Start on the mode shape (phase-aligned real vector), tip amplitude 1 mm.
+  const Model& model = s.rotor->model;
+  const int tip = s.rotor->blades[0].nodes.back();
+  const Eigen::VectorXd dq = mode_vector(model, *flap, tip, 1e-3);
+  State state = s.state;
+  const double z0 = state.nodes[static_cast<size_t>(tip)].x.z();
+  model.retract(state, dq);
+  GeneralizedAlphaOptions opt;
+  opt.rho_inf = 1.0;
+  GeneralizedAlpha integrator(model, opt);
+  const TimeData data = constant_speed(*s.rotor, omega);
+  ASSERT_TRUE(integrator.initialize(state, data));
+  const double period = 2.0 * M_PI / flap->frequency;
+  const double h = period / 400.0;
+  std::vector<double> crossings;
+  double prev = state.nodes[static_cast<size_t>(tip)].x.z() - z0, t_prev = 0.0;
+  for (int n = 0; n < 4000; ++n) {
+    const StepStatus st = integrator.step(state, h, data);
+    ASSERT_TRUE(st.converged) << st.message;
+    const double w = state.nodes[static_cast<size_t>(tip)].x.z() - z0;
+    if ((prev < 0.0) != (w < 0.0)) crossings.push_back(t_prev + h * prev / (prev - w));
+    prev = w;
+    t_prev = state.time;
+  }
+  ASSERT_GE(crossings.size(), 10u);
+  const double measured = M_PI * (crossings.size() - 1) / (crossings.back() - crossings.front());
+  EXPECT_NEAR(measured / flap->frequency - 1.0, 0.0, 1e-4)
+      << "eigen " << flap->frequency << " rad/s, time response " << measured << " rad/s";
+}
+
+TEST(GeneralizedAlpha, SecondOrderInDisplacementForNonlinearFreeVibration) {
+  // Launched from the hover equilibrium with a flap-mode velocity of 10 m/s at the tip (an
+  // amplitude of about 4 % of the span): smooth data, so the error is the scheme's own and
+  // not that of unresolved axial or shear modes a released point load would excite.
+  const double omega = 6.0;
+  test::Solved s = test::solve(test::uniform_case(wright_beam(4)), omega, 4);
+  ASSERT_TRUE(s.status.converged) << s.status.message;
+  const Mode* flap = first(s.modes, "flap");
+  ASSERT_NE(flap, nullptr);
+  const Model& model = s.rotor->model;
+  const int tip = s.rotor->blades[0].nodes.back();
+  const Eigen::VectorXd v0 = mode_vector(model, *flap, tip, 10.0);
+  State start = s.state;
+  for (size_t i = 0; i < model.nodes().size(); ++i) {
+    const int k = model.first_dof(static_cast<int>(i));
+    if (k < 0) continue;
+    start.nodes[i].v = v0.segment<3>(k);
+    start.nodes[i].w = v0.segment<3>(k + 3);
+  }
+  for (double rho : {0.0, 0.5, 0.8}) {
+  auto run = [&](double h) {
+    State state = start;
+    GeneralizedAlphaOptions opt;
+    opt.rho_inf = rho;
+    opt.tolerance = 1e-13;
+    GeneralizedAlpha integrator(model, opt);
+    const TimeData data = constant_speed(*s.rotor, omega);
+    EXPECT_TRUE(integrator.initialize(state, data));
+    const int steps = static_cast<int>(std::lround(0.64 / h));
+    for (int n = 0; n < steps; ++n) EXPECT_TRUE(integrator.step(state, h, data).converged);
+    return Vec3(state.nodes[static_cast<size_t>(tip)].x);
+  };
+  const Vec3 x0 = s.state.nodes[static_cast<size_t>(tip)].x;
+  const Vec3 reference = run(0.01 / 256.0);
+  EXPECT_GT((reference - x0).norm(), 0.5);  // the motion is large
+  double err[4];
+  for (int j = 0; j < 4; ++j) err[j] = std::abs(run(0.01 / (1 << j)).z() - reference.z());
+  for (int j = 0; j < 3; ++j)
+    EXPECT_GE(std::log2(err[j] / err[j + 1]), 1.9) << "errors " << err[j] << " " << err[j + 1];
+  std::printf("rho_inf %.1f: tip flap errors at h = 0.01/2^j: %.3e %.3e %.3e %.3e m\n", rho,
+              err[0], err[1], err[2], err[3]);
+  }
+}
