@@ -50,3 +50,21 @@ struct Results {
 };
 
 }  // namespace colibri
+
+namespace colibri {
+
+// One recorded instant of a time march (analysis "march"). Blade-frame quantities use each
+// blade's root frame B (x span, y lead-lag towards the leading edge, z flap up).
+struct TimeRecord {
+  double time = 0.0;            // [s]
+  double omega = 0.0;           // rotor speed [rad/s]
+  double azimuth = 0.0;         // hub rotation angle since t = 0 [rad]
+  int newton_iterations = 0;    // of the step that reached this time
+  int factorizations = 0;
+  int substeps = 1;
+  Eigen::MatrixXd tip_deflection;  // n_blades x 3: tip displacement from its reference, B [m]
+  Eigen::MatrixXd root_loads;      // n_blades x 6: force and moment the root support exerts on the blade, B [N, N m]
+  Eigen::MatrixXd positions;       // n_nodes x 3: node positions in the hub frame H [m]
+};
+
+}  // namespace colibri
