@@ -33,7 +33,12 @@ constexpr double kStationTolerance = 1e-9;  // relative to the blade length
 constexpr double kMinNodeSpacing = 1e-9;    // [m]
 
 const std::vector<std::string> kCaseKeys = {"title", "analysis", "omega", "sweep", "rotor",
-                                            "loads", "equilibrium", "eigen", "output"};
+                                            "loads", "equilibrium", "eigen", "speed", "march",
+                                            "output"};
+const std::vector<std::string> kSpeedKeys = {"profile", "omega", "time"};
+const std::vector<std::string> kMarchKeys = {"t_end", "dt", "rho_inf", "start", "output_every",
+                                             "flush_every", "tolerance"};
+const std::vector<std::string> kHistoryKeys = {"type", "frequency", "phase_deg", "t_on", "t_off"};
 const std::vector<std::string> kSweepKeys = {"omega", "omega_range"};
 const std::vector<std::string> kRangeKeys = {"from", "to", "points"};
 const std::vector<std::string> kRotorKeys = {"blades", "hub_radius", "precone_deg", "blade"};
@@ -46,7 +51,7 @@ const std::vector<std::string> kSectionKeys = {
     "r", "EA", "GA_lag", "GA_flap", "GJ", "EI_flap", "EI_lag", "elastic_axis", "shear_centre",
     "stiffness_matrix", "mass", "cg", "inertia_flap", "inertia_lag", "inertia_polar",
     "twist_deg"};
-const std::vector<std::string> kLoadKeys = {"r", "force", "moment"};
+const std::vector<std::string> kLoadKeys = {"r", "force", "moment", "history"};
 const std::vector<std::string> kEquilibriumKeys = {"steps", "max_steps", "tolerance",
                                                    "max_iterations"};
 const std::vector<std::string> kEigenKeys = {"modes", "target"};
@@ -541,7 +546,56 @@ LoadSpec read_load(const Value& value, double length) {
   load.r = m.number("r", closed(0.0, length), "m");
   load.force = m.vec<3>("force", finite(), "N");
   load.moment = m.vec<3>("moment", finite(), "N m");
+  if (m.has("history")) {
+    const MapReader h(m.at("history"), kHistoryKeys);
+    LoadHistorySpec& hs = load.history;
+    hs.type = h.choice("type", {"constant", "harmonic", "pulse"});
+    if (hs.type == "harmonic") {
+      hs.frequency = h.number("frequency", non_negative(), "rad/s");
+      hs.phase = h.number("phase_deg", 0.0, finite(), "deg") * kDegree;
+    } else if (hs.type == "pulse") {
+      hs.t_on = h.number("t_on", non_negative(), "s");
+      hs.t_off = h.number("t_off", above(hs.t_on), "s");
+    }
+    for (const char* key : {"frequency", "phase_deg"})
+      if (hs.type != "harmonic" && h.has(key))
+        h.at(key).fail("found '" + std::string(key) + "' with history type " + hs.type +
+                       "; expected it only with type harmonic");
+    for (const char* key : {"t_on", "t_off"})
+      if (hs.type != "pulse" && h.has(key))
+        h.at(key).fail("found '" + std::string(key) + "' with history type " + hs.type +
+                       "; expected it only with type pulse");
+  }
   return load;
+}
+
+SpeedSpec read_speed(const Value& value) {
+  const MapReader m(value, kSpeedKeys);
+  SpeedSpec sp;
+  sp.profile = m.choice("profile", "constant", {"constant", "ramp", "spin_up"});
+  sp.omega = m.number("omega", non_negative(), "rad/s");
+  if (sp.profile == "constant") {
+    if (m.has("time"))
+      m.at("time").fail("found 'time' with profile constant; expected it only with ramp or spin_up");
+  } else {
+    sp.time = m.number("time", positive(), "s");
+  }
+  return sp;
+}
+
+MarchSpec read_march(const Value& value) {
+  const MapReader m(value, kMarchKeys);
+  MarchSpec ms;
+  ms.t_end = m.number("t_end", positive(), "s");
+  ms.dt = m.number("dt", {0.0, ms.t_end, true, false}, "s");
+  if (ms.t_end / ms.dt > 1e8)
+    m.at("dt").fail("found " + format(ms.t_end / ms.dt) + " steps; expected at most 1e8");
+  ms.rho_inf = m.number("rho_inf", ms.rho_inf, closed(0.0, 1.0), "dimensionless");
+  ms.start = m.choice("start", ms.start, {"equilibrium", "rest"});
+  ms.output_every = m.integer("output_every", ms.output_every, 1, kNoLimit);
+  ms.flush_every = m.integer("flush_every", ms.flush_every, 1, kNoLimit);
+  ms.tolerance = m.number("tolerance", ms.tolerance, {0.0, 1e-2, true, false}, "dimensionless");
+  return ms;
 }
 
 EquilibriumSpec read_equilibrium(const Value& value) {
@@ -577,7 +631,12 @@ CaseSpec read_case(const std::string& path) {
   const MapReader m(Value{root, path, "", line_of(root)}, kCaseKeys);
 
   c.title = m.text("title", "");
-  c.analysis = m.choice("analysis", {"equilibrium", "eigen", "fan_plot"});
+  c.analysis = m.choice("analysis", {"equilibrium", "eigen", "fan_plot", "march"});
+  for (const char* key : {"speed", "march"}) {
+    if (c.analysis != "march" && m.has(key))
+      m.at(key).fail("found '" + std::string(key) + "' with analysis " + c.analysis +
+                     "; expected it only with analysis march");
+  }
   if (c.analysis == "fan_plot") {
     if (m.has("omega")) {
       m.at("omega").fail("found omega with analysis fan_plot; expected the rotor speeds "
@@ -585,6 +644,15 @@ CaseSpec read_case(const std::string& path) {
     }
     c.sweep_omega = read_sweep(m.get("sweep", map_with_keys(kSweepKeys) +
                                                   " (required by analysis fan_plot)"));
+  } else if (c.analysis == "march") {
+    for (const char* key : {"omega", "sweep"}) {
+      if (m.has(key))
+        m.at(key).fail("found '" + std::string(key) + "' with analysis march; expected the "
+                       "rotor speed history in 'speed'");
+    }
+    c.speed = read_speed(m.get("speed", map_with_keys(kSpeedKeys) + " (required by analysis march)"));
+    c.march = read_march(m.get("march", map_with_keys(kMarchKeys) + " (required by analysis march)"));
+    c.omega = c.speed.profile == "constant" ? c.speed.omega : 0.0;
   } else {
     c.omega = m.number("omega", 0.0, non_negative(), "rad/s");
     if (m.has("sweep")) {

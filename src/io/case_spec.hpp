@@ -42,11 +42,38 @@ struct RotorSpec {
   BladeSpec blade;
 };
 
+// How a load varies in time (time marches; statics use its value at t = 0).
+struct LoadHistorySpec {
+  std::string type = "constant";  // constant | harmonic | pulse
+  double frequency = 0.0;         // harmonic: cos(frequency t + phase) [rad/s]
+  double phase = 0.0;             // harmonic [rad]
+  double t_on = 0.0;              // pulse: on for t_on <= t < t_off [s]
+  double t_off = 0.0;
+};
+
 // A dead (fixed-direction) load applied at a blade station, components in the blade root frame.
 struct LoadSpec {
   double r = 0.0;             // span station [m]; snapped to the nearest node
   Vec3 force = Vec3::Zero();  // [N]
   Vec3 moment = Vec3::Zero(); // [N m]
+  LoadHistorySpec history;
+};
+
+// Rotor speed history of a time march.
+struct SpeedSpec {
+  std::string profile = "constant";  // constant | ramp | spin_up
+  double omega = 0.0;                // final (or constant) rotor speed [rad/s]
+  double time = 0.0;                 // ramp or spin-up duration T_s [s]
+};
+
+struct MarchSpec {
+  double t_end = 0.0;          // [s]
+  double dt = 0.0;             // time step [s]
+  double rho_inf = 0.8;        // high-frequency spectral radius, 0..1
+  std::string start = "equilibrium";  // equilibrium (at the t = 0 speed and loads) | rest
+  int output_every = 1;        // steps between records
+  int flush_every = 100;       // records between HDF5 flushes
+  double tolerance = 1e-10;    // Newton, on position increments relative to the model size
 };
 
 struct EquilibriumSpec {
@@ -65,13 +92,15 @@ struct CaseSpec {
   std::string path;           // the case file
   std::string text;           // its full text (copied into the results)
   std::string title;
-  std::string analysis;       // "equilibrium" | "eigen" | "fan_plot"
+  std::string analysis;       // "equilibrium" | "eigen" | "fan_plot" | "march"
   double omega = 0.0;         // rotor speed for equilibrium/eigen [rad/s]
   std::vector<double> sweep_omega;  // rotor speeds of a fan plot [rad/s]
   RotorSpec rotor;
   std::vector<LoadSpec> loads;
   EquilibriumSpec equilibrium;
   EigenSpec eigen;
+  SpeedSpec speed;            // march only
+  MarchSpec march;            // march only
   std::string output;         // HDF5 results file ("" = none)
 };
 

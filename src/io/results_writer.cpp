@@ -9,9 +9,16 @@
 #include <stdexcept>
 #include <vector>
 
+#include "io/hdf5_util.hpp"
+
 namespace colibri {
 
 namespace {
+
+using hdf5::describe;
+using hdf5::vlen_string;
+using hdf5::write_attr;
+using hdf5::write_string;
 
 constexpr hsize_t kLabelChars = 16;    // fixed-length label strings in /sweep/label
 constexpr hsize_t kChunkRows = 16;     // /sweep chunk: rows (points) ...
@@ -20,62 +27,11 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
-// The reason for an HDF5 failure, from the innermost entry of HDF5's error stack (read before
-// any other HDF5 call clears it): the system's message when there is one ("No such file or
-// directory"), else HDF5's own description. The C++ exception only names the failing call.
-herr_t innermost_error(unsigned n, const H5E_error2_t* err, void* client) {
-  if (n == 0 && err->desc != nullptr) *static_cast<std::string*>(client) = err->desc;
-  return 0;
-}
-
-std::string describe(const H5::Exception& e) {
-  std::string desc;
-  H5Ewalk2(H5E_DEFAULT, H5E_WALK_UPWARD, innermost_error, &desc);
-  const std::string key = "error message = '";
-  const std::size_t start = desc.find(key);
-  if (start != std::string::npos) {
-    const std::size_t end = desc.find('\'', start + key.size());
-    desc = desc.substr(start + key.size(), end == std::string::npos ? end : end - start - key.size());
-  }
-  std::replace(desc.begin(), desc.end(), '\n', ' ');
-  const std::string call = e.getDetailMsg();
-  if (desc.empty()) return call;
-  return desc + " (" + call + ")";
-}
-
-H5::StrType vlen_string() {
-  H5::StrType t(H5::PredType::C_S1, H5T_VARIABLE);
-  t.setCset(H5T_CSET_UTF8);
-  return t;
-}
-
 H5::StrType label_string() {
   H5::StrType t(H5::PredType::C_S1, kLabelChars);
   t.setStrpad(H5T_STR_NULLPAD);  // all 16 characters usable; h5py strips the padding
   t.setCset(H5T_CSET_UTF8);
   return t;
-}
-
-void write_attr(H5::H5Object& obj, const std::string& name, double value) {
-  H5::Attribute a = obj.createAttribute(name, H5::PredType::NATIVE_DOUBLE, H5::DataSpace());
-  a.write(H5::PredType::NATIVE_DOUBLE, &value);
-}
-
-void write_attr(H5::H5Object& obj, const std::string& name, int value) {
-  H5::Attribute a = obj.createAttribute(name, H5::PredType::NATIVE_INT, H5::DataSpace());
-  a.write(H5::PredType::NATIVE_INT, &value);
-}
-
-void write_attr(H5::H5Object& obj, const std::string& name, const std::string& value) {
-  H5::StrType t = vlen_string();
-  H5::Attribute a = obj.createAttribute(name, t, H5::DataSpace());
-  a.write(t, value);
-}
-
-void write_string(H5::Group& g, const std::string& name, const std::string& value) {
-  H5::StrType t = vlen_string();
-  H5::DataSet d = g.createDataSet(name, t, H5::DataSpace());
-  d.write(value, t);
 }
 
 // A contiguous double dataset of the given shape; `data` is row-major (C order).

@@ -116,9 +116,17 @@ std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
     for (size_t l = 0; l < spec.loads.size(); ++l) {
       const LoadSpec& load = spec.loads[l];
       const int i = static_cast<int>(std::lround(load.r / h));
+      LoadHistory history;
+      history.type = load.history.type == "harmonic" ? LoadHistory::Type::harmonic
+                     : load.history.type == "pulse"  ? LoadHistory::Type::pulse
+                                                     : LoadHistory::Type::constant;
+      history.frequency = load.history.frequency;
+      history.phase = load.history.phase;
+      history.t_on = load.history.t_on;
+      history.t_off = load.history.t_off;
       rotor->model.add_element(std::make_unique<PointLoad>(
           "load" + std::to_string(l + 1) + ".blade" + std::to_string(k + 1), bn.nodes[i],
-          RB * load.force, RB * load.moment));
+          RB * load.force, RB * load.moment, history));
     }
     rotor->blades.push_back(std::move(bn));
   }

@@ -1,0 +1,198 @@
+#include "analysis/time_march.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "analysis/equilibrium.hpp"
+#include "analysis/rotor_speed.hpp"
+#include "math/rotation.hpp"
+#include "rotor/rotor_model.hpp"
+#include "solve/generalized_alpha.hpp"
+
+namespace colibri {
+
+namespace {
+
+// Root loads: the residual at a blade's (clamped) root node is the load its support exerts
+// on the blade (r = inertia - internal - applied = support load). Elements on the root node
+// are found once.
+class RootLoads {
+public:
+  explicit RootLoads(const RotorModel& rotor) : rotor_(rotor) {
+    for (const BladeNodes& b : rotor.blades) {
+      std::vector<std::pair<int, int>> list;  // (element, local node)
+      const auto& elements = rotor.model.elements();
+      for (size_t e = 0; e < elements.size(); ++e)
+        for (int a = 0; a < elements[e]->node_count(); ++a)
+          if (elements[e]->node(a) == b.nodes.front()) list.emplace_back(static_cast<int>(e), a);
+      touching_.push_back(list);
+    }
+    r_.resize(rotor.model.max_element_dofs());
+  }
+  Vec6 operator()(const State& state, size_t blade) {
+    Vec6 load = Vec6::Zero();
+    for (const auto& [e, a] : touching_[blade]) {
+      const Element& el = *rotor_.model.elements()[static_cast<size_t>(e)];
+      Eigen::Ref<Eigen::VectorXd> r = r_.head(6 * el.node_count());
+      r.setZero();
+      el.add(state, r, nullptr, JacobianCoefficients{});
+      load += r.segment<6>(6 * a);
+    }
+    const Mat3 Bt = rotor_.blades[blade].root_frame.transpose();
+    load.head<3>() = Bt * load.head<3>();
+    load.tail<3>() = Bt * load.tail<3>();
+    return load;
+  }
+
+private:
+  const RotorModel& rotor_;
+  std::vector<std::vector<std::pair<int, int>>> touching_;
+  Eigen::VectorXd r_;
+};
+
+void fill_record(const RotorModel& rotor, const State& state, const RotorSpeed& speed,
+                 RootLoads& root_loads, TimeRecord& rec) {
+  const size_t nb = rotor.blades.size();
+  rec.time = state.time;
+  rec.omega = speed.omega(state.time);
+  rec.azimuth = speed.azimuth(state.time);
+  rec.tip_deflection.resize(static_cast<Eigen::Index>(nb), 3);
+  rec.root_loads.resize(static_cast<Eigen::Index>(nb), 6);
+  for (size_t b = 0; b < nb; ++b) {
+    const int tip = rotor.blades[b].nodes.back();
+    const Vec3 d = rotor.blades[b].root_frame.transpose() *
+                   (state.nodes[static_cast<size_t>(tip)].x - rotor.model.nodes()[static_cast<size_t>(tip)].x0);
+    rec.tip_deflection.row(static_cast<Eigen::Index>(b)) = d.transpose();
+    rec.root_loads.row(static_cast<Eigen::Index>(b)) = root_loads(state, b).transpose();
+  }
+  rec.positions.resize(static_cast<Eigen::Index>(state.nodes.size()), 3);
+  for (size_t i = 0; i < state.nodes.size(); ++i)
+    rec.positions.row(static_cast<Eigen::Index>(i)) = state.nodes[i].x.transpose();
+}
+
+}  // namespace
+
+MarchSummary run_march(const CaseSpec& spec, const MarchStart& on_start,
+                       const RecordObserver& observer) {
+  const auto t0 = std::chrono::steady_clock::now();
+  MarchSummary summary;
+  const std::unique_ptr<RotorModel> rotor = build_rotor_model(spec);
+  for (const BladeNodes& b : rotor->blades) summary.blade_nodes.push_back(b.nodes);
+  if (on_start) on_start(summary.blade_nodes);
+  const RotorSpeed speed(spec.speed);
+  const Vec3 axis = rotor->shaft_axis;
+  TimeData data;
+  data.frame = [&speed, axis](double t) {
+    HubFrameMotion m;
+    m.omega = speed.omega(t) * axis;
+    m.omega_dot = speed.omega_dot(t) * axis;
+    return m;
+  };
+  data.load_factor = [](double) { return 1.0; };
+
+  State state = rotor->model.reference_state();
+  state.time = 0.0;
+  if (spec.march.start == "equilibrium") {
+    NewtonSolver newton(rotor->model);
+    const ContinuationStatus st = continue_equilibrium(*rotor, newton, state, 0.0, speed.omega(0.0),
+                                                       0.0, 1.0, spec.equilibrium);
+    if (!st.converged) {
+      summary.message = "initial equilibrium at t = 0 did not converge: " + st.message;
+      return summary;
+    }
+  }
+  GeneralizedAlphaOptions opt;
+  opt.rho_inf = spec.march.rho_inf;
+  opt.tolerance = spec.march.tolerance;
+  GeneralizedAlpha integrator(rotor->model, opt);
+  if (!integrator.initialize(state, data)) {
+    summary.message = "the mass matrix is singular: no consistent initial accelerations "
+                      "(a node without mass or rotary inertia)";
+    return summary;
+  }
+  RootLoads root_loads(*rotor);
+  TimeRecord rec;
+  const int total = static_cast<int>(std::ceil(spec.march.t_end / spec.march.dt - 1e-9));
+  fill_record(*rotor, state, speed, root_loads, rec);
+  if (observer) observer(rec, 0, total);
+  for (int n = 1; n <= total; ++n) {
+    const double h = std::min(spec.march.dt, spec.march.t_end - state.time);
+    const StepStatus st = integrator.step(state, h, data);
+    if (!st.converged) {
+      summary.message = st.message;
+      break;
+    }
+    summary.steps = n;
+    summary.time = state.time;
+    summary.newton_iterations += st.iterations;
+    summary.factorizations += st.factorizations;
+    if (st.substeps > 1) ++summary.cut_steps;
+    if (n % spec.march.output_every == 0 || n == total) {
+      fill_record(*rotor, state, speed, root_loads, rec);
+      rec.newton_iterations = st.iterations;
+      rec.factorizations = st.factorizations;
+      rec.substeps = st.substeps;
+      if (observer) observer(rec, n, total);
+    }
+  }
+  fill_record(*rotor, state, speed, root_loads, summary.last);
+  summary.completed = summary.steps == total;
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return summary;
+}
+
+std::string march_summary_json(const CaseSpec& spec, const MarchSummary& s) {
+  nlohmann::json j;
+  j["case"] = spec.path;
+  j["analysis"] = "march";
+  j["completed"] = s.completed;
+  j["message"] = s.message;
+  j["steps"] = s.steps;
+  j["time"] = s.time;
+  j["revolutions"] = s.last.azimuth / (2.0 * M_PI);
+  j["newton_iterations"] = s.newton_iterations;
+  j["factorizations"] = s.factorizations;
+  j["cut_steps"] = s.cut_steps;
+  j["seconds"] = s.seconds;
+  nlohmann::json blades = nlohmann::json::array();
+  for (Eigen::Index b = 0; b < s.last.tip_deflection.rows(); ++b) {
+    nlohmann::json blade;
+    blade["tip_deflection_m"] = {s.last.tip_deflection(b, 0), s.last.tip_deflection(b, 1),
+                                 s.last.tip_deflection(b, 2)};
+    std::vector<double> loads(6);
+    for (int k = 0; k < 6; ++k) loads[static_cast<size_t>(k)] = s.last.root_loads(b, k);
+    blade["root_loads"] = loads;
+    blades.push_back(blade);
+  }
+  j["final"] = {{"omega_rad_s", s.last.omega}, {"blades", blades}};
+  return j.dump(2) + "\n";
+}
+
+std::string march_summary_table(const CaseSpec& spec, const MarchSummary& s) {
+  std::ostringstream os;
+  os << "case: " << spec.path << "\nanalysis: march, " << (s.completed ? "completed" : "stopped")
+     << " at t = " << s.time << " s (" << s.steps << " steps, "
+     << s.last.azimuth / (2.0 * M_PI) << " revolutions)\n";
+  if (!s.message.empty()) os << "  stopped: " << s.message << "\n";
+  os << "  Newton: " << s.newton_iterations << " iterations ("
+     << (s.steps ? static_cast<double>(s.newton_iterations) / s.steps : 0.0) << " per step), "
+     << s.factorizations << " factorizations, " << s.cut_steps << " cut steps; " << s.seconds
+     << " s compute (" << (s.steps ? 1e3 * s.seconds / s.steps : 0.0) << " ms per step)\n";
+  os << "  final Omega " << s.last.omega << " rad/s\n";
+  os << "  blade   tip axial [m]   tip lag [m]    tip flap [m]   root force x/y/z [N]            root moment x/y/z [N m]\n";
+  os << std::scientific << std::setprecision(4);
+  for (Eigen::Index b = 0; b < s.last.tip_deflection.rows(); ++b) {
+    os << "  " << std::setw(5) << b + 1;
+    for (int k = 0; k < 3; ++k) os << "  " << std::setw(12) << s.last.tip_deflection(b, k);
+    for (int k = 0; k < 6; ++k) os << "  " << std::setw(11) << s.last.root_loads(b, k);
+    os << "\n";
+  }
+  return os.str();
+}
+
+}  // namespace colibri
