@@ -20,7 +20,8 @@ std::string describe(const H5::Exception& e) {
   const std::size_t start = desc.find(key);
   if (start != std::string::npos) {
     const std::size_t end = desc.find('\'', start + key.size());
-    desc = desc.substr(start + key.size(), end == std::string::npos ? end : end - start - key.size());
+    const std::size_t len = end == std::string::npos ? end : end - start - key.size();
+    desc = desc.substr(start + key.size(), len);
   }
   std::replace(desc.begin(), desc.end(), '\n', ' ');
   const std::string call = e.getDetailMsg();
