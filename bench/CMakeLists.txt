@@ -1,3 +1,5 @@
-add_executable(bench_fan_plot bench_fan_plot.cpp)
-target_compile_options(bench_fan_plot PRIVATE ${COLIBRI_WARNINGS})
-target_link_libraries(bench_fan_plot PRIVATE colibri_core)
+foreach(name bench_fan_plot bench_march)
+  add_executable(${name} ${name}.cpp)
+  target_compile_options(${name} PRIVATE ${COLIBRI_WARNINGS})
+  target_link_libraries(${name} PRIVATE colibri_core)
+endforeach()

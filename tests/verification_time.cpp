@@ -2,9 +2,10 @@
 // - the frequency of a small free vibration (fit of the time response, zero crossings)
 //   agrees with the eigen analysis of the same model within 1e-4 relative;
 // - the observed order of accuracy in displacement is at least 1.9 for a large-amplitude
-//   (nonlinear) rotating free vibration, over four step sizes, against a reference at a
-//   256 times smaller step (the flap displacement: the unresolved axial vibration the launch
-//   excites, about 1e-6 m, is not the scheme's truncation error), for rho_inf 0, 0.5, 0.8.
+//   (nonlinear) rotating free vibration, over four step sizes (0.01 s / 2^j, 85 to 680 steps
+//   per flap period), against a reference at 0.01 s / 512, for rho_inf 0, 0.5, 0.8; the
+//   error is the largest over 16 instants of the flap displacement (the unresolved axial
+//   vibration the launch excites, about 1e-6 m, is not the scheme's truncation error).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -119,6 +120,9 @@ TEST(GeneralizedAlpha, SecondOrderInDisplacementForNonlinearFreeVibration) {
     start.nodes[i].w = v0.segment<3>(k + 3);
   }
   for (double rho : {0.0, 0.5, 0.8}) {
+  // The flap displacement of the tip at t = 0.04 k s (k = 1..16), the common samples of
+  // every step size; the error is the largest over them (one instant alone can sit where
+  // the phase error crosses zero).
   auto run = [&](double h) {
     State state = start;
     GeneralizedAlphaOptions opt;
@@ -127,18 +131,23 @@ TEST(GeneralizedAlpha, SecondOrderInDisplacementForNonlinearFreeVibration) {
     GeneralizedAlpha integrator(model, opt);
     const TimeData data = constant_speed(*s.rotor, omega);
     EXPECT_TRUE(integrator.initialize(state, data));
-    const int steps = static_cast<int>(std::lround(0.64 / h));
-    for (int n = 0; n < steps; ++n) EXPECT_TRUE(integrator.step(state, h, data).converged);
-    return Vec3(state.nodes[static_cast<size_t>(tip)].x);
+    const int per_sample = static_cast<int>(std::lround(0.04 / h));
+    Eigen::VectorXd z(16);
+    for (int k = 0; k < 16; ++k) {
+      for (int n = 0; n < per_sample; ++n) EXPECT_TRUE(integrator.step(state, h, data).converged);
+      z[k] = state.nodes[static_cast<size_t>(tip)].x.z();
+    }
+    return z;
   };
-  const Vec3 x0 = s.state.nodes[static_cast<size_t>(tip)].x;
-  const Vec3 reference = run(0.01 / 256.0);
-  EXPECT_GT((reference - x0).norm(), 0.5);  // the motion is large
+  const Eigen::VectorXd reference = run(0.01 / 512.0);
+  EXPECT_GT((reference.array() - s.state.nodes[static_cast<size_t>(tip)].x.z()).abs().maxCoeff(),
+            0.5);  // the motion is large
   double err[4];
-  for (int j = 0; j < 4; ++j) err[j] = std::abs(run(0.01 / (1 << j)).z() - reference.z());
+  for (int j = 0; j < 4; ++j)
+    err[j] = (run(0.01 / (1 << j)) - reference).lpNorm<Eigen::Infinity>();
   for (int j = 0; j < 3; ++j)
     EXPECT_GE(std::log2(err[j] / err[j + 1]), 1.9) << "errors " << err[j] << " " << err[j + 1];
-  std::printf("rho_inf %.1f: tip flap errors at h = 0.01/2^j: %.3e %.3e %.3e %.3e m\n", rho,
+  std::printf("rho_inf %.1f: max tip flap errors at h = 0.01/2^j: %.3e %.3e %.3e %.3e m\n", rho,
               err[0], err[1], err[2], err[3]);
   }
 }

@@ -3,7 +3,10 @@
 //   colibri check CASE
 //   colibri template
 // Exit status: 0 success, 1 an analysis failed (results so far are kept), 2 bad input.
+#include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <cstdlib>
 #include <cstring>
 #include <iostream>
@@ -14,8 +17,10 @@
 #include <slepcsys.h>
 
 #include "analysis/run_case.hpp"
+#include "analysis/time_march.hpp"
 #include "io/case_reader.hpp"
 #include "io/input_error.hpp"
+#include "io/history_writer.hpp"
 #include "io/results_writer.hpp"
 #include "io/summary.hpp"
 
@@ -33,10 +38,53 @@ int usage_error(const std::string& what) {
   return 2;
 }
 
+// A time march: records go to the HDF5 history file as they come (flushed every
+// march.flush_every records); a progress line every half second.
+int run_march(const colibri::CaseSpec& spec, const std::string& output, const std::string& summary,
+              bool quiet) {
+  std::unique_ptr<colibri::HistoryWriter> writer;
+  auto wall0 = std::chrono::steady_clock::now();
+  auto last_print = wall0;
+  auto on_start = [&](const std::vector<std::vector<int>>& blade_nodes) {
+    if (!output.empty())
+      writer = std::make_unique<colibri::HistoryWriter>(output, spec.path, spec.text, blade_nodes,
+                                                        spec.march.flush_every);
+  };
+  long iterations = 0;
+  auto observer = [&](const colibri::TimeRecord& r, int step, int total) {
+    if (writer) writer->append(r);
+    iterations += r.newton_iterations;
+    if (quiet) return;
+    const auto now = std::chrono::steady_clock::now();
+    if (step != total && std::chrono::duration<double>(now - last_print).count() < 0.5) return;
+    last_print = now;
+    const double elapsed = std::chrono::duration<double>(now - wall0).count();
+    const double left = step > 0 ? elapsed * (total - step) / step : 0.0;
+    std::fprintf(stderr, "t %.4g s  step %d/%d  rev %.2f  Omega %.4g rad/s  tip flap %.4g m  "
+                 "Newton %d  ETA %.1f s\n", r.time, step, total, r.azimuth / (2.0 * M_PI), r.omega,
+                 r.tip_deflection.rows() ? r.tip_deflection(0, 2) : 0.0, r.newton_iterations, left);
+  };
+  const colibri::MarchSummary result = colibri::run_march(spec, on_start, observer);
+  if (writer) writer->close();
+  std::cout << colibri::march_summary_table(spec, result);
+  if (!summary.empty()) {
+    std::ofstream out(summary);
+    out << colibri::march_summary_json(spec, result);
+    if (!out) throw std::runtime_error("cannot write the summary file '" + summary + "'");
+  }
+  if (!result.completed) {
+    std::cerr << "error: the time march stopped at t = " << result.time << " s: " << result.message << "\n";
+    if (writer) std::cerr << "the records up to then are in " << output << "\n";
+    return 1;
+  }
+  return 0;
+}
+
 int run(const std::string& case_path, std::string output, const std::string& summary,
         bool quiet) {
   const colibri::CaseSpec spec = colibri::read_case(case_path);
   if (output.empty()) output = spec.output;
+  if (spec.analysis == "march") return run_march(spec, output, summary, quiet);
   std::unique_ptr<colibri::ResultsWriter> writer;
   if (!output.empty())
     writer = std::make_unique<colibri::ResultsWriter>(output, spec.path, spec.text, spec.analysis);

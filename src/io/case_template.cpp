@@ -15,10 +15,29 @@ std::string case_template() {
 
 title: "Two-station rotating cantilever"  # optional text, default ""
 
-analysis: fan_plot   # required: equilibrium | eigen | fan_plot
+analysis: fan_plot   # required: equilibrium | eigen | fan_plot | march
                      #   equilibrium: static equilibrium in the rotating hub frame at omega
                      #   eigen:       equilibrium at omega, then the modes about it
                      #   fan_plot:    eigen at every rotor speed of the sweep
+                     #   march:       time integration under the speed history `speed`
+                     #                (keys `speed` and `march`, accepted only then):
+# speed:             # march only, required there: rotor speed history Omega(t)
+#   profile: constant  # constant | ramp | spin_up, default constant
+#                      #   ramp: Omega = omega t / time, then omega
+#                      #   spin_up: (omega/time) (t - (time/2 pi) sin(2 pi t/time)), then omega
+#   omega: 6.0       # rad/s, >= 0, required: the constant or final rotor speed
+#   time: 15.0       # s, > 0, required by ramp and spin_up (not accepted by constant)
+# march:             # march only, required there
+#   t_end: 25.0      # s, > 0, required: end time
+#   dt: 0.005        # s, in (0, t_end], required: time step (at most 1e8 steps)
+#   rho_inf: 0.8     # 0..1, default 0.8: spectral radius at infinite frequency (1: no
+#                    # numerical dissipation, 0: the most)
+#   start: equilibrium  # equilibrium | rest, default equilibrium: start from the static
+#                    # equilibrium at the t = 0 speed and loads, or from the blade at rest
+#   output_every: 1  # integer >= 1, default 1: steps between recorded instants
+#   flush_every: 100 # integer >= 1, default 100: records between HDF5 flushes
+#   tolerance: 1.0e-10  # dimensionless, in (0, 0.01], default 1e-10: Newton tolerance on
+#                    # position increments relative to the model size
 
 # omega: 0.0         # rad/s, >= 0, default 0: rotor speed (equilibrium and eigen only;
                      # a fan_plot takes its speeds from sweep)
@@ -91,6 +110,12 @@ loads:               # optional list, default none: dead (fixed-direction) loads
   - r: 10.0          # m, 0..length, required: span station (the load goes to the nearest node)
     force: [0.0, 0.0, 0.0]   # N, default [0, 0, 0]
     moment: [0.0, 0.0, 0.0]  # N m, default [0, 0, 0]
+    history:         # optional, default constant: time history multiplying the load
+      type: constant # constant | harmonic | pulse (required when history is given)
+      # frequency: 12.0  # rad/s, >= 0: harmonic cos(frequency t + phase) (harmonic only)
+      # phase_deg: 0.0   # deg, default 0 (harmonic only)
+      # t_on: 0.0        # s, >= 0: pulse on for t_on <= t < t_off (pulse only, required)
+      # t_off: 0.1       # s, > t_on (pulse only, required)
 
 equilibrium:         # optional: Newton with continuation on the load factor
   steps: 1           # integer >= 1, default 1: initial number of continuation steps

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <limits>
@@ -69,6 +70,17 @@ void write_records(H5::DataSet& d, const H5::PredType& type, hsize_t row0, hsize
   file_space.selectHyperslab(H5S_SELECT_SET, count.data(), start.data());
   H5::DataSpace mem_space(rank, count.data());
   d.write(data, type, mem_space, file_space);
+}
+
+// The shortest of %.15g, %.16g, %.17g that reads back to `x` (0.005, not 0.0050000000000000001).
+std::string shortest_text(double x) {
+  char text[32];
+  for (int digits = 15; digits < 17; ++digits) {
+    std::snprintf(text, sizeof text, "%.*g", digits, x);
+    if (std::strtod(text, nullptr) == x) return text;
+  }
+  std::snprintf(text, sizeof text, "%.17g", x);
+  return text;
 }
 
 std::string xml_escape(const std::string& s) {
@@ -383,9 +395,8 @@ void HistoryWriter::Impl::write_xdmf() const {
       "<Xdmf Version=\"3.0\">\n"
       "  <Domain>\n"
       "    <Grid Name=\"blades\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-  char value[32];
   for (int k = 0; k < written; ++k) {
-    std::snprintf(value, sizeof value, "%.17g", written_time[static_cast<std::size_t>(k)]);
+    const std::string value = shortest_text(written_time[static_cast<std::size_t>(k)]);
     const std::string rec = std::to_string(k);
     text += "      <Grid Name=\"record " + rec + "\" GridType=\"Uniform\">\n"
             "        <Time Value=\"" + value + "\"/>\n" + topology +

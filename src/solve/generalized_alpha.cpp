@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "math/rotation.hpp"
@@ -42,6 +43,28 @@ GeneralizedAlpha::GeneralizedAlpha(const Model& model, const GeneralizedAlphaOpt
   scratch_ = a_start_ = vdot_start_ = Eigen::VectorXd::Zero(n);
 }
 
+// Starting procedure (Arnold and Bruls 2007, sec. 4): second order in all variables needs
+// a_0 = vdot(t_0 + (alpha_m - alpha_f) h), not vdot_0. The jerk comes from an auxiliary step
+// of h/100 (whose own a_0 = vdot_0 error is 100 times smaller); the state is then restored.
+void GeneralizedAlpha::start_accelerations(State& state, double h, const TimeData& data,
+                                           StepStatus& status) {
+  needs_start_ = false;
+  const double delta = alpha_m_ - alpha_f_;
+  if (delta == 0.0) return;
+  const double hs = 1e-2 * h;
+  start_.time = state.time;
+  start_.nodes = state.nodes;
+  a_start_ = a_base_;
+  vdot_start_ = vdot_base_;
+  const bool ok = attempt(state, hs, data, status);
+  const Eigen::VectorXd& vdot_s = vdot_;  // vdot at t_0 + hs
+  if (ok) a_base_ = vdot_start_ + delta * h * (vdot_s - vdot_start_) / hs;
+  state.time = start_.time;
+  state.nodes = start_.nodes;
+  vdot_base_ = vdot_start_;
+  if (!ok) a_base_ = a_start_;
+}
+
 bool GeneralizedAlpha::initialize(State& state, const TimeData& data) {
   state.frame = data.frame(state.time);
   state.load_factor = data.load_factor(state.time);
@@ -59,6 +82,7 @@ bool GeneralizedAlpha::initialize(State& state, const TimeData& data) {
   }
   gather(model_, state, scratch_, vdot_base_);
   a_base_ = vdot_base_;
+  needs_start_ = true;
   return true;
 }
 
@@ -91,7 +115,9 @@ bool GeneralizedAlpha::attempt(State& state, double h, const TimeData& data, Ste
   state.time = t;
   state.frame = data.frame(t);
   state.load_factor = data.load_factor(t);
-  vdot_ = vdot_base_;  // predictor: the last acceleration
+  // Predictor: the last accelerations. (Extrapolating them from two steps was tried: with
+  // lightly damped axial modes rattling at a few steps per period it predicts worse.)
+  vdot_ = vdot_base_;
   update_kinematics(state, h);
 
   const double scale = (1.0 - alpha_f_) / (1.0 - alpha_m_);
@@ -119,10 +145,21 @@ bool GeneralizedAlpha::attempt(State& state, double h, const TimeData& data, Ste
     update_kinematics(state, h);
     ++status.iterations;
     const double change = dq_per_dvdot * dv_.lpNorm<Eigen::Infinity>();
-    if (change <= opt_.tolerance * length_scale_) return true;
-    // Slow convergence with an old factorization: rebuild it.
-    if (change > 0.25 * previous) {
-      if (refactored_this_step && change > previous) return false;
+    // Stopping test on the error, not the last correction: with a reused (inexact) matrix
+    // Newton contracts linearly at theta = change / previous, and the error left is about
+    // change theta / (1 - theta) (Hairer and Wanner, Solving ODEs II, sec. IV.8). On the
+    // first iteration theta is unknown: only a correction far below the tolerance ends it.
+    const double theta = change / previous;
+    const double tol = opt_.tolerance * length_scale_;
+    // A correction at the rounding level of the positions always ends it (theta is noise there).
+    const double rounding = 64.0 * std::numeric_limits<double>::epsilon() * length_scale_;
+    if (change <= rounding) return true;
+    if (it == 0 ? change <= 1e-2 * tol
+                : (theta < 1.0 && change * std::min(1.0, theta / (1.0 - theta)) <= tol))
+      return true;
+    // Slow with a reused matrix: rebuild it. Diverging with a fresh one: give up (cut h).
+    if (theta > 0.5) {
+      if (refactored_this_step && theta >= 1.0) return false;
       factor_valid_ = false;
     }
     previous = change;
@@ -132,6 +169,7 @@ bool GeneralizedAlpha::attempt(State& state, double h, const TimeData& data, Ste
 
 StepStatus GeneralizedAlpha::step(State& state, double h, const TimeData& data) {
   StepStatus status;
+  if (needs_start_) start_accelerations(state, h, data, status);
   start_.time = state.time;
   start_.nodes = state.nodes;
   a_start_ = a_base_;

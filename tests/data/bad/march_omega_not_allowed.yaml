@@ -1,0 +1,21 @@
+# Bad case: omega given with analysis march.
+# expect-line: 5
+# expect-key: omega
+analysis: march
+omega: 6.0  # <- error
+speed: {omega: 6.0}
+march: {t_end: 1.0, dt: 0.01}
+rotor:
+  blade:
+    length: 10.0
+    elements: 8
+    sections:
+      - EA: 1.0e9
+        GA_lag: 3.0e8
+        GA_flap: 3.0e8
+        GJ: 2.0e5
+        EI_flap: 1.0e5
+        EI_lag: 2.0e6
+        mass: 10.0
+        inertia_flap: 0.01
+        inertia_lag: 0.2

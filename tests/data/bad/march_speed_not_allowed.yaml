@@ -1,0 +1,19 @@
+# Bad case: a speed history with a static analysis.
+# expect-line: 5
+# expect-key: speed
+analysis: eigen
+speed: {omega: 6.0}  # <- error
+rotor:
+  blade:
+    length: 10.0
+    elements: 8
+    sections:
+      - EA: 1.0e9
+        GA_lag: 3.0e8
+        GA_flap: 3.0e8
+        GJ: 2.0e5
+        EI_flap: 1.0e5
+        EI_lag: 2.0e6
+        mass: 10.0
+        inertia_flap: 0.01
+        inertia_lag: 0.2
