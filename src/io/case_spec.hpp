@@ -73,7 +73,7 @@ struct MarchSpec {
   std::string start = "equilibrium";  // equilibrium (at the t = 0 speed and loads) | rest
   int output_every = 1;        // steps between records
   int flush_every = 100;       // records between HDF5 flushes
-  double tolerance = 1e-10;    // Newton, on position increments relative to the model size
+  double tolerance = 1e-8;     // Newton, on the position error relative to the model size
 };
 
 struct EquilibriumSpec {

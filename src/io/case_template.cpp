@@ -36,8 +36,8 @@ analysis: fan_plot   # required: equilibrium | eigen | fan_plot | march
 #                    # equilibrium at the t = 0 speed and loads, or from the blade at rest
 #   output_every: 1  # integer >= 1, default 1: steps between recorded instants
 #   flush_every: 100 # integer >= 1, default 100: records between HDF5 flushes
-#   tolerance: 1.0e-10  # dimensionless, in (0, 0.01], default 1e-10: Newton tolerance on
-#                    # position increments relative to the model size
+#   tolerance: 1.0e-8   # dimensionless, in (0, 0.01], default 1e-8: Newton tolerance on
+#                    # the position error relative to the model size
 
 # omega: 0.0         # rad/s, >= 0, default 0: rotor speed (equilibrium and eigen only;
                      # a fan_plot takes its speeds from sweep)
