@@ -18,7 +18,7 @@ endif()
 
 # The six chosen numerical libraries (../shared/deps.md), plus yaml-cpp and nlohmann_json.
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(SUNDIALS 6.4 REQUIRED COMPONENTS ida kinsol nvecserial sunmatrixsparse sunlinsolklu)
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS ida kinsol nvecserial sunmatrixdense sunlinsoldense sunmatrixsparse sunlinsolklu)
 find_package(MPI REQUIRED COMPONENTS C CXX)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(PETSc REQUIRED IMPORTED_TARGET PETSc>=3.18)
@@ -45,7 +45,8 @@ target_include_directories(colibri_core PUBLIC ${CMAKE_SOURCE_DIR}/src)
 target_compile_options(colibri_core PRIVATE ${COLIBRI_WARNINGS})
 target_link_libraries(colibri_core PUBLIC
   Eigen3::Eigen
-  SUNDIALS::ida SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu
+  SUNDIALS::ida SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
+  SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu
   PkgConfig::SLEPc PkgConfig::PETSc MPI::MPI_CXX
   GSL::gsl hdf5::hdf5_cpp hdf5::hdf5 yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_definitions(colibri_core PUBLIC COLIBRI_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

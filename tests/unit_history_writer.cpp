@@ -4,10 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <H5Cpp.h>
+#include <fcntl.h>
+#include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <csignal>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -179,8 +182,8 @@ void expect_records(const H5::H5File& f, int n) {
   }
 }
 
-// The sidecar lists exactly n records, each with its time, and refers to the HDF5 file by
-// its name alone (so the pair can be moved together).
+// The sidecar lists exactly n records, each with its time and its slab of /history/positions,
+// and refers to the HDF5 file by its name alone (so the pair can be moved together).
 void expect_xdmf(const TempFile& file, int n) {
   const std::string x = read_text(file.xmf());
   ASSERT_FALSE(x.empty()) << file.xmf();
@@ -192,19 +195,43 @@ void expect_xdmf(const TempFile& file, int n) {
   EXPECT_EQ(count_of(x, "<DataItem"), count_of(x, "</DataItem>"));
   EXPECT_EQ(x.substr(x.size() - 8), "</Xdmf>\n");
   const std::string name = fs::path(file.path()).filename().string();
-  EXPECT_EQ(count_of(x, ">" + name + ":/history/positions</DataItem>"),
-            static_cast<std::size_t>(n));
+  EXPECT_EQ(count_of(x, ">" + name + ":/history/positions|"), static_cast<std::size_t>(n));
   EXPECT_EQ(x.find(fs::path(file.path()).parent_path().string() + "/"), std::string::npos)
       << "the sidecar should name the HDF5 file without its directory";
-  if (n > 0) {
-    EXPECT_NE(x.find("Dimensions=\"" + std::to_string(n) + " 5 3\""), std::string::npos);
-    EXPECT_NE(x.find("<Time Value=\"0.001\"/>"), std::string::npos);
-    // Record n-1: its slab starts at row n-1.
-    EXPECT_NE(x.find(">" + std::to_string(n - 1) + " 0 0 1 1 1 1 5 3<"), std::string::npos);
-    EXPECT_NE(x.find("TopologyType=\"Polyline\" NumberOfElements=\"2\" NodesPerElement=\"3\""),
-              std::string::npos);
-    EXPECT_NE(x.find(">0 1 2 0 3 4</DataItem>"), std::string::npos);
+  const std::string key = "<Time Value=\"";
+  std::size_t at = 0;
+  for (int k = 0; k < n; ++k) {
+    // Record k: its time, read back exactly, and the slab start (k, 0, 0), stride 1, count
+    // (1, 5, 3) of the (k + 1, 5, 3) records that are on disk with it.
+    at = x.find(key, at);
+    ASSERT_NE(at, std::string::npos) << "record " << k;
+    at += key.size();
+    EXPECT_EQ(std::strtod(x.c_str() + at, nullptr), make_record(k).time) << "record " << k;
+    const std::string slab = ":/history/positions|" + std::to_string(k) + " 0 0:1 1 1:1 5 3:" +
+                             std::to_string(k + 1) + " 5 3</DataItem>";
+    EXPECT_EQ(count_of(x, slab), 1u) << slab;
   }
+  EXPECT_EQ(count_of(x, "TopologyType=\"Polyline\" NumberOfElements=\"2\" NodesPerElement=\"3\""),
+            static_cast<std::size_t>(n));
+  EXPECT_EQ(count_of(x, ">0 1 2 0 3 4</DataItem>"), static_cast<std::size_t>(n));
+}
+
+// A second, read-only handle on a file that a HistoryWriter of this process has open: HDF5
+// refuses to reopen an open file with another file-locking setting than the writer's.
+H5::H5File open_beside_writer(const std::string& path) {
+  H5::FileAccPropList access;
+  H5Pset_file_locking(access.getId(), false, true);
+  return H5::H5File(path, H5F_ACC_RDONLY, H5::FileCreatPropList::DEFAULT, access);
+}
+
+// True when another open file description can take a shared lock on `path`, as a reader's
+// H5Fopen does: the writer holds no exclusive lock.
+bool readers_can_lock(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) return false;
+  const bool ok = ::flock(fd, LOCK_SH | LOCK_NB) == 0;
+  ::close(fd);
+  return ok;
 }
 
 // First in the file, so that the parent process has opened no HDF5 file when it forks. The
@@ -283,8 +310,9 @@ TEST(HistoryWriter, OnlyFlushedRecordsAreOnDiskBeforeClose) {
     for (int k = 0; k < 25; ++k) w.append(make_record(k));
     EXPECT_EQ(w.records_written(), 20);
     EXPECT_EQ(w.records_buffered(), 5);
+    EXPECT_TRUE(readers_can_lock(file.path()));  // h5py can read a running march
     {
-      H5::H5File f(file.path(), H5F_ACC_RDONLY);
+      H5::H5File f = open_beside_writer(file.path());
       EXPECT_EQ(dims_of(f.openDataSet("/history/time")), (std::vector<hsize_t>{20}));
     }
     fs::copy_file(file.path(), copy.path(), fs::copy_options::overwrite_existing);
@@ -305,7 +333,7 @@ TEST(HistoryWriter, ExplicitFlushAndEmptyFile) {
   HistoryWriter w(file.path(), "c.yaml", "", kBladeNodes, 10);
   expect_xdmf(file, 0);
   {
-    H5::H5File f(file.path(), H5F_ACC_RDONLY);
+    H5::H5File f = open_beside_writer(file.path());
     EXPECT_EQ(dims_of(f.openDataSet("/history/time")), (std::vector<hsize_t>{0}));
     EXPECT_FALSE(f.openGroup("/history").nameExists("positions"));
   }

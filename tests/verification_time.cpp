@@ -3,7 +3,7 @@
 //   agrees with the eigen analysis of the same model within 1e-4 relative;
 // - the observed order of accuracy in displacement is at least 1.9 for a large-amplitude
 //   (nonlinear) rotating free vibration, over four step sizes (0.01 s / 2^j, 85 to 680 steps
-//   per flap period), against a reference at 0.01 s / 512, for rho_inf 0, 0.5, 0.8; the
+//   per flap period), against SUNDIALS IDA at rtol 1e-11, for rho_inf 0, 0.5, 0.8; the
 //   error is the largest over 16 instants of the flap displacement (the unresolved axial
 //   vibration the launch excites, about 1e-6 m, is not the scheme's truncation error).
 #include <gtest/gtest.h>
@@ -14,6 +14,7 @@
 
 #include "beam_cases.hpp"
 #include "solve/generalized_alpha.hpp"
+#include "solve/ida_integrator.hpp"
 
 using namespace colibri;
 
@@ -119,6 +120,22 @@ TEST(GeneralizedAlpha, SecondOrderInDisplacementForNonlinearFreeVibration) {
     start.nodes[i].v = v0.segment<3>(k);
     start.nodes[i].w = v0.segment<3>(k + 3);
   }
+  // Reference: SUNDIALS IDA (variable order and step) at tight tolerances.
+  Eigen::VectorXd reference(16);
+  {
+    IdaIntegrator ida(model, constant_speed(*s.rotor, omega), 1e-11, 1e-12);
+    ASSERT_TRUE(ida.initialize(start)) << ida.message();
+    State out = start;
+    for (int k = 0; k < 16; ++k) {
+      ASSERT_TRUE(ida.advance(0.04 * (k + 1), out)) << ida.message();
+      reference[k] = out.nodes[static_cast<size_t>(tip)].x.z();
+    }
+    {
+      const IdaStatistics st = ida.statistics();
+      std::printf("IDA reference: %ld steps, %ld residuals, %ld Jacobians, last order %d\n",
+                  st.steps, st.residual_evaluations, st.jacobian_evaluations, st.last_order);
+    }
+  }
   for (double rho : {0.0, 0.5, 0.8}) {
   // The flap displacement of the tip at t = 0.04 k s (k = 1..16), the common samples of
   // every step size; the error is the largest over them (one instant alone can sit where
@@ -139,7 +156,6 @@ TEST(GeneralizedAlpha, SecondOrderInDisplacementForNonlinearFreeVibration) {
     }
     return z;
   };
-  const Eigen::VectorXd reference = run(0.01 / 512.0);
   EXPECT_GT((reference.array() - s.state.nodes[static_cast<size_t>(tip)].x.z()).abs().maxCoeff(),
             0.5);  // the motion is large
   double err[4];
@@ -147,6 +163,10 @@ TEST(GeneralizedAlpha, SecondOrderInDisplacementForNonlinearFreeVibration) {
     err[j] = (run(0.01 / (1 << j)) - reference).lpNorm<Eigen::Infinity>();
   for (int j = 0; j < 3; ++j)
     EXPECT_GE(std::log2(err[j] / err[j + 1]), 1.9) << "errors " << err[j] << " " << err[j + 1];
+  // Two routes, one answer: at a 256 times finer step the two integrators agree.
+  if (rho == 0.8) {
+    EXPECT_LT((run(0.01 / 256.0) - reference).lpNorm<Eigen::Infinity>(), 1e-7);
+  }
   std::printf("rho_inf %.1f: max tip flap errors at h = 0.01/2^j: %.3e %.3e %.3e %.3e m\n", rho,
               err[0], err[1], err[2], err[3]);
   }

@@ -144,7 +144,7 @@ struct HistoryWriter::Impl {
   // per append afterwards).
   std::vector<double> time, omega, azimuth, tip, loads, positions;
   std::vector<int> newton, factorizations, substeps;
-  std::vector<double> written_time;     // /history/time of the records on disk, for the sidecar
+  std::string xdmf_grids;               // the sidecar's <Grid> of every record on disk
 
   H5::Group history;
   H5::DataSet d_time, d_omega, d_azimuth, d_newton, d_factorizations, d_substeps;
@@ -153,6 +153,7 @@ struct HistoryWriter::Impl {
 
   void check_shapes(const TimeRecord& r) const;
   void write_buffered();
+  void add_xdmf_grids();
   void write_xdmf() const;
 };
 
@@ -198,8 +199,16 @@ HistoryWriter::HistoryWriter(const std::string& path, const std::string& case_pa
   m.flush_every = flush_every;
 
   H5::Exception::dontPrint();
+  // No file lock: HDF5 1.10 otherwise holds an exclusive lock while the file is open, and
+  // h5py, ParaView or postproc/time_history.py could not read the history of a running march.
+  // Made before the try block: closing it (an HDF5 call) would clear the error stack that
+  // describe() reads.
+  H5::FileAccPropList access;
+#if H5_VERSION_GE(1, 10, 7)
+  H5Pset_file_locking(access.getId(), false, true);
+#endif
   try {
-    m.file = H5::H5File(path, H5F_ACC_TRUNC);
+    m.file = H5::H5File(path, H5F_ACC_TRUNC, H5::FileCreatPropList::DEFAULT, access);
     m.open = true;
     H5::Group root = m.file.openGroup("/");
     write_attr(root, "format", std::string("colibri-history"));
@@ -372,45 +381,49 @@ void HistoryWriter::flush() {
                              std::to_string(m.written + m.buffered - 1) +
                              " to time-history file '" + m.path + "': " + describe(e));
   }
-  m.written_time.insert(m.written_time.end(), m.time.begin(), m.time.begin() + m.buffered);
+  m.add_xdmf_grids();
   m.written += m.buffered;
   m.buffered = 0;
   // After H5Fflush: the sidecar never lists a record that is not on disk yet.
   m.write_xdmf();
 }
 
+// Appends the <Grid> of each buffered record (records written .. written + buffered - 1, just
+// flushed) to xdmf_grids. Its geometry is the slab (k, all nodes, xyz) of /history/positions,
+// in XDMF 3's heavy-data syntax "file:dataset|start:stride:count:dataspace dimensions". (The
+// ItemType="HyperSlab" DataItem of XDMF 2 is not read by ParaView's Xdmf3 readers: checked with
+// ParaView 5.11, the points come out empty.) The dataspace given is the k + 1 records that are
+// on disk whenever this Grid is, so the text of a Grid never changes once written.
+void HistoryWriter::Impl::add_xdmf_grids() {
+  const std::string nodes = std::to_string(n_nodes);
+  const std::string heavy = xml_escape(h5_name) + ":/history/positions|";
+  for (int i = 0; i < buffered; ++i) {
+    const std::string k = std::to_string(written + i);
+    const std::string k1 = std::to_string(written + i + 1);
+    xdmf_grids +=
+        "      <Grid Name=\"record " + k + "\" GridType=\"Uniform\">\n"
+        "        <Time Value=\"" + shortest_text(time[static_cast<std::size_t>(i)]) + "\"/>\n" +
+        topology +
+        "        <Geometry GeometryType=\"XYZ\">\n"
+        "          <DataItem Dimensions=\"1 " + nodes +
+        " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" + heavy + k + " 0 0:1 1 1:1 " +
+        nodes + " 3:" + k1 + " " + nodes + " 3</DataItem>\n"
+        "        </Geometry>\n"
+        "      </Grid>\n";
+  }
+}
+
 // Writes the whole sidecar to `xmf_path.tmp`, then renames it over `xmf_path`, so a reader (or
-// a run killed here) sees either the previous complete sidecar or the new one. The HDF5
-// dimensions are those on disk now; every Grid takes its record's slab of /history/positions.
+// a run killed here) sees either the previous complete sidecar or the new one, never a part.
 void HistoryWriter::Impl::write_xdmf() const {
-  const std::string n = std::to_string(written);
-  const std::string nodes = std::to_string(std::max<Eigen::Index>(n_nodes, 0));
-  const std::string positions = "<DataItem Dimensions=\"" + n + " " + nodes +
-                                " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" +
-                                xml_escape(h5_name) + ":/history/positions</DataItem>\n";
-  std::string text =
+  const std::string head =
       "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n"
-      "<!-- colibri time history: blades as polylines; heavy data in " + xml_escape(h5_name) +
-      " (docs/output.md) -->\n"
+      "<!-- colibri time history: the blades as polylines, one Grid per record on disk; heavy "
+      "data in " + xml_escape(h5_name) + " (docs/output.md) -->\n"
       "<Xdmf Version=\"3.0\">\n"
       "  <Domain>\n"
       "    <Grid Name=\"blades\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-  for (int k = 0; k < written; ++k) {
-    const std::string value = shortest_text(written_time[static_cast<std::size_t>(k)]);
-    const std::string rec = std::to_string(k);
-    text += "      <Grid Name=\"record " + rec + "\" GridType=\"Uniform\">\n"
-            "        <Time Value=\"" + value + "\"/>\n" + topology +
-            "        <Geometry GeometryType=\"XYZ\">\n"
-            "          <DataItem ItemType=\"HyperSlab\" Type=\"HyperSlab\" Dimensions=\"1 " +
-            nodes + " 3\">\n"
-            "            <DataItem Dimensions=\"3 3\" NumberType=\"Int\" Format=\"XML\">" + rec +
-            " 0 0 1 1 1 1 " + nodes + " 3</DataItem>\n"
-            "            " + positions +
-            "          </DataItem>\n"
-            "        </Geometry>\n"
-            "      </Grid>\n";
-  }
-  text +=
+  const std::string tail =
       "    </Grid>\n"
       "  </Domain>\n"
       "</Xdmf>\n";
@@ -420,7 +433,10 @@ void HistoryWriter::Impl::write_xdmf() const {
   if (f == nullptr) {
     throw std::runtime_error("cannot write XDMF file '" + tmp + "': " + std::strerror(errno));
   }
-  const bool wrote = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+  bool wrote = true;
+  for (const std::string* part : {&head, &xdmf_grids, &tail}) {
+    wrote = wrote && std::fwrite(part->data(), 1, part->size(), f) == part->size();
+  }
   const int write_errno = errno;
   if (std::fclose(f) != 0 || !wrote) {
     const int err = wrote ? errno : write_errno;
