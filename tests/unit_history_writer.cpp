@@ -1,10 +1,9 @@
 // HistoryWriter (HDF5 time history, incremental, with an XDMF sidecar): every dataset read back
 // with the HDF5 C++ API, shapes and values exact (the numbers are stored, not computed); what
 // is on disk between flushes, and after the writing process is killed with SIGKILL.
-#include <gtest/gtest.h>
-
 #include <H5Cpp.h>
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <sys/file.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -32,8 +31,7 @@ const std::vector<std::vector<int>> kBladeNodes = {{0, 1, 2}, {0, 3, 4}};  // sh
 class TempFile {
 public:
   explicit TempFile(const std::string& name)
-      : path_((fs::temp_directory_path() /
-               ("colibri_" + std::to_string(::getpid()) + "_" + name))
+      : path_((fs::temp_directory_path() / ("colibri_" + std::to_string(::getpid()) + "_" + name))
                   .string()) {
     remove_all();
   }
@@ -121,8 +119,11 @@ void expect_records(const H5::H5File& f, int n) {
   H5::Group h = f.openGroup("/history");
   const H5::PredType& dbl = H5::PredType::NATIVE_DOUBLE;
   const H5::PredType& integer = H5::PredType::NATIVE_INT;
-  for (const char* name : {"time", "omega", "azimuth", "newton_iterations", "factorizations",
-                           "substeps"}) {
+  int records = -1;
+  h.openAttribute("records").read(integer, &records);
+  EXPECT_EQ(records, n);
+  for (const char* name :
+       {"time", "omega", "azimuth", "newton_iterations", "factorizations", "substeps"}) {
     SCOPED_TRACE(name);
     H5::DataSet d = h.openDataSet(name);
     EXPECT_EQ(dims_of(d), (std::vector<hsize_t>{rows}));
@@ -207,8 +208,8 @@ void expect_xdmf(const TempFile& file, int n) {
     ASSERT_NE(at, std::string::npos) << "record " << k;
     at += key.size();
     EXPECT_EQ(std::strtod(x.c_str() + at, nullptr), make_record(k).time) << "record " << k;
-    const std::string slab = ":/history/positions|" + std::to_string(k) + " 0 0:1 1 1:1 5 3:" +
-                             std::to_string(k + 1) + " 5 3</DataItem>";
+    const std::string slab = ":/history/positions|" + std::to_string(k) +
+                             " 0 0:1 1 1:1 5 3:" + std::to_string(k + 1) + " 5 3</DataItem>";
     EXPECT_EQ(count_of(x, slab), 1u) << slab;
   }
   EXPECT_EQ(count_of(x, "TopologyType=\"Polyline\" NumberOfElements=\"2\" NodesPerElement=\"3\""),
@@ -367,8 +368,7 @@ TEST(HistoryWriter, BadArgumentsAreRejectedBeforeCreatingTheFile) {
   TempFile file("bad_args.h5");
   EXPECT_THROW(HistoryWriter(file.path(), "c.yaml", "", kBladeNodes, 0), std::invalid_argument);
   EXPECT_THROW(HistoryWriter(file.path(), "c.yaml", "", {}, 10), std::invalid_argument);
-  EXPECT_THROW(HistoryWriter(file.path(), "c.yaml", "", {{0, 1}, {2}}, 10),
-               std::invalid_argument);
+  EXPECT_THROW(HistoryWriter(file.path(), "c.yaml", "", {{0, 1}, {2}}, 10), std::invalid_argument);
   EXPECT_THROW(HistoryWriter(file.path(), "c.yaml", "", {{0, -1}}, 10), std::invalid_argument);
   EXPECT_FALSE(fs::exists(file.path()));
 }

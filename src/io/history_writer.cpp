@@ -87,12 +87,23 @@ std::string xml_escape(const std::string& s) {
   std::string out;
   for (char c : s) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      case '\'':
+        out += "&apos;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -130,7 +141,7 @@ std::string polyline_topology(const std::vector<std::vector<int>>& blade_nodes) 
 struct HistoryWriter::Impl {
   std::string path, xmf_path, h5_name;  // h5_name: file name only, as the sidecar refers to it
   std::vector<std::vector<int>> blade_nodes;
-  std::string topology;                 // XDMF <Topology> element, the same for every record
+  std::string topology;  // XDMF <Topology> element, the same for every record
   int flush_every = 1;
   H5::H5File file;
   bool open = false;
@@ -144,12 +155,12 @@ struct HistoryWriter::Impl {
   // per append afterwards).
   std::vector<double> time, omega, azimuth, tip, loads, positions;
   std::vector<int> newton, factorizations, substeps;
-  std::string xdmf_grids;               // the sidecar's <Grid> of every record on disk
+  std::string xdmf_grids;  // the sidecar's <Grid> of every record on disk
 
   H5::Group history;
   H5::DataSet d_time, d_omega, d_azimuth, d_newton, d_factorizations, d_substeps;
   H5::DataSet d_tip, d_loads, d_positions;
-  bool have_3d = false;                 // the (n, *, *) datasets exist
+  bool have_3d = false;  // the (n, *, *) datasets exist
 
   void check_shapes(const TimeRecord& r) const;
   void write_buffered();
@@ -221,6 +232,7 @@ HistoryWriter::HistoryWriter(const std::string& path, const std::string& case_pa
     write_attr(c, "colibri_version", std::string(COLIBRI_VERSION));
 
     m.history = m.file.createGroup("/history");
+    write_attr(m.history, "records", 0);
     const H5::PredType& dbl = H5::PredType::NATIVE_DOUBLE;
     const H5::PredType& integer = H5::PredType::NATIVE_INT;
     m.d_time = create_records(m.history, "time", dbl, {}, "s");
@@ -276,16 +288,18 @@ void HistoryWriter::Impl::check_shapes(const TimeRecord& r) const {
                   r.root_loads.rows() == blades && r.root_loads.cols() == 6 &&
                   r.positions.rows() == nodes && r.positions.cols() == 3;
   const std::string where = "time-history file '" + path + "', record " +
-                            std::to_string(written + buffered) + " (t = " +
-                            std::to_string(r.time) + " s): ";
+                            std::to_string(written + buffered) + " (t = " + std::to_string(r.time) +
+                            " s): ";
   if (!ok) {
     const std::string expected =
         n_blades >= 0 ? "the shapes of the first record, " : "consistent shapes, ";
-    throw std::invalid_argument(
-        where + "expected " + expected + "tip_deflection n_blades x 3, root_loads n_blades x 6, "
-        "positions n_nodes x 3 with n_blades = " + std::to_string(blades) + ", n_nodes = " +
-        std::to_string(nodes) + "; got tip_deflection " + count_of(r.tip_deflection) +
-        ", root_loads " + count_of(r.root_loads) + ", positions " + count_of(r.positions));
+    throw std::invalid_argument(where + "expected " + expected +
+                                "tip_deflection n_blades x 3, root_loads n_blades x 6, "
+                                "positions n_nodes x 3 with n_blades = " +
+                                std::to_string(blades) + ", n_nodes = " + std::to_string(nodes) +
+                                "; got tip_deflection " + count_of(r.tip_deflection) +
+                                ", root_loads " + count_of(r.root_loads) + ", positions " +
+                                count_of(r.positions));
   }
   if (n_blades >= 0) return;
   // The first record: check it against the blades given to the constructor.
@@ -365,6 +379,13 @@ void HistoryWriter::Impl::write_buffered() {
   write_records(d_loads, dbl, row0, rows, loads.data());
   write_records(d_positions, dbl, row0, rows, positions.data());
   file.flush(H5F_SCOPE_GLOBAL);
+  // The commit: /history@records changes only once the records are on disk, in a second flush
+  // that rewrites one small object header in place. A run killed during the first flush may
+  // leave longer datasets (rows that are partly written or still the NaN fill value), but
+  // @records still counts the complete ones.
+  const int records = written + buffered;
+  history.openAttribute("records").write(integer, &records);
+  file.flush(H5F_SCOPE_GLOBAL);
 }
 
 void HistoryWriter::flush() {
@@ -400,16 +421,17 @@ void HistoryWriter::Impl::add_xdmf_grids() {
   for (int i = 0; i < buffered; ++i) {
     const std::string k = std::to_string(written + i);
     const std::string k1 = std::to_string(written + i + 1);
-    xdmf_grids +=
-        "      <Grid Name=\"record " + k + "\" GridType=\"Uniform\">\n"
-        "        <Time Value=\"" + shortest_text(time[static_cast<std::size_t>(i)]) + "\"/>\n" +
-        topology +
-        "        <Geometry GeometryType=\"XYZ\">\n"
-        "          <DataItem Dimensions=\"1 " + nodes +
-        " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" + heavy + k + " 0 0:1 1 1:1 " +
-        nodes + " 3:" + k1 + " " + nodes + " 3</DataItem>\n"
-        "        </Geometry>\n"
-        "      </Grid>\n";
+    xdmf_grids += "      <Grid Name=\"record " + k +
+                  "\" GridType=\"Uniform\">\n"
+                  "        <Time Value=\"" +
+                  shortest_text(time[static_cast<std::size_t>(i)]) + "\"/>\n" + topology +
+                  "        <Geometry GeometryType=\"XYZ\">\n"
+                  "          <DataItem Dimensions=\"1 " +
+                  nodes + " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" + heavy + k +
+                  " 0 0:1 1 1:1 " + nodes + " 3:" + k1 + " " + nodes +
+                  " 3</DataItem>\n"
+                  "        </Geometry>\n"
+                  "      </Grid>\n";
   }
 }
 
@@ -419,7 +441,9 @@ void HistoryWriter::Impl::write_xdmf() const {
   const std::string head =
       "<?xml version=\"1.0\" encoding=\"utf-8\"?>\n"
       "<!-- colibri time history: the blades as polylines, one Grid per record on disk; heavy "
-      "data in " + xml_escape(h5_name) + " (docs/output.md) -->\n"
+      "data in " +
+      xml_escape(h5_name) +
+      " (docs/output.md) -->\n"
       "<Xdmf Version=\"3.0\">\n"
       "  <Domain>\n"
       "    <Grid Name=\"blades\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
@@ -462,17 +486,16 @@ void HistoryWriter::close() {
   }
   m.open = false;  // even if closing fails: a second close() must not retry
   try {
-    for (H5::DataSet* d : {&m.d_time, &m.d_omega, &m.d_azimuth, &m.d_newton,
-                           &m.d_factorizations, &m.d_substeps, &m.d_tip, &m.d_loads,
-                           &m.d_positions}) {
+    for (H5::DataSet* d : {&m.d_time, &m.d_omega, &m.d_azimuth, &m.d_newton, &m.d_factorizations,
+                           &m.d_substeps, &m.d_tip, &m.d_loads, &m.d_positions}) {
       d->close();
     }
     m.history.close();
     m.file.close();
   } catch (const H5::Exception& e) {
     if (!error) {
-      error = std::make_exception_ptr(std::runtime_error(
-          "cannot close time-history file '" + m.path + "': " + describe(e)));
+      error = std::make_exception_ptr(
+          std::runtime_error("cannot close time-history file '" + m.path + "': " + describe(e)));
     }
   }
   if (error) std::rethrow_exception(error);

@@ -26,9 +26,8 @@ public:
   // `flush_every` < 1, `blade_nodes` is empty, a blade has fewer than 2 nodes or a negative
   // index (before creating any file), and std::runtime_error naming the path and the reason
   // when the HDF5 file or the sidecar cannot be created.
-  HistoryWriter(const std::string& path, const std::string& case_path,
-                const std::string& case_text, const std::vector<std::vector<int>>& blade_nodes,
-                int flush_every);
+  HistoryWriter(const std::string& path, const std::string& case_path, const std::string& case_text,
+                const std::vector<std::vector<int>>& blade_nodes, int flush_every);
   ~HistoryWriter();  // calls close(), never throws
   HistoryWriter(HistoryWriter&&) noexcept;
   HistoryWriter& operator=(HistoryWriter&&) noexcept;
@@ -50,8 +49,8 @@ public:
   // Flushes and closes the file. Idempotent. Throws std::runtime_error on a failure.
   void close();
 
-  int records_written() const;  // records on disk (rows of /history/time)
-  int records_buffered() const; // appended, not yet written
+  int records_written() const;   // complete records on disk, /history@records
+  int records_buffered() const;  // appended, not yet written
   const std::string& path() const;
   const std::string& xdmf_path() const;
 
