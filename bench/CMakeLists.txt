@@ -1,4 +1,4 @@
-foreach(name bench_fan_plot bench_march)
+foreach(name bench_fan_plot bench_march bench_work_precision)
   add_executable(${name} ${name}.cpp)
   target_compile_options(${name} PRIVATE ${COLIBRI_WARNINGS})
   target_link_libraries(${name} PRIVATE colibri_core)

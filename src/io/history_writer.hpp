@@ -1,10 +1,12 @@
 // HDF5 time-history file of a time march (analysis "march"), written incrementally: records are
 // buffered and written every `flush_every` records to extendible datasets, then the file is
-// flushed (H5Fflush), so that a run killed at any moment leaves a file holding every record up
-// to the last flush. Beside it, an XDMF 3 sidecar (`run.h5` -> `run.xmf`) describes the blades
-// as polylines moving in time, for ParaView; it is rewritten after each flush and always lists
-// exactly the records on disk (or fewer, if the run is killed between the two).
-// Layout: docs/output.md, "Time-history file".
+// flushed (H5Fflush) and the count /history@records committed in a second flush, so that a run
+// killed at any moment leaves a file holding every record up to the last flush. Beside it, an
+// XDMF 3 sidecar (`run.h5` -> `run.xmf`) describes the blades as polylines moving in time, for
+// ParaView's Xdmf3 readers; it is rewritten (atomically) after each flush and lists exactly the
+// committed records (or fewer, if the run is killed between the two). The file is opened
+// without HDF5's file lock, so h5py, ParaView and postproc/time_history.py can read it while
+// the march runs. Layout and caveats: docs/output.md, "Time-history file".
 //
 // Uses the serial HDF5 C++ API (deps.md, pitfalls 1-3); H5Cpp.h stays in the .cpp.
 #pragma once
@@ -42,8 +44,11 @@ public:
   void append(const TimeRecord& r);
 
   // Writes the buffered records to the datasets (creating the three-dimensional ones at the
-  // first record), H5Fflush, then rewrites the XDMF sidecar. Throws std::runtime_error naming
-  // the file on an HDF5 or sidecar failure, std::logic_error after close().
+  // first record), H5Fflush, sets /history@records, H5Fflush, then rewrites the XDMF sidecar.
+  // Nothing buffered: only H5Fflush. Throws std::runtime_error naming the file on an HDF5 or
+  // sidecar failure (the records stay buffered if HDF5 failed), std::logic_error after close().
+  // A second HDF5 handle on the file in this process must also disable file locking
+  // (H5Pset_file_locking), or HDF5 refuses to open it; other processes need nothing.
   void flush();
 
   // Flushes and closes the file. Idempotent. Throws std::runtime_error on a failure.

@@ -23,6 +23,14 @@ struct JacobianCoefficients {
   double mass = 0.0;
 };
 
+// Energy and momenta of the model in the inertial frame (for conservation checks).
+struct EnergyBalance {
+  double kinetic = 0.0;                       // [J]
+  double strain = 0.0;                        // [J]
+  Vec3 linear_momentum = Vec3::Zero();        // [kg m/s], hub-frame components
+  Vec3 angular_momentum = Vec3::Zero();       // about the hub origin [kg m^2/s]
+};
+
 class Element {
 public:
   virtual ~Element() = default;
@@ -34,6 +42,10 @@ public:
   // Jacobian to *J (square, same size). Must not allocate.
   virtual void add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
                    Eigen::Ref<Eigen::MatrixXd>* J, const JacobianCoefficients& c) const = 0;
+
+  // Adds the element's kinetic and strain energy and momenta. Elements that store no
+  // energy (applied loads) add nothing.
+  virtual void add_energy(const State& state, EnergyBalance& balance) const {}
 };
 
 }  // namespace colibri

@@ -43,28 +43,6 @@ GeneralizedAlpha::GeneralizedAlpha(const Model& model, const GeneralizedAlphaOpt
   scratch_ = a_start_ = vdot_start_ = Eigen::VectorXd::Zero(n);
 }
 
-// Starting procedure (Arnold and Bruls 2007, sec. 4): second order in all variables needs
-// a_0 = vdot(t_0 + (alpha_m - alpha_f) h), not vdot_0. The jerk comes from an auxiliary step
-// of h/100 (whose own a_0 = vdot_0 error is 100 times smaller); the state is then restored.
-void GeneralizedAlpha::start_accelerations(State& state, double h, const TimeData& data,
-                                           StepStatus& status) {
-  needs_start_ = false;
-  const double delta = alpha_m_ - alpha_f_;
-  if (delta == 0.0) return;
-  const double hs = 1e-2 * h;
-  start_.time = state.time;
-  start_.nodes = state.nodes;
-  a_start_ = a_base_;
-  vdot_start_ = vdot_base_;
-  const bool ok = attempt(state, hs, data, status);
-  const Eigen::VectorXd& vdot_s = vdot_;  // vdot at t_0 + hs
-  if (ok) a_base_ = vdot_start_ + delta * h * (vdot_s - vdot_start_) / hs;
-  state.time = start_.time;
-  state.nodes = start_.nodes;
-  vdot_base_ = vdot_start_;
-  if (!ok) a_base_ = a_start_;
-}
-
 bool GeneralizedAlpha::initialize(State& state, const TimeData& data) {
   state.frame = data.frame(state.time);
   state.load_factor = data.load_factor(state.time);
@@ -81,8 +59,11 @@ bool GeneralizedAlpha::initialize(State& state, const TimeData& data) {
     state.nodes[i].wd = dv_.segment<3>(k + 3);
   }
   gather(model_, state, scratch_, vdot_base_);
+  // a_0 = vdot_0. Arnold and Bruls (2007, sec. 4) correct a_0 by (alpha_m - alpha_f) h
+  // times the jerk for full second order in the accelerations; tried here with the jerk of
+  // an auxiliary h/100 step, it made the positions no more accurate (the order tests pass
+  // either way) and, polluted by the stiff axial modes, raised the energy in the first step.
   a_base_ = vdot_base_;
-  needs_start_ = true;
   return true;
 }
 
@@ -169,7 +150,6 @@ bool GeneralizedAlpha::attempt(State& state, double h, const TimeData& data, Ste
 
 StepStatus GeneralizedAlpha::step(State& state, double h, const TimeData& data) {
   StepStatus status;
-  if (needs_start_) start_accelerations(state, h, data, status);
   start_.time = state.time;
   start_.nodes = state.nodes;
   a_start_ = a_base_;

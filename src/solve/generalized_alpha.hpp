@@ -49,8 +49,8 @@ struct TimeData {
 class GeneralizedAlpha {
 public:
   GeneralizedAlpha(const Model& model, const GeneralizedAlphaOptions& options);
-  // Consistent initial accelerations: solves M vdot_0 = -r(q_0, v_0, 0, t_0); the first
-  // step then sets the algorithmic accelerations by the starting procedure (see .cpp).
+  // Consistent initial accelerations: solves M vdot_0 = -r(q_0, v_0, 0, t_0) and sets the
+  // algorithmic accelerations to them.
   bool initialize(State& state, const TimeData& data);
   // Advances state from state.time to state.time + h.
   StepStatus step(State& state, double h, const TimeData& data);
@@ -60,8 +60,6 @@ public:
 private:
   bool attempt(State& state, double h, const TimeData& data, StepStatus& status);
   void update_kinematics(State& state, double h);  // from base_, vdot_ -> q, v, vdot
-  void start_accelerations(State& state, double h, const TimeData& data, StepStatus& status);
-  bool needs_start_ = false;
 
   const Model& model_;
   GeneralizedAlphaOptions opt_;

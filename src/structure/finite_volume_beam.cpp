@@ -123,6 +123,18 @@ FiniteVolumeBeam::PointLoads FiniteVolumeBeam::evaluate(const State& state, int 
   return out;
 }
 
+void FiniteVolumeBeam::add_energy(const State& state, EnergyBalance& balance) const {
+  for (int g = 0; g < 2; ++g) {
+    const PointLoads p = evaluate(state, g);
+    balance.strain += 0.5 * p.strain.dot(stiffness_[static_cast<size_t>(g)] * p.strain) *
+                      jacobian_[static_cast<size_t>(g)];
+  }
+  for (int i = 0; i < 3; ++i)
+    add_rigid_energy(inertia_[static_cast<size_t>(i)],
+                     state.nodes[static_cast<size_t>(nodes_[static_cast<size_t>(i)])], state.frame,
+                     balance);
+}
+
 void FiniteVolumeBeam::add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
                            Eigen::Ref<Eigen::MatrixXd>* J, const JacobianCoefficients& c) const {
   const std::array<const NodeState*, 3> n = {&state.nodes[static_cast<size_t>(nodes_[0])],

@@ -53,4 +53,18 @@ void add_rigid_inertia(const RigidInertia& body, const NodeState& n, const HubFr
   }
 }
 
+void add_rigid_energy(const RigidInertia& body, const NodeState& n, const HubFrameMotion& hub,
+                      EnergyBalance& balance) {
+  const double m = body.mass;
+  const Vec3 b = n.R * body.offset;
+  const Mat3 bx = skew(b);
+  const Mat3 Jc = n.R * body.inertia * n.R.transpose() + m * bx * bx;
+  const Vec3 rc = n.x + b;
+  const Vec3 omega = hub.omega + n.w;
+  const Vec3 vc = n.v + n.w.cross(b) + hub.omega.cross(rc);  // absolute, H components
+  balance.kinetic += 0.5 * m * vc.squaredNorm() + 0.5 * omega.dot(Jc * omega);
+  balance.linear_momentum += m * vc;
+  balance.angular_momentum += rc.cross(m * vc) + Jc * omega;
+}
+
 }  // namespace colibri

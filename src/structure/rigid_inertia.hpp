@@ -10,6 +10,7 @@
 // the Coriolis (gyroscopic) terms; centrifugal stiffening comes from the beam, not here.
 #pragma once
 
+#include "model/element.hpp"
 #include "model/state.hpp"
 
 namespace colibri {
@@ -25,5 +26,10 @@ struct RigidInertia {
 // added into *K (a single 6x6 sum, as the element interface asks).
 void add_rigid_inertia(const RigidInertia& body, const NodeState& n, const HubFrameMotion& hub,
                        Eigen::Ref<Vec6> r, Mat6* J, double c_q, double c_v, double c_a);
+
+// Adds the body's kinetic energy and momenta, in the inertial frame (the hub frame's
+// rotation included; its translation velocity is not tracked and taken as zero).
+void add_rigid_energy(const RigidInertia& body, const NodeState& n, const HubFrameMotion& hub,
+                      EnergyBalance& balance);
 
 }  // namespace colibri
