@@ -28,6 +28,9 @@ set(HDF5_PREFER_PARALLEL OFF)  # serial HDF5 only (deps.md, pitfalls 1-3)
 find_package(HDF5 1.10 REQUIRED COMPONENTS C CXX)
 find_package(yaml-cpp 0.7 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
+# KLU (SuiteSparse), the sparse LU that SUNDIALS' sunlinsolklu also uses.
+find_library(KLU_LIBRARY klu REQUIRED)
+find_path(KLU_INCLUDE_DIR suitesparse/klu.h REQUIRED)
 
 set(COLIBRI_WARNINGS -Wall -Wextra -Wno-unused-parameter)
 if(COLIBRI_WERROR)
@@ -48,7 +51,7 @@ target_link_libraries(colibri_core PUBLIC
   SUNDIALS::ida SUNDIALS::kinsol SUNDIALS::nvecserial SUNDIALS::sunmatrixdense
   SUNDIALS::sunlinsoldense SUNDIALS::sunmatrixsparse SUNDIALS::sunlinsolklu
   PkgConfig::SLEPc PkgConfig::PETSc MPI::MPI_CXX
-  GSL::gsl hdf5::hdf5_cpp hdf5::hdf5 yaml-cpp nlohmann_json::nlohmann_json)
+  GSL::gsl hdf5::hdf5_cpp hdf5::hdf5 yaml-cpp nlohmann_json::nlohmann_json ${KLU_LIBRARY})
 target_compile_definitions(colibri_core PUBLIC COLIBRI_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   COLIBRI_VERSION="${PROJECT_VERSION}")
 

@@ -2,36 +2,64 @@
 
 #include <string>
 
-#include <Eigen/SparseLU>
+#include <suitesparse/klu.h>
 
 namespace colibri {
 
+// KLU (SuiteSparse, Davis and Palamadai Natarajan 2010): block triangular form + AMD
+// ordering analyzed once per pattern, then a numeric factorization with partial pivoting
+// per call. Fast on the block-banded matrices of beams and rotors.
 struct SparseLU::Impl {
-  Eigen::SparseLU<SparseMatrix, Eigen::COLAMDOrdering<int>> lu;
+  klu_common common;
+  klu_symbolic* symbolic = nullptr;
+  klu_numeric* numeric = nullptr;
   Eigen::Index rows = -1;
   Eigen::Index nonzeros = -1;
   std::string message;
+  Impl() { klu_defaults(&common); }
+  ~Impl() {
+    if (numeric) klu_free_numeric(&numeric, &common);
+    if (symbolic) klu_free_symbolic(&symbolic, &common);
+  }
 };
 
 SparseLU::SparseLU() : impl_(std::make_unique<Impl>()) {}
 SparseLU::~SparseLU() = default;
 
 bool SparseLU::factorize(const SparseMatrix& A) {
-  if (A.rows() != impl_->rows || A.nonZeros() != impl_->nonzeros) {
-    impl_->lu.analyzePattern(A);
-    impl_->rows = A.rows();
-    impl_->nonzeros = A.nonZeros();
+  Impl& s = *impl_;
+  int* Ap = const_cast<int*>(A.outerIndexPtr());
+  int* Ai = const_cast<int*>(A.innerIndexPtr());
+  double* Ax = const_cast<double*>(A.valuePtr());
+  if (A.rows() != s.rows || A.nonZeros() != s.nonzeros || !s.symbolic) {
+    if (s.numeric) klu_free_numeric(&s.numeric, &s.common);
+    if (s.symbolic) klu_free_symbolic(&s.symbolic, &s.common);
+    s.symbolic = klu_analyze(static_cast<int>(A.rows()), Ap, Ai, &s.common);
+    if (!s.symbolic) {
+      s.message = "sparse LU analysis failed (KLU status " + std::to_string(s.common.status) + ")";
+      return false;
+    }
+    s.rows = A.rows();
+    s.nonzeros = A.nonZeros();
   }
-  impl_->lu.factorize(A);
-  if (impl_->lu.info() != Eigen::Success) {
-    impl_->message = "singular matrix: " + impl_->lu.lastErrorMessage();
+  if (s.numeric) klu_free_numeric(&s.numeric, &s.common);
+  s.numeric = klu_factor(Ap, Ai, Ax, s.symbolic, &s.common);
+  if (!s.numeric || s.common.status != KLU_OK) {
+    s.message = s.common.status == KLU_SINGULAR
+                    ? "singular matrix (a zero pivot in column " +
+                          std::to_string(s.common.singular_col) + ")"
+                    : "sparse LU failed (KLU status " + std::to_string(s.common.status) + ")";
+    if (s.numeric) klu_free_numeric(&s.numeric, &s.common);
     return false;
   }
-  impl_->message.clear();
+  s.message.clear();
   return true;
 }
 
-void SparseLU::solve(Eigen::VectorXd& b) const { b = impl_->lu.solve(b); }
+void SparseLU::solve(Eigen::VectorXd& b) const {
+  Impl& s = *impl_;
+  klu_solve(s.symbolic, s.numeric, static_cast<int>(s.rows), 1, b.data(), &s.common);
+}
 
 const std::string& SparseLU::message() const { return impl_->message; }
 

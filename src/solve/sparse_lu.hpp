@@ -1,4 +1,4 @@
-// Sparse LU (Eigen's SparseLU with COLAMD ordering) behind a small non-template interface,
+// Sparse LU (SuiteSparse KLU) behind a small interface,
 // so the heavy template instantiation lives in one translation unit (deps.md, section 7).
 // The symbolic analysis is done once per pattern and reused by every factorization.
 #pragma once
