@@ -178,9 +178,22 @@ StepStatus GeneralizedAlpha::step(State& state, double h, const TimeData& data) 
     vdot_base_ = vdot_start_;
     factor_valid_ = false;
   }
+  // Name the node where the last attempt left the largest residual: where to look.
+  Eigen::Index worst = 0;
+  r_.cwiseAbs().maxCoeff(&worst);
+  std::string where;
+  for (size_t i = 0; i < model_.nodes().size(); ++i) {
+    const int k = model_.first_dof(static_cast<int>(i));
+    if (k >= 0 && worst >= k && worst < k + 6) {
+      where = model_.nodes()[i].label.empty() ? "node " + std::to_string(i) : model_.nodes()[i].label;
+      where += worst - k < 3 ? " (force equation)" : " (moment equation)";
+    }
+  }
   std::ostringstream os;
   os << "Newton did not converge at t = " << t_end << " s even with the step cut to h/"
-     << (1 << opt_.max_halvings) << (status.message.empty() ? "" : ": " + status.message);
+     << (1 << opt_.max_halvings) << "; largest residual " << r_.cwiseAbs().maxCoeff() << " at "
+     << where << (status.message.empty() ? "" : "; " + status.message)
+     << ". Reduce march.dt, or check the loads and stiffness near that node";
   status.message = os.str();
   return status;
 }
