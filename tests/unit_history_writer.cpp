@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <csignal>
 #include <cstdlib>
 #include <filesystem>
@@ -17,6 +18,22 @@
 #include <vector>
 
 #include "io/history_writer.hpp"
+
+// Counting allocator for the no-allocation test, as in conformance_elements.cpp. AddressSanitizer
+// owns operator new in the sanitizer build, so there the count is not taken.
+static std::atomic<long> g_allocations{0};
+#if defined(__SANITIZE_ADDRESS__)
+#define COLIBRI_COUNT_ALLOCATIONS 0
+#else
+#define COLIBRI_COUNT_ALLOCATIONS 1
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#endif
 
 namespace colibri {
 namespace {
@@ -409,6 +426,21 @@ TEST(HistoryWriter, ShapeMismatchThrowsBeforeWriting) {
   }
   H5::H5File f(file.path(), H5F_ACC_RDONLY);
   expect_records(f, 4);
+}
+
+// append() between flushes only copies into buffers allocated at the first record: no heap
+// allocation per time step.
+TEST(HistoryWriter, AppendDoesNotAllocateBetweenFlushes) {
+  if (!COLIBRI_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocation count unavailable under ASan";
+  TempFile file("no_alloc.h5");
+  HistoryWriter w(file.path(), "c.yaml", "", kBladeNodes, 10);
+  std::vector<TimeRecord> records;
+  for (int k = 0; k < 9; ++k) records.push_back(make_record(k));
+  w.append(records[0]);
+  const long before = g_allocations.load();
+  for (int k = 1; k < 9; ++k) w.append(records[static_cast<std::size_t>(k)]);
+  EXPECT_EQ(g_allocations.load() - before, 0);
+  EXPECT_EQ(w.records_buffered(), 9);
 }
 
 // Blades of different lengths: XDMF's Polyline has one NodesPerElement, so each blade becomes

@@ -287,6 +287,7 @@ void HistoryWriter::Impl::check_shapes(const TimeRecord& r) const {
   const bool ok = r.tip_deflection.rows() == blades && r.tip_deflection.cols() == 3 &&
                   r.root_loads.rows() == blades && r.root_loads.cols() == 6 &&
                   r.positions.rows() == nodes && r.positions.cols() == 3;
+  if (ok && n_blades >= 0) return;  // every record but the first: no string built, no allocation
   const std::string where = "time-history file '" + path + "', record " +
                             std::to_string(written + buffered) + " (t = " + std::to_string(r.time) +
                             " s): ";
@@ -301,7 +302,6 @@ void HistoryWriter::Impl::check_shapes(const TimeRecord& r) const {
                                 ", root_loads " + count_of(r.root_loads) + ", positions " +
                                 count_of(r.positions));
   }
-  if (n_blades >= 0) return;
   // The first record: check it against the blades given to the constructor.
   if (static_cast<std::size_t>(blades) != blade_nodes.size()) {
     throw std::invalid_argument(where + "the record has " + std::to_string(blades) +
