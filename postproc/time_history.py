@@ -32,7 +32,11 @@ def read_history(path):
     n is the number of complete records, /history@records: a run killed (or still running)
     while flushing may leave datasets with more rows, partly written; those are ignored.
     """
-    with h5py.File(path, "r") as f:
+    try:
+        f = h5py.File(path, "r")
+    except OSError as e:
+        raise SystemExit(f"{path}: cannot open as HDF5: {e}")
+    with f:
         if "history" not in f or "time" not in f["history"]:
             raise SystemExit(f"{path}: no /history/time (not a colibri time-history file?)")
         h = f["history"]
