@@ -156,7 +156,10 @@ int main(int argc, char** argv) {
   problems.push_back(vibration());
   problems.push_back(spin_up());
   for (const Problem& p : problems) {
-    const double ref_tol = p.name == "vibration" ? 1e-11 : 1e-9;
+    // Spin-up: 25 s of simulated time with IDA's dense difference-quotient Newton matrix
+    // (240 unknowns) is slow at tight tolerances (rtol 1e-8 took 380 s, 1e-4 220 s); 1e-8 is
+    // the reference there and only rtol 1e-3, 1e-4 are timed.
+    const double ref_tol = p.name == "vibration" ? 1e-11 : 1e-8;
     const auto tr = std::chrono::steady_clock::now();
     const Eigen::VectorXd ref = run_ida(p, ref_tol);
     std::printf("%-10s reference: IDA rtol %.0e, %.2f s\n", p.name.c_str(), ref_tol, seconds_since(tr));
@@ -165,7 +168,7 @@ int main(int argc, char** argv) {
       const double err = x.size() == ref.size() ? (x - ref).lpNorm<Eigen::Infinity>() : NAN;
       std::printf("%-10s %-22s %12.3e %12.3e %10.4f\n", p.name.c_str(), method.c_str(), parameter,
                   err, wall);
-      csv << p.name << "," << method << "," << parameter << "," << err << "," << wall << "\n";
+      csv << p.name << "," << method << "," << parameter << "," << err << "," << wall << std::endl;
     };
     const double h0 = p.name == "vibration" ? 0.02 : 0.05;
     for (double rho : {0.8, 0.0}) {
@@ -177,7 +180,7 @@ int main(int argc, char** argv) {
       }
     }
     for (double rtol : {1e-3, 1e-4, 1e-5, 1e-6, 1e-7}) {
-      if (quick && rtol < 1e-5) break;
+      if ((quick && rtol < 1e-5) || (p.name == "spin_up" && rtol < 1e-4)) break;
       const auto t0 = std::chrono::steady_clock::now();
       const Eigen::VectorXd x = run_ida(p, rtol);
       report("IDA (rtol)", rtol, x, seconds_since(t0));

@@ -33,7 +33,7 @@ def main():
             pts = [q for q in pts if math.isfinite(q[1]) and q[1] > 0]
             if not pts:
                 continue
-            pts.sort()
+            pts.sort(key=lambda q: -q[2])  # along the refinement (dt or rtol), not the noisy time
             ax.loglog([q[0] for q in pts], [q[1] for q in pts], "o-", label=method)
         ax.set_title(case)
         ax.set_xlabel("wall time [s]")
