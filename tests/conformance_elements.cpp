@@ -13,21 +13,7 @@
 #include "structure/point_load.hpp"
 #include "test_support.hpp"
 
-// Counting allocator for the no-allocation test. AddressSanitizer owns operator new in the
-// sanitizer build, so there the count is not taken (the Release suite runs the test).
-static std::atomic<long> g_allocations{0};
-#if defined(__SANITIZE_ADDRESS__)
-#define COLIBRI_COUNT_ALLOCATIONS 0
-#else
-#define COLIBRI_COUNT_ALLOCATIONS 1
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-#endif
+#include "allocation_counter.hpp"
 
 using namespace colibri;
 
