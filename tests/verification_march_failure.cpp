@@ -6,6 +6,7 @@
 #include <H5Cpp.h>
 
 #include <cstdio>
+#include <filesystem>
 
 #include "analysis/time_march.hpp"
 #include "beam_cases.hpp"
@@ -34,7 +35,8 @@ TEST(MarchFailure, StopsWithAStatusAndClosesTheFile) {
   blow.history.t_on = 0.1;
   blow.history.t_off = 1.0;
   spec.loads.push_back(blow);
-  const std::string path = "march_failure_test.h5";
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "colibri_march_failure_test.h5").string();
   std::unique_ptr<HistoryWriter> writer;
   const MarchSummary s = run_march(
       spec,
@@ -54,4 +56,5 @@ TEST(MarchFailure, StopsWithAStatusAndClosesTheFile) {
   time.getSpace().getSimpleExtentDims(dims);
   EXPECT_EQ(dims[0], 11u);  // t = 0 and the 10 steps: all on disk after close
   std::remove(path.c_str());
+  std::remove(HistoryWriter::xdmf_path_for(path).c_str());
 }
