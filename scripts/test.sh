@@ -11,6 +11,7 @@ bash scripts/build.sh
 # tests/lsan.supp; deps.md pitfall 8).
 cmake -S . -B build-asan -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCOLIBRI_SANITIZE=ON -DCOLIBRI_BENCH=OFF \
   > build-asan-configure.log 2>&1 || { cat build-asan-configure.log; exit 1; }
-cmake --build build-asan -j2 --target unit_rotation conformance_elements unit_case_reader unit_results_writer
+targets=$(cd tests && ls unit_*.cpp conformance_*.cpp | sed 's/\.cpp$//')
+cmake --build build-asan -j2 --target $targets
 (cd build-asan && ctest --output-on-failure -L 'unit|conformance')
 echo "all tests passed"
