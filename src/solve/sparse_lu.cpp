@@ -7,8 +7,9 @@
 namespace colibri {
 
 // KLU (SuiteSparse, Davis and Palamadai Natarajan 2010): block triangular form + AMD
-// ordering analyzed once per pattern, then a numeric factorization with partial pivoting
-// per call. Fast on the block-banded matrices of beams and rotors.
+// ordering analyzed once per pattern; a numeric factorization with partial pivoting the
+// first time, then refactorizations on the same pivot sequence while they stay well
+// conditioned. Fast on the block-banded matrices of beams and rotors.
 struct SparseLU::Impl {
   klu_common common;
   klu_symbolic* symbolic = nullptr;
@@ -42,7 +43,16 @@ bool SparseLU::factorize(const SparseMatrix& A) {
     s.rows = A.rows();
     s.nonzeros = A.nonZeros();
   }
-  if (s.numeric) klu_free_numeric(&s.numeric, &s.common);
+  // Same pattern as before: refactor with the previous pivot sequence (no pivot search),
+  // unless that loses accuracy (reciprocal condition estimate below 1e-13).
+  if (s.numeric) {
+    if (klu_refactor(Ap, Ai, Ax, s.symbolic, s.numeric, &s.common) && s.common.status == KLU_OK &&
+        klu_rcond(s.symbolic, s.numeric, &s.common) && s.common.rcond > 1e-13) {
+      s.message.clear();
+      return true;
+    }
+    klu_free_numeric(&s.numeric, &s.common);
+  }
   s.numeric = klu_factor(Ap, Ai, Ax, s.symbolic, &s.common);
   if (!s.numeric || s.common.status != KLU_OK) {
     s.message = s.common.status == KLU_SINGULAR
