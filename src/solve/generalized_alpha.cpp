@@ -105,7 +105,7 @@ bool GeneralizedAlpha::attempt(State& state, double h, const TimeData& data, Ste
   const JacobianCoefficients c{h * h * beta_ * scale, h * gamma_ * scale, 1.0};
   const double dq_per_dvdot = h * h * beta_ * scale;  // position change per unit dvdot
   double previous = std::numeric_limits<double>::infinity();
-  bool refactored_this_step = false;
+  int factored_at = -1;  // iteration of this attempt whose state the matrix was built at
   for (int it = 0; it < opt_.max_iterations; ++it) {
     const bool need_factor = !factor_valid_ || factor_h_ != h;
     assembler_.assemble(state, c, r_, need_factor ? &J_ : nullptr);
@@ -117,7 +117,7 @@ bool GeneralizedAlpha::attempt(State& state, double h, const TimeData& data, Ste
       }
       factor_valid_ = true;
       factor_h_ = h;
-      refactored_this_step = true;
+      factored_at = it;
       ++status.factorizations;
     }
     dv_ = -r_;
@@ -138,9 +138,10 @@ bool GeneralizedAlpha::attempt(State& state, double h, const TimeData& data, Ste
     if (it == 0 ? change <= 1e-2 * tol
                 : (theta < 1.0 && change * std::min(1.0, theta / (1.0 - theta)) <= tol))
       return true;
-    // Slow with a reused matrix: rebuild it. Diverging with a fresh one: give up (cut h).
+    // Slow (theta > 0.5): rebuild the matrix at the current iterate. Diverging although the
+    // matrix was built at this very iterate: give up, the caller cuts the step.
     if (theta > 0.5) {
-      if (refactored_this_step && theta >= 1.0) return false;
+      if (factored_at == it && theta >= 1.0) return false;
       factor_valid_ = false;
     }
     previous = change;
