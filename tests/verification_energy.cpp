@@ -1,7 +1,9 @@
 // Energy of an unconstrained flexible beam tumbling in space (no hub rotation, no loads):
 // with rho_inf = 1 (no numerical dissipation) the total energy stays within 0.1 % over 1000
-// steps; with rho_inf < 1 it never rises above its start (to the 1e-4 resolution of the
-// energy measure) and ends lower. Linear and angular momentum drift are reported.
+// steps; with rho_inf < 1 it never rises above its start and ends lower. Step to step it
+// is not monotone: the generalized-alpha scheme is energy-decaying for linear problems only,
+// and on this nonlinear one single steps gain up to 9e-5 E (dt = 0.01 s; 5e-6 at 0.0025 s,
+// so O(dt^2)). Linear and angular momentum drift are reported.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -58,13 +60,16 @@ TEST(Energy, TumblingFreeBeam) {
     ASSERT_TRUE(integrator.initialize(state, data));
     const EnergyBalance e0 = balance(model, state);
     const double E0 = e0.kinetic + e0.strain;
-    double max_dev = 0.0, max_above = 0.0, L_drift = 0.0, P_drift = 0.0;
+    double max_dev = 0.0, max_above = 0.0, max_rise = 0.0, previous = E0, L_drift = 0.0,
+           P_drift = 0.0;
     for (int n = 0; n < 1000; ++n) {
       ASSERT_TRUE(integrator.step(state, 0.01, data).converged) << "step " << n;
       const EnergyBalance e = balance(model, state);
       const double E = e.kinetic + e.strain;
       max_dev = std::max(max_dev, std::abs(E - E0) / E0);
       max_above = std::max(max_above, (E - E0) / E0);
+      max_rise = std::max(max_rise, (E - previous) / E0);
+      previous = E;
       L_drift = std::max(L_drift, (e.angular_momentum - e0.angular_momentum).norm() /
                                       e0.angular_momentum.norm());
       P_drift = std::max(P_drift, (e.linear_momentum - e0.linear_momentum).norm() /
@@ -72,16 +77,14 @@ TEST(Energy, TumblingFreeBeam) {
     }
     const EnergyBalance e_end = balance(model, state);
     const double E_end = e_end.kinetic + e_end.strain;
-    std::printf("rho_inf %.1f: energy %.6e J, max |E - E0|/E0 %.3e, max (E - E0)/E0 %.3e, final "
-                "%.3e; angular momentum drift %.3e, linear %.3e\n", rho, E0, max_dev, max_above,
-                E_end / E0 - 1.0, L_drift, P_drift);
+    std::printf("rho_inf %.1f: energy %.6e J, max |E - E0|/E0 %.3e, max (E - E0)/E0 %.3e, largest "
+                "rise in one step %.3e, final %.3e; angular momentum drift %.3e, linear %.3e\n", rho, E0, max_dev, max_above,
+                max_rise, E_end / E0 - 1.0, L_drift, P_drift);
     if (rho == 1.0) {
       EXPECT_LT(max_dev, 1e-3);
     } else {
-      // Never above the start, to the resolution of the energy measure (the two-point strain
-      // energy of the finite-volume beam is consistent, not an exact invariant: it wanders by
-      // about 1e-4 of E along an exact trajectory), and lower at the end.
-      EXPECT_LT(max_above, 1e-4);
+      // Never above the start (measured: exactly 0), and lower at the end.
+      EXPECT_LT(max_above, 1e-12);
       EXPECT_LT(E_end, E0);
     }
   }

@@ -1,5 +1,7 @@
 #include "structure/finite_volume_beam.hpp"
 
+#include <cmath>
+
 #include "math/rotation.hpp"
 
 namespace colibri {
@@ -124,11 +126,18 @@ FiniteVolumeBeam::PointLoads FiniteVolumeBeam::evaluate(const State& state, int 
 }
 
 void FiniteVolumeBeam::add_energy(const State& state, EnergyBalance& balance) const {
-  for (int g = 0; g < 2; ++g) {
-    const PointLoads p = evaluate(state, g);
-    balance.strain += 0.5 * p.strain.dot(stiffness_[static_cast<size_t>(g)] * p.strain) *
-                      jacobian_[static_cast<size_t>(g)];
-  }
+  // For a straight linear element the finite-volume equations are exactly the gradient of
+  //   U = J/2 [alpha (e_a D e_a + e_b D e_b) + 2 beta e_a D e_b],
+  //   alpha = (2 + sqrt 3)/4, beta = (2 - sqrt 3)/4
+  // (solve dU/dq = r with the shape-function derivatives at xi = -+1/sqrt(3)); with large
+  // rotations it is the consistent energy measure, not an exact invariant.
+  constexpr double alpha = 0.93301270189221932338, beta = 0.06698729810778067662;
+  const PointLoads a = evaluate(state, 0), b = evaluate(state, 1);
+  const Mat6 D_mean = 0.5 * (stiffness_[0] + stiffness_[1]);
+  balance.strain += 0.5 * (alpha * (jacobian_[0] * a.strain.dot(stiffness_[0] * a.strain) +
+                                    jacobian_[1] * b.strain.dot(stiffness_[1] * b.strain)) +
+                           2.0 * beta * std::sqrt(jacobian_[0] * jacobian_[1]) *
+                               a.strain.dot(D_mean * b.strain));
   for (int i = 0; i < 3; ++i)
     add_rigid_energy(inertia_[static_cast<size_t>(i)],
                      state.nodes[static_cast<size_t>(nodes_[static_cast<size_t>(i)])], state.frame,

@@ -37,9 +37,8 @@ public:
   int node(int i) const override { return nodes_[static_cast<size_t>(i)]; }
   void add(const State& state, Eigen::Ref<Eigen::VectorXd> r, Eigen::Ref<Eigen::MatrixXd>* J,
            const JacobianCoefficients& c) const override;
-  // Kinetic energy of the three node volumes; strain energy by the two-point rule,
-  // sum_g 1/2 e_g^T D_g e_g ds/dxi_g (the finite-volume equations are not the gradient of
-  // an energy, so this is a consistent measure, not an exact invariant).
+  // Kinetic energy of the three node volumes; strain energy of the quadratic form whose
+  // gradient the finite-volume equations are for a straight linear element (see .cpp).
   void add_energy(const State& state, EnergyBalance& balance) const override;
 
   // Strains (nu, kappa) and internal loads (F, M in H) at evaluation point g (0 or 1).
