@@ -135,3 +135,28 @@ TEST(FreeFree, SixRigidBodyModesAndElasticFrequencies) {
   EXPECT_NEAR(elastic[2]->frequency / flap2 - 1.0, 0.0, 5e-4);
   EXPECT_EQ(elastic[2]->label, "flap");
 }
+
+TEST(SectionOffsets, TensionOffTheElasticAxisBendsTheBeam) {
+  // A tip tension P applied on the reference line, 0.01 m below the elastic axis (offset
+  // in flap), bends the cantilever with the constant moment P e: tip flap deflection
+  // P e L^2 / (2 EI_flap), upwards (the lower fibres carry more tension), for small P L^2/EI.
+  test::UniformBeam b;
+  b.elements = 8;
+  CaseSpec spec = test::uniform_case(b);
+  const double e = 0.01, P = 1e-3;
+  spec.rotor.blade.sections[0].stiffness =
+      stiffness_from_engineering(b.EA, b.GA, b.GA, b.GJ, b.EI_flap, b.EI_lag, 0.0, e, 0.0, 0.0);
+  LoadSpec load;
+  load.r = b.length;
+  load.force = Vec3(P, 0.0, 0.0);
+  spec.loads.push_back(load);
+  const test::Solved s = test::solve(spec, 0.0, 0);
+  ASSERT_TRUE(s.status.converged) << s.status.message;
+  const Vec3 tip = s.state.nodes[static_cast<size_t>(s.rotor->blades[0].nodes.back())].x;
+  const double expected = P * e * b.length * b.length / (2.0 * b.EI_flap);
+  EXPECT_NEAR(tip.z() / expected - 1.0, 0.0, 1e-3) << "tip z " << tip.z();
+  EXPECT_NEAR(tip.y(), 0.0, 1e-12);
+  // The reference line, e below the neutral axis, stretches by P/EA plus kappa e = P e^2/EI.
+  const double stretch = P * b.length * (1.0 / b.EA + e * e / b.EI_flap);
+  EXPECT_NEAR((tip.x() - b.length) / stretch, 1.0, 1e-3);
+}
