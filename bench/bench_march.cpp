@@ -44,7 +44,6 @@ int main(int argc, char** argv) {
   spec.march.dt = period / 360.0;
   spec.march.t_end = revolutions * period;
   spec.march.output_every = 1000000;
-  if (getenv("TOL")) spec.march.tolerance = atof(getenv("TOL"));
   long steps = 0;
   const auto t0 = std::chrono::steady_clock::now();
   const MarchSummary r = run_march(spec, nullptr, [&](const TimeRecord&, int n, int) { steps = n; });
