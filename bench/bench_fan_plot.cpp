@@ -3,6 +3,7 @@
 // (1982) over lambda = 0..12, the wall time of the sweep, the compute time per point
 // (equilibrium + eigen) and the peak resident memory. Run from the repository root:
 //   ./build/bench/bench_fan_plot
+#include <slepcsys.h>
 #include <sys/resource.h>
 
 #include <chrono>
@@ -10,8 +11,6 @@
 #include <cstdio>
 #include <string>
 #include <vector>
-
-#include <slepcsys.h>
 
 #include "analysis/run_case.hpp"
 #include "io/case_reader.hpp"
@@ -40,7 +39,8 @@ int main(int argc, char** argv) {
     spec.output.clear();
     const auto t0 = std::chrono::steady_clock::now();
     const Results r = run_case(spec, nullptr);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     double err = 0.0, total = 0.0, worst = 0.0;
     for (size_t p = 0; p < r.points.size(); ++p) {
       total += r.points[p].seconds;
@@ -48,7 +48,8 @@ int main(int argc, char** argv) {
       for (int k = 1; k <= 3; ++k) {
         const double f = table[p][static_cast<size_t>(k)];
         double best = 1e300;
-        for (const Mode& m : r.points[p].modes) best = std::min(best, std::abs(m.frequency / f - 1.0));
+        for (const Mode& m : r.points[p].modes)
+          best = std::min(best, std::abs(m.frequency / f - 1.0));
         err = std::max(err, best);
       }
     }

@@ -3,14 +3,13 @@
 // EI_lag = 4e5, GJ = 1e5 N m^2, EA = 1e9 N, started from the hover equilibrium with a tip
 // flap impulse on blade 1. Prints the cost per step and per revolution, Newton iterations
 // and factorizations per step, and peak memory. Run: ./build/bench/bench_march [revolutions]
+#include <slepcsys.h>
 #include <sys/resource.h>
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-
-#include <slepcsys.h>
 
 #include "analysis/time_march.hpp"
 #include "structure/section_law.hpp"
@@ -46,19 +45,22 @@ int main(int argc, char** argv) {
   spec.march.output_every = 1000000;
   long steps = 0;
   const auto t0 = std::chrono::steady_clock::now();
-  const MarchSummary r = run_march(spec, nullptr, [&](const TimeRecord&, int n, int) { steps = n; });
+  const MarchSummary r =
+      run_march(spec, nullptr, [&](const TimeRecord&, int n, int) { steps = n; });
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   rusage ru;
   getrusage(RUSAGE_SELF, &ru);
   std::printf("4 blades x 10 elements, 12 rad/s, 360 steps/rev, %.1f revolutions (%d steps): %s\n",
               revolutions, r.steps, r.completed ? "completed" : r.message.c_str());
-  std::printf("  compute %.3f s (march incl. set-up and equilibrium), wall %.3f s\n", r.seconds, wall);
+  std::printf("  compute %.3f s (march incl. set-up and equilibrium), wall %.3f s\n", r.seconds,
+              wall);
   std::printf("  %.4f ms per step, %.1f ms per revolution\n", 1e3 * r.seconds / r.steps,
               1e3 * r.seconds / revolutions);
   std::printf("  %.2f Newton iterations and %.3f factorizations per step; peak RSS %.1f MB\n",
               static_cast<double>(r.newton_iterations) / r.steps,
               static_cast<double>(r.factorizations) / r.steps, ru.ru_maxrss / 1024.0);
-  std::printf("  final tip flap of blade 1: %.6e m; %d cut steps\n", r.last.tip_deflection(0, 2), r.cut_steps);
+  std::printf("  final tip flap of blade 1: %.6e m; %d cut steps\n", r.last.tip_deflection(0, 2),
+              r.cut_steps);
   SlepcFinalize();
   return r.completed ? 0 : 1;
 }

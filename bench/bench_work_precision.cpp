@@ -7,15 +7,15 @@
 // the sample instants from IDA at its tightest tolerance. Prints a table and writes
 // bench/work_precision.csv; plot: /usr/bin/python3 postproc/work_precision.py
 // Run from the repository root: ./build/bench/bench_work_precision
+#include <slepcsys.h>
+
 #include <chrono>
 #include <cmath>
 #include <complex>
 #include <cstdio>
-#include <string>
 #include <fstream>
 #include <functional>
-
-#include <slepcsys.h>
+#include <string>
 
 #include "analysis/eigen_analysis.hpp"
 #include "analysis/equilibrium.hpp"
@@ -48,8 +48,9 @@ Eigen::VectorXd tip_series(const Problem& p, const std::function<bool(double, St
   State s = p.start;
   for (size_t k = 0; k < p.samples.size(); ++k) {
     if (!advance(p.samples[k], s)) return Eigen::VectorXd::Constant(out.size(), NAN);
-    const Vec3 d = p.rotor->blades[0].root_frame.transpose() *
-                   (s.nodes[static_cast<size_t>(tip)].x - p.rotor->model.nodes()[static_cast<size_t>(tip)].x0);
+    const Vec3 d =
+        p.rotor->blades[0].root_frame.transpose() *
+        (s.nodes[static_cast<size_t>(tip)].x - p.rotor->model.nodes()[static_cast<size_t>(tip)].x0);
     out[static_cast<Eigen::Index>(k)] = d[p.component];
   }
   return out;
@@ -101,7 +102,10 @@ Problem vibration() {
   const auto modes = eigen_modes(*p.rotor, p.start, linearize(newton.assembler(), p.start), e);
   const Mode* flap = nullptr;
   for (const Mode& m : modes)
-    if (m.label == "flap") { flap = &m; break; }
+    if (m.label == "flap") {
+      flap = &m;
+      break;
+    }
   const int tip = p.rotor->blades[0].nodes.back();
   const std::complex<double> phase(flap->shape_real(tip, 2), flap->shape_imag(tip, 2));
   for (size_t i = 0; i < p.start.nodes.size(); ++i) {
@@ -109,7 +113,9 @@ Problem vibration() {
     Vec6 q;
     for (int j = 0; j < 6; ++j)
       q[j] = 10.0 * (std::complex<double>(flap->shape_real(static_cast<Eigen::Index>(i), j),
-                                          flap->shape_imag(static_cast<Eigen::Index>(i), j)) / phase).real();
+                                          flap->shape_imag(static_cast<Eigen::Index>(i), j)) /
+                     phase)
+                        .real();
     p.start.nodes[i].v = q.head<3>();
     p.start.nodes[i].w = q.tail<3>();
   }
@@ -151,7 +157,8 @@ int main(int argc, char** argv) {
   std::ofstream csv("bench/work_precision.csv");
   csv << "# colibri work-precision: error = max tip deviation from IDA at the tightest tolerance\n";
   csv << "case,method,parameter,error_m,wall_s\n";
-  std::printf("%-10s %-22s %12s %12s %10s\n", "case", "method", "parameter", "error [m]", "wall [s]");
+  std::printf("%-10s %-22s %12s %12s %10s\n", "case", "method", "parameter", "error [m]",
+              "wall [s]");
   std::vector<Problem> problems;
   problems.push_back(vibration());
   problems.push_back(spin_up());
@@ -162,7 +169,8 @@ int main(int argc, char** argv) {
     const double ref_tol = p.name == "vibration" ? 1e-11 : 1e-8;
     const auto tr = std::chrono::steady_clock::now();
     const Eigen::VectorXd ref = run_ida(p, ref_tol);
-    std::printf("%-10s reference: IDA rtol %.0e, %.2f s\n", p.name.c_str(), ref_tol, seconds_since(tr));
+    std::printf("%-10s reference: IDA rtol %.0e, %.2f s\n", p.name.c_str(), ref_tol,
+                seconds_since(tr));
     auto report = [&](const std::string& method, double parameter, const Eigen::VectorXd& x,
                       double wall) {
       const double err = x.size() == ref.size() ? (x - ref).lpNorm<Eigen::Infinity>() : NAN;
@@ -176,7 +184,8 @@ int main(int argc, char** argv) {
         const double h = h0 / (1 << j);
         const auto t0 = std::chrono::steady_clock::now();
         const Eigen::VectorXd x = run_alpha(p, h, rho);
-        report("gen-alpha rho=" + std::to_string(rho).substr(0, 3) + " (dt)", h, x, seconds_since(t0));
+        report("gen-alpha rho=" + std::to_string(rho).substr(0, 3) + " (dt)", h, x,
+               seconds_since(t0));
       }
     }
     for (double rtol : {1e-3, 1e-4, 1e-5, 1e-6, 1e-7}) {

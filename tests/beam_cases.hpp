@@ -47,8 +47,8 @@ inline Solved solve(const CaseSpec& spec, double omega, int modes, double target
   out.rotor = build_rotor_model(spec);
   NewtonSolver newton(out.rotor->model);
   out.state = out.rotor->model.reference_state();
-  out.status = continue_equilibrium(*out.rotor, newton, out.state, 0.0, omega, 0.0, 1.0,
-                                    spec.equilibrium);
+  out.status =
+      continue_equilibrium(*out.rotor, newton, out.state, 0.0, omega, 0.0, 1.0, spec.equilibrium);
   if (modes > 0) {
     EigenSpec e;
     e.modes = modes;

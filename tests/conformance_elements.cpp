@@ -8,12 +8,11 @@
 #include <cstdlib>
 #include <new>
 
+#include "allocation_counter.hpp"
 #include "model/assembly.hpp"
 #include "structure/finite_volume_beam.hpp"
 #include "structure/point_load.hpp"
 #include "test_support.hpp"
-
-#include "allocation_counter.hpp"
 
 using namespace colibri;
 

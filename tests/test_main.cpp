@@ -4,12 +4,12 @@
 
 namespace {
 class SlepcEnvironment : public ::testing::Environment {
-public:
+ public:
   SlepcEnvironment(int* argc, char*** argv) : argc_(argc), argv_(argv) {}
   void SetUp() override { SlepcInitialize(argc_, argv_, nullptr, nullptr); }
   void TearDown() override { SlepcFinalize(); }
 
-private:
+ private:
   int* argc_;
   char*** argv_;
 };

@@ -30,7 +30,8 @@ inline Eigen::VectorXd local_residual(const Element& e, const State& s) {
   return r;
 }
 
-inline Eigen::MatrixXd local_jacobian(const Element& e, const State& s, const JacobianCoefficients& c) {
+inline Eigen::MatrixXd local_jacobian(const Element& e, const State& s,
+                                      const JacobianCoefficients& c) {
   const int n = 6 * e.node_count();
   Eigen::VectorXd r = Eigen::VectorXd::Zero(n);
   Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n, n);
@@ -52,12 +53,29 @@ inline Eigen::MatrixXd fd_jacobian(const Element& e, const State& s, int block, 
       Vec3 d = Vec3::Zero();
       d[j % 3] = h;
       if (block == 0) {
-        if (j < 3) { np.x += d; nm.x -= d; }
-        else { np.R = retract(np.R, d); nm.R = retract(nm.R, -d); }
+        if (j < 3) {
+          np.x += d;
+          nm.x -= d;
+        } else {
+          np.R = retract(np.R, d);
+          nm.R = retract(nm.R, -d);
+        }
       } else if (block == 1) {
-        if (j < 3) { np.v += d; nm.v -= d; } else { np.w += d; nm.w -= d; }
+        if (j < 3) {
+          np.v += d;
+          nm.v -= d;
+        } else {
+          np.w += d;
+          nm.w -= d;
+        }
       } else {
-        if (j < 3) { np.a += d; nm.a -= d; } else { np.wd += d; nm.wd -= d; }
+        if (j < 3) {
+          np.a += d;
+          nm.a -= d;
+        } else {
+          np.wd += d;
+          nm.wd -= d;
+        }
       }
       J.col(6 * a + j) = (local_residual(e, sp) - local_residual(e, sm)) / (2.0 * h);
     }

@@ -1,6 +1,8 @@
 // Unit tests of the case reader (io/case_reader) and of the section stiffness law
 // (structure/section_law): good cases parse to the right numbers, and every bad case in
 // tests/data/bad gives an InputError naming the file, the line and the key path.
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -8,8 +10,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <gtest/gtest.h>
 
 #include "io/case_reader.hpp"
 #include "structure/section_law.hpp"
@@ -72,19 +72,19 @@ TEST(SectionLaw, EngineeringPropertiesWithOffsetsGiveTheHandComputedMatrix) {
   // From 2U = EA (nu1 + e_flap k2 - e_lag k3)^2 + EI_flap k2^2 + EI_lag k3^2
   //         + GA_lag (nu2 - s_flap k1)^2 + GA_flap (nu3 + s_lag k1)^2 + GJ k1^2, by hand:
   Mat6 expected = Mat6::Zero();
-  expected(0, 0) = 2.0e9;                         // EA
-  expected(0, 4) = expected(4, 0) = -4.0e7;       // EA e_flap
-  expected(0, 5) = expected(5, 0) = -1.0e8;       // -EA e_lag
-  expected(1, 1) = 5.0e8;                         // GA_lag
-  expected(1, 3) = expected(3, 1) = -5.0e6;       // -GA_lag s_flap
-  expected(2, 2) = 4.0e8;                         // GA_flap
-  expected(2, 3) = expected(3, 2) = 1.2e7;        // GA_flap s_lag
-  expected(3, 3) = 3.41e6;                        // GJ + GA_lag s_flap^2 + GA_flap s_lag^2
-  expected(4, 4) = 7.8e6;                         // EI_flap + EA e_flap^2
-  expected(4, 5) = expected(5, 4) = 2.0e6;        // -EA e_flap e_lag
-  expected(5, 5) = 9.5e7;                         // EI_lag + EA e_lag^2
-  const Mat6 d = stiffness_from_engineering(EA, GA_lag, GA_flap, GJ, EI_flap, EI_lag, e_lag,
-                                            e_flap, s_lag, s_flap);
+  expected(0, 0) = 2.0e9;                    // EA
+  expected(0, 4) = expected(4, 0) = -4.0e7;  // EA e_flap
+  expected(0, 5) = expected(5, 0) = -1.0e8;  // -EA e_lag
+  expected(1, 1) = 5.0e8;                    // GA_lag
+  expected(1, 3) = expected(3, 1) = -5.0e6;  // -GA_lag s_flap
+  expected(2, 2) = 4.0e8;                    // GA_flap
+  expected(2, 3) = expected(3, 2) = 1.2e7;   // GA_flap s_lag
+  expected(3, 3) = 3.41e6;                   // GJ + GA_lag s_flap^2 + GA_flap s_lag^2
+  expected(4, 4) = 7.8e6;                    // EI_flap + EA e_flap^2
+  expected(4, 5) = expected(5, 4) = 2.0e6;   // -EA e_flap e_lag
+  expected(5, 5) = 9.5e7;                    // EI_lag + EA e_lag^2
+  const Mat6 d = stiffness_from_engineering(EA, GA_lag, GA_flap, GJ, EI_flap, EI_lag, e_lag, e_flap,
+                                            s_lag, s_flap);
   EXPECT_LT(difference(d, expected), 1e-15) << d;
   // Exact zeros stay zero (no spurious coupling of lag shear with flap shear, etc.).
   for (int i = 0; i < 6; ++i) {
@@ -123,8 +123,7 @@ TEST(SectionLaw, CheckRejectsAsymmetricAndIndefiniteMatrices) {
     check_section_stiffness(d, "case.yaml:12", "k");
     ADD_FAILURE() << "no InputError";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("not positive definite"), std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find("not positive definite"), std::string::npos) << e.what();
   }
   EXPECT_THROW(check_section_stiffness(Mat6::Zero(), "c:1", "k"), InputError);
   d = Mat6::Identity();
@@ -156,8 +155,8 @@ TEST(CaseReader, InlineCaseParsesToTheRightNumbers) {
   const SectionSpec& s = b.sections[0];
   EXPECT_EQ(s.r, 0.0);
   EXPECT_EQ(s.line, 17);
-  const Mat6 expected = stiffness_from_engineering(2.0e9, 5.0e8, 4.0e8, 3.0e6, 7.0e6, 9.0e7,
-                                                   0.05, -0.02, 0.03, 0.01);
+  const Mat6 expected =
+      stiffness_from_engineering(2.0e9, 5.0e8, 4.0e8, 3.0e6, 7.0e6, 9.0e7, 0.05, -0.02, 0.03, 0.01);
   EXPECT_EQ(s.stiffness, expected);
   EXPECT_EQ(s.mass, 12.5);
   EXPECT_EQ(s.cg_lag, 0.04);
@@ -239,7 +238,8 @@ TEST(CaseReader, ExplicitSweepListAndStationsWithinTolerance) {
   const std::string text =
       "analysis: fan_plot\nsweep:\n  omega: [3.0, 1.0, 2.5]\nrotor:\n  blade:\n"
       "    length: 10.0\n    elements: 5\n    sections:\n"
-      "      - r: 5.0e-9\n" + section + "      - r: 10.000000005\n" + section;
+      "      - r: 5.0e-9\n" +
+      section + "      - r: 10.000000005\n" + section;
   const CaseSpec c = read_case(write_file("sweep.yaml", text));
   EXPECT_EQ(c.sweep_omega, std::vector<double>({3.0, 1.0, 2.5}));
   ASSERT_EQ(c.rotor.blade.sections.size(), 2u);
@@ -253,14 +253,54 @@ TEST(CaseReader, TemplateIsAValidCaseNamingEveryKey) {
   EXPECT_EQ(c.analysis, "fan_plot");
   EXPECT_EQ(c.sweep_omega.size(), 13u);
   EXPECT_EQ(c.rotor.blade.sections.size(), 2u);
-  for (const char* key :
-       {"title:", "analysis:", "omega:", "sweep:", "omega_range:", "from:", "to:", "points:",
-        "rotor:", "blades:", "hub_radius:", "precone_deg:", "blade:", "length:", "elements:",
-        "root:", "curvature_flap:", "curvature_lag:", "sections:", "r:", "EA:", "GA_lag:",
-        "GA_flap:", "GJ:", "EI_flap:", "EI_lag:", "elastic_axis:", "shear_centre:",
-        "stiffness_matrix:", "mass:", "cg:", "inertia_flap:", "inertia_lag:", "inertia_polar:",
-        "twist_deg:", "loads:", "force:", "moment:", "equilibrium:", "steps:", "max_steps:",
-        "tolerance:", "max_iterations:", "eigen:", "modes:", "target:", "output:", "file:"}) {
+  for (const char* key : {"title:",
+                          "analysis:",
+                          "omega:",
+                          "sweep:",
+                          "omega_range:",
+                          "from:",
+                          "to:",
+                          "points:",
+                          "rotor:",
+                          "blades:",
+                          "hub_radius:",
+                          "precone_deg:",
+                          "blade:",
+                          "length:",
+                          "elements:",
+                          "root:",
+                          "curvature_flap:",
+                          "curvature_lag:",
+                          "sections:",
+                          "r:",
+                          "EA:",
+                          "GA_lag:",
+                          "GA_flap:",
+                          "GJ:",
+                          "EI_flap:",
+                          "EI_lag:",
+                          "elastic_axis:",
+                          "shear_centre:",
+                          "stiffness_matrix:",
+                          "mass:",
+                          "cg:",
+                          "inertia_flap:",
+                          "inertia_lag:",
+                          "inertia_polar:",
+                          "twist_deg:",
+                          "loads:",
+                          "force:",
+                          "moment:",
+                          "equilibrium:",
+                          "steps:",
+                          "max_steps:",
+                          "tolerance:",
+                          "max_iterations:",
+                          "eigen:",
+                          "modes:",
+                          "target:",
+                          "output:",
+                          "file:"}) {
     EXPECT_NE(text.find(key), std::string::npos) << key;
   }
 }
@@ -322,7 +362,8 @@ TEST(CaseReader, MessagesStateTheValueFoundAndTheAcceptedValues) {
                                                       << f.what;
     }
   };
-  contains("unknown_key.yaml", {"unknown key", "accepted keys here: r, EA, GA_lag, GA_flap, GJ, "
+  contains("unknown_key.yaml", {"unknown key",
+                                "accepted keys here: r, EA, GA_lag, GA_flap, GJ, "
                                 "EI_flap, EI_lag, elastic_axis, shear_centre, stiffness_matrix, "
                                 "mass, cg, inertia_flap, inertia_lag, inertia_polar, twist_deg",
                                 "'EI_flap'"});

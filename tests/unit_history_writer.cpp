@@ -17,9 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "io/history_writer.hpp"
-
 #include "allocation_counter.hpp"
+#include "io/history_writer.hpp"
 
 namespace colibri {
 namespace {
@@ -32,7 +31,7 @@ const std::vector<std::vector<int>> kBladeNodes = {{0, 1, 2}, {0, 3, 4}};  // sh
 
 // A unique HDF5 file in the temp directory; it and its sidecar are removed at the end.
 class TempFile {
-public:
+ public:
   explicit TempFile(const std::string& name)
       : path_((fs::temp_directory_path() / ("colibri_" + std::to_string(::getpid()) + "_" + name))
                   .string()) {
@@ -42,7 +41,7 @@ public:
   const std::string& path() const { return path_; }
   std::string xmf() const { return HistoryWriter::xdmf_path_for(path_); }
 
-private:
+ private:
   void remove_all() const {
     std::error_code ec;
     for (const std::string& p : {path_, xmf(), xmf() + ".tmp"}) fs::remove(p, ec);

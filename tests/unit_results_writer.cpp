@@ -1,17 +1,15 @@
 // ResultsWriter (HDF5, incremental) and the summaries: every dataset read back with the
 // HDF5 C++ API, shapes and values exact (the numbers are stored, not computed).
-#include <gtest/gtest.h>
-
 #include <H5Cpp.h>
+#include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "io/results_writer.hpp"
 #include "io/summary.hpp"
@@ -23,10 +21,9 @@ namespace fs = std::filesystem;
 
 // A unique file in the temp directory, removed at the end of the test.
 class TempFile {
-public:
+ public:
   explicit TempFile(const std::string& name)
-      : path_((fs::temp_directory_path() /
-               ("colibri_" + std::to_string(::getpid()) + "_" + name))
+      : path_((fs::temp_directory_path() / ("colibri_" + std::to_string(::getpid()) + "_" + name))
                   .string()) {
     fs::remove(path_);
   }
@@ -37,7 +34,7 @@ public:
   }
   const std::string& path() const { return path_; }
 
-private:
+ private:
   std::string path_;
 };
 

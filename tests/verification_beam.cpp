@@ -9,10 +9,9 @@
 //   beta L = 4.73004, 7.85320, within 0.05 %.
 #include <gtest/gtest.h>
 
+#include <Eigen/SVD>
 #include <cmath>
 #include <cstdio>
-
-#include <Eigen/SVD>
 
 #include "beam_cases.hpp"
 
@@ -68,8 +67,10 @@ TEST(RollUp, HalfCircleTipAndFullCircleMidSpan) {
     EXPECT_LT(err[2], 1e-5) << "k = " << k;
     // The issue asks for order >= 2; the formulation gives 4 (the two-point evaluation
     // integrates the exact tangent of the elastica at Gauss order), as a peer code does.
-    EXPECT_GE(std::log2(err[0] / err[1]), 3.8) << "k = " << k << " errors " << err[0] << " " << err[1];
-    EXPECT_GE(std::log2(err[1] / err[2]), 3.8) << "k = " << k << " errors " << err[1] << " " << err[2];
+    EXPECT_GE(std::log2(err[0] / err[1]), 3.8)
+        << "k = " << k << " errors " << err[0] << " " << err[1];
+    EXPECT_GE(std::log2(err[1] / err[2]), 3.8)
+        << "k = " << k << " errors " << err[1] << " " << err[2];
     std::printf("roll-up k = %g: errors / L at 4, 8, 16 elements: %.3e %.3e %.3e\n", k, err[0],
                 err[1], err[2]);
   }
@@ -95,7 +96,10 @@ TEST(Torsion, NonRotatingCantileverFirstFrequency) {
   const double exact = M_PI / (2.0 * b.length) * std::sqrt(b.GJ / b.inertia_polar);
   const Mode* torsion = nullptr;
   for (const Mode& m : s.modes)
-    if (m.label == "torsion") { torsion = &m; break; }
+    if (m.label == "torsion") {
+      torsion = &m;
+      break;
+    }
   ASSERT_NE(torsion, nullptr);
   EXPECT_NEAR(torsion->frequency / exact - 1.0, 0.0, 1e-4);
 }

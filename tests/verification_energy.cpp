@@ -70,16 +70,17 @@ TEST(Energy, TumblingFreeBeam) {
       max_above = std::max(max_above, (E - E0) / E0);
       max_rise = std::max(max_rise, (E - previous) / E0);
       previous = E;
-      L_drift = std::max(L_drift, (e.angular_momentum - e0.angular_momentum).norm() /
-                                      e0.angular_momentum.norm());
-      P_drift = std::max(P_drift, (e.linear_momentum - e0.linear_momentum).norm() /
-                                      e0.linear_momentum.norm());
+      L_drift = std::max(
+          L_drift, (e.angular_momentum - e0.angular_momentum).norm() / e0.angular_momentum.norm());
+      P_drift = std::max(
+          P_drift, (e.linear_momentum - e0.linear_momentum).norm() / e0.linear_momentum.norm());
     }
     const EnergyBalance e_end = balance(model, state);
     const double E_end = e_end.kinetic + e_end.strain;
-    std::printf("rho_inf %.1f: energy %.6e J, max |E - E0|/E0 %.3e, max (E - E0)/E0 %.3e, largest "
-                "rise in one step %.3e, final %.3e; angular momentum drift %.3e, linear %.3e\n", rho, E0, max_dev, max_above,
-                max_rise, E_end / E0 - 1.0, L_drift, P_drift);
+    std::printf(
+        "rho_inf %.1f: energy %.6e J, max |E - E0|/E0 %.3e, max (E - E0)/E0 %.3e, largest "
+        "rise in one step %.3e, final %.3e; angular momentum drift %.3e, linear %.3e\n",
+        rho, E0, max_dev, max_above, max_rise, E_end / E0 - 1.0, L_drift, P_drift);
     if (rho == 1.0) {
       EXPECT_LT(max_dev, 1e-3);
     } else {

@@ -1,9 +1,8 @@
 // A time march whose Newton finally gives up (a tip load of 1e12 N on a 10 m blade, switched
 // on at t = 0.1 s and met by the step to 0.11 s) stops with a status naming the time and the
 // node, keeps the records computed before, and its HDF5 history file closes cleanly.
-#include <gtest/gtest.h>
-
 #include <H5Cpp.h>
+#include <gtest/gtest.h>
 
 #include <cstdio>
 #include <filesystem>

@@ -72,16 +72,21 @@ TEST(MarchStability, HundredRevolutionsAtRhoOneAndAtDefault) {
   spec.march.output_every = 10;
   const Envelope a = march(spec);
   ASSERT_TRUE(a.summary.completed) << a.summary.message;
-  std::printf("rho_inf 1, dt 1 ms: %d steps, tip envelope first 10 revs %.4e m, last 10 revs %.4e m, "
-              "%.2f Newton/step\n", a.summary.steps, a.early, a.late,
-              static_cast<double>(a.summary.newton_iterations) / a.summary.steps);
+  std::printf(
+      "rho_inf 1, dt 1 ms: %d steps, tip envelope first 10 revs %.4e m, last 10 revs %.4e m, "
+      "%.2f Newton/step\n",
+      a.summary.steps, a.early, a.late,
+      static_cast<double>(a.summary.newton_iterations) / a.summary.steps);
   EXPECT_GT(a.early, 1e-4);
   EXPECT_LT(a.late, 1.2 * a.early);  // no growth (structurally undamped: about equal)
   // (b) default rho_inf, dt = 1/50 of the first lag period about the equilibrium.
   const test::Solved eq = test::solve(spec, omega, 6);
   double lag1 = 0.0;
   for (const Mode& m : eq.modes)
-    if (m.label == "lag") { lag1 = m.frequency; break; }
+    if (m.label == "lag") {
+      lag1 = m.frequency;
+      break;
+    }
   ASSERT_GT(lag1, 0.0);
   spec.march.rho_inf = MarchSpec{}.rho_inf;
   spec.march.dt = 2.0 * M_PI / lag1 / 50.0;
@@ -126,9 +131,11 @@ TEST(MarchStability, StiffBladeAtOneTwentiethOfTheFlapPeriod) {
   }
   ASSERT_GE(crossings.size(), 8u);
   const double measured = M_PI * (crossings.size() - 1) / (crossings.back() - crossings.front());
-  std::printf("stiff blade: flap %.5f rad/s (eigen %.5f), dt = period/20 (%.4f s, axial period "
-              "%.2e s): amplitude %.4f -> %.4f m\n", measured, flap1, spec.march.dt,
-              4.0 * spec.rotor.blade.length / std::sqrt(1e9 / 10.0), first_peak, last_peak);
+  std::printf(
+      "stiff blade: flap %.5f rad/s (eigen %.5f), dt = period/20 (%.4f s, axial period "
+      "%.2e s): amplitude %.4f -> %.4f m\n",
+      measured, flap1, spec.march.dt, 4.0 * spec.rotor.blade.length / std::sqrt(1e9 / 10.0),
+      first_peak, last_peak);
   EXPECT_LT(coarse.late, 1.2 * coarse.early);  // stable
   EXPECT_NEAR(measured / flap1 - 1.0, 0.0, 0.02);
   EXPECT_GT(last_peak, 0.9 * first_peak);

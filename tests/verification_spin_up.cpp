@@ -60,11 +60,11 @@ TEST(SpinUp, BoundedConvergedAndStiffened) {
     }
   }
   late_mean /= late_n;
-  std::printf("spin-up: peak |tip lag| %.4f m, after spin-up |lag| <= %.4f m, mean %.2e m\n",
-              peak, late_max, late_mean);
-  EXPECT_LT(peak, 0.1 * 10.0);        // bounded: a tenth of the span
-  EXPECT_GT(peak, 1e-3);              // and the spin-up does bend the blade
-  EXPECT_LT(late_max, 0.5 * peak);    // oscillates with less than the spin-up deflection
+  std::printf("spin-up: peak |tip lag| %.4f m, after spin-up |lag| <= %.4f m, mean %.2e m\n", peak,
+              late_max, late_mean);
+  EXPECT_LT(peak, 0.1 * 10.0);      // bounded: a tenth of the span
+  EXPECT_GT(peak, 1e-3);            // and the spin-up does bend the blade
+  EXPECT_LT(late_max, 0.5 * peak);  // oscillates with less than the spin-up deflection
   // About the stiffened equilibrium, whose in-plane deflection is zero at constant speed.
   EXPECT_LT(std::abs(late_mean), 0.2 * late_max + 1e-4);
   // Converged in time step and elements: the two discretizations agree along the history.

@@ -137,37 +137,37 @@ TEST(GeneralizedAlpha, SecondOrderInDisplacementForNonlinearFreeVibration) {
     }
   }
   for (double rho : {0.0, 0.5, 0.8}) {
-  // The flap displacement of the tip at t = 0.04 k s (k = 1..16), the common samples of
-  // every step size; the error is the largest over them (one instant alone can sit where
-  // the phase error crosses zero).
-  auto run = [&](double h) {
-    State state = start;
-    GeneralizedAlphaOptions opt;
-    opt.rho_inf = rho;
-    opt.tolerance = 1e-13;
-    GeneralizedAlpha integrator(model, opt);
-    const TimeData data = constant_speed(*s.rotor, omega);
-    EXPECT_TRUE(integrator.initialize(state, data));
-    const int per_sample = static_cast<int>(std::lround(0.04 / h));
-    Eigen::VectorXd z(16);
-    for (int k = 0; k < 16; ++k) {
-      for (int n = 0; n < per_sample; ++n) EXPECT_TRUE(integrator.step(state, h, data).converged);
-      z[k] = state.nodes[static_cast<size_t>(tip)].x.z();
+    // The flap displacement of the tip at t = 0.04 k s (k = 1..16), the common samples of
+    // every step size; the error is the largest over them (one instant alone can sit where
+    // the phase error crosses zero).
+    auto run = [&](double h) {
+      State state = start;
+      GeneralizedAlphaOptions opt;
+      opt.rho_inf = rho;
+      opt.tolerance = 1e-13;
+      GeneralizedAlpha integrator(model, opt);
+      const TimeData data = constant_speed(*s.rotor, omega);
+      EXPECT_TRUE(integrator.initialize(state, data));
+      const int per_sample = static_cast<int>(std::lround(0.04 / h));
+      Eigen::VectorXd z(16);
+      for (int k = 0; k < 16; ++k) {
+        for (int n = 0; n < per_sample; ++n) EXPECT_TRUE(integrator.step(state, h, data).converged);
+        z[k] = state.nodes[static_cast<size_t>(tip)].x.z();
+      }
+      return z;
+    };
+    EXPECT_GT((reference.array() - s.state.nodes[static_cast<size_t>(tip)].x.z()).abs().maxCoeff(),
+              0.5);  // the motion is large
+    double err[4];
+    for (int j = 0; j < 4; ++j)
+      err[j] = (run(0.01 / (1 << j)) - reference).lpNorm<Eigen::Infinity>();
+    for (int j = 0; j < 3; ++j)
+      EXPECT_GE(std::log2(err[j] / err[j + 1]), 1.9) << "errors " << err[j] << " " << err[j + 1];
+    // Two routes, one answer: at a 256 times finer step the two integrators agree.
+    if (rho == 0.8) {
+      EXPECT_LT((run(0.01 / 256.0) - reference).lpNorm<Eigen::Infinity>(), 1e-7);
     }
-    return z;
-  };
-  EXPECT_GT((reference.array() - s.state.nodes[static_cast<size_t>(tip)].x.z()).abs().maxCoeff(),
-            0.5);  // the motion is large
-  double err[4];
-  for (int j = 0; j < 4; ++j)
-    err[j] = (run(0.01 / (1 << j)) - reference).lpNorm<Eigen::Infinity>();
-  for (int j = 0; j < 3; ++j)
-    EXPECT_GE(std::log2(err[j] / err[j + 1]), 1.9) << "errors " << err[j] << " " << err[j + 1];
-  // Two routes, one answer: at a 256 times finer step the two integrators agree.
-  if (rho == 0.8) {
-    EXPECT_LT((run(0.01 / 256.0) - reference).lpNorm<Eigen::Infinity>(), 1e-7);
-  }
-  std::printf("rho_inf %.1f: max tip flap errors at h = 0.01/2^j: %.3e %.3e %.3e %.3e m\n", rho,
-              err[0], err[1], err[2], err[3]);
+    std::printf("rho_inf %.1f: max tip flap errors at h = 0.01/2^j: %.3e %.3e %.3e %.3e m\n", rho,
+                err[0], err[1], err[2], err[3]);
   }
 }

@@ -1,13 +1,13 @@
 #include "analysis/eigen_analysis.hpp"
 
+#include <slepceps.h>
+
+#include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
 #include <complex>
 #include <stdexcept>
 #include <string>
-
-#include <Eigen/SparseCore>
-#include <slepceps.h>
 
 namespace colibri {
 
@@ -24,7 +24,8 @@ Mat to_petsc(const RowSparse& A) {
   Mat m;
   const PetscInt n = static_cast<PetscInt>(A.rows());
   std::vector<PetscInt> nnz(static_cast<size_t>(n));
-  for (PetscInt i = 0; i < n; ++i) nnz[static_cast<size_t>(i)] = A.outerIndexPtr()[i + 1] - A.outerIndexPtr()[i];
+  for (PetscInt i = 0; i < n; ++i)
+    nnz[static_cast<size_t>(i)] = A.outerIndexPtr()[i + 1] - A.outerIndexPtr()[i];
   check(MatCreateSeqAIJ(PETSC_COMM_SELF, n, n, 0, nnz.data(), &m), "MatCreateSeqAIJ");
   for (PetscInt i = 0; i < n; ++i) {
     const int b = A.outerIndexPtr()[i], e = A.outerIndexPtr()[i + 1];
@@ -193,7 +194,8 @@ std::vector<Mode> eigen_modes(const RotorModel& rotor, const State& state,
   MatDestroy(&pb);
   std::sort(modes.begin(), modes.end(),
             [](const Mode& a, const Mode& b) { return a.frequency < b.frequency; });
-  if (static_cast<int>(modes.size()) > options.modes) modes.resize(static_cast<size_t>(options.modes));
+  if (static_cast<int>(modes.size()) > options.modes)
+    modes.resize(static_cast<size_t>(options.modes));
   return modes;
 }
 

@@ -12,10 +12,9 @@ double model_length_scale(const Model& model) {
   return std::max(L, 1e-3);
 }
 
-ContinuationStatus continue_equilibrium(const RotorModel& rotor, NewtonSolver& newton,
-                                        State& state, double omega_from, double omega_to,
-                                        double load_from, double load_to,
-                                        const EquilibriumSpec& options) {
+ContinuationStatus continue_equilibrium(const RotorModel& rotor, NewtonSolver& newton, State& state,
+                                        double omega_from, double omega_to, double load_from,
+                                        double load_to, const EquilibriumSpec& options) {
   const Model& model = rotor.model;
   ContinuationStatus status;
   // Force scale: the residual of the reference configuration under the target loads.
@@ -40,8 +39,8 @@ ContinuationStatus continue_equilibrium(const RotorModel& rotor, NewtonSolver& n
   while (t < 1.0) {
     if (attempts++ >= options.max_steps) {
       std::ostringstream os;
-      os << "continuation stopped after " << options.max_steps << " steps at "
-         << 100.0 * t << " % of the path (omega " << omega_from + t * (omega_to - omega_from)
+      os << "continuation stopped after " << options.max_steps << " steps at " << 100.0 * t
+         << " % of the path (omega " << omega_from + t * (omega_to - omega_from)
          << " rad/s); raise equilibrium.max_steps or equilibrium.steps";
       status.message = os.str();
       return status;

@@ -14,17 +14,16 @@ namespace colibri {
 
 struct ContinuationStatus {
   bool converged = false;
-  int steps = 0;            // accepted continuation steps
-  int iterations = 0;       // Newton iterations, all steps
+  int steps = 0;       // accepted continuation steps
+  int iterations = 0;  // Newton iterations, all steps
   double residual = 0.0;
-  std::string message;      // when it failed: where and why, and what to change
+  std::string message;  // when it failed: where and why, and what to change
 };
 
 // Moves `state` from (omega_from, load_from) to (omega_to, load_to).
-ContinuationStatus continue_equilibrium(const RotorModel& rotor, NewtonSolver& newton,
-                                        State& state, double omega_from, double omega_to,
-                                        double load_from, double load_to,
-                                        const EquilibriumSpec& options);
+ContinuationStatus continue_equilibrium(const RotorModel& rotor, NewtonSolver& newton, State& state,
+                                        double omega_from, double omega_to, double load_from,
+                                        double load_to, const EquilibriumSpec& options);
 
 // Copies the node positions and orientations of `state` into the results record.
 Equilibrium record_equilibrium(const RotorModel& rotor, const State& state, double omega,

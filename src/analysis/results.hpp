@@ -1,45 +1,44 @@
 // Results of the analyses, plain data, written by io/hdf5_writer and io/summary_json.
 #pragma once
 
+#include <Eigen/Core>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
 
 namespace colibri {
 
 // One mode of M s^2 + G s + K = 0 (upper half plane: imag(s) >= 0).
 struct Mode {
-  double real = 0.0;          // Re(s) [1/s]
-  double imag = 0.0;          // Im(s) [rad/s]
-  double frequency = 0.0;     // |s| [rad/s] (undamped natural frequency)
-  double damping_ratio = 0.0; // -Re(s)/|s|
-  std::string label;          // "flap", "lag", "torsion", "axial", "rigid"
+  double real = 0.0;           // Re(s) [1/s]
+  double imag = 0.0;           // Im(s) [rad/s]
+  double frequency = 0.0;      // |s| [rad/s] (undamped natural frequency)
+  double damping_ratio = 0.0;  // -Re(s)/|s|
+  std::string label;           // "flap", "lag", "torsion", "axial", "rigid"
   // Displacement share per kind, sum 1: flap, lag, torsion, axial.
   double share[4] = {0, 0, 0, 0};
   // Mode shape in the tangent space, per node 6 values (dx, dy, dz, dphi_x, dphi_y, dphi_z),
   // hub-frame components, real and imaginary parts, normalized to unit max displacement.
-  Eigen::MatrixXd shape_real; // n_nodes x 6
-  Eigen::MatrixXd shape_imag; // n_nodes x 6
+  Eigen::MatrixXd shape_real;  // n_nodes x 6
+  Eigen::MatrixXd shape_imag;  // n_nodes x 6
 };
 
 // The static equilibrium in the rotating hub frame.
 struct Equilibrium {
-  double omega = 0.0;              // [rad/s]
+  double omega = 0.0;  // [rad/s]
   bool converged = false;
   int continuation_steps = 0;
   int newton_iterations = 0;
   double residual_norm = 0.0;
-  Eigen::MatrixXd positions;       // n_nodes x 3, hub frame [m]
-  Eigen::MatrixXd rotations;       // n_nodes x 9, row-major rotation matrices hub<-node
+  Eigen::MatrixXd positions;  // n_nodes x 3, hub frame [m]
+  Eigen::MatrixXd rotations;  // n_nodes x 9, row-major rotation matrices hub<-node
 };
 
 // One point of a sweep (or the single point of an eigen analysis).
 struct SweepPoint {
-  double omega = 0.0;              // [rad/s]
+  double omega = 0.0;  // [rad/s]
   Equilibrium equilibrium;
-  std::vector<Mode> modes;         // sorted by frequency
-  double seconds = 0.0;            // compute time of this point [s]
+  std::vector<Mode> modes;  // sorted by frequency
+  double seconds = 0.0;     // compute time of this point [s]
 };
 
 struct Results {
@@ -56,14 +55,15 @@ namespace colibri {
 // One recorded instant of a time march (analysis "march"). Blade-frame quantities use each
 // blade's root frame B (x span, y lead-lag towards the leading edge, z flap up).
 struct TimeRecord {
-  double time = 0.0;            // [s]
-  double omega = 0.0;           // rotor speed [rad/s]
-  double azimuth = 0.0;         // hub rotation angle since t = 0 [rad]
-  int newton_iterations = 0;    // of the step that reached this time
+  double time = 0.0;          // [s]
+  double omega = 0.0;         // rotor speed [rad/s]
+  double azimuth = 0.0;       // hub rotation angle since t = 0 [rad]
+  int newton_iterations = 0;  // of the step that reached this time
   int factorizations = 0;
   int substeps = 1;
   Eigen::MatrixXd tip_deflection;  // n_blades x 3: tip displacement from its reference, B [m]
-  Eigen::MatrixXd root_loads;      // n_blades x 6: force and moment the root support exerts on the blade, B [N, N m]
+  Eigen::MatrixXd root_loads;      // n_blades x 6: force and moment the root support exerts on the
+                                   // blade, B [N, N m]
   Eigen::MatrixXd positions;       // n_nodes x 3: node positions in the hub frame H [m]
 };
 

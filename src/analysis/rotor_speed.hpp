@@ -11,13 +11,13 @@
 namespace colibri {
 
 class RotorSpeed {
-public:
+ public:
   explicit RotorSpeed(const SpeedSpec& spec) : spec_(spec) {}
   double omega(double t) const;
   double omega_dot(double t) const;
   double azimuth(double t) const;
 
-private:
+ private:
   SpeedSpec spec_;
 };
 

@@ -34,14 +34,13 @@ Results run_case(const CaseSpec& spec, const PointObserver& observer) {
     SweepPoint point;
     point.omega = omegas[static_cast<size_t>(p)];
     // Each point starts from the previous equilibrium (continuation along the sweep).
-    const ContinuationStatus status =
-        continue_equilibrium(*rotor, newton, state, omega_prev, point.omega, load_prev, 1.0,
-                             spec.equilibrium);
+    const ContinuationStatus status = continue_equilibrium(
+        *rotor, newton, state, omega_prev, point.omega, load_prev, 1.0, spec.equilibrium);
     point.equilibrium = record_equilibrium(*rotor, state, point.omega, status);
     if (!status.converged) {
       std::ostringstream os;
-      os << "equilibrium at omega = " << point.omega << " rad/s (point " << p + 1 << " of "
-         << count << ") did not converge: " << status.message;
+      os << "equilibrium at omega = " << point.omega << " rad/s (point " << p + 1 << " of " << count
+         << ") did not converge: " << status.message;
       throw std::runtime_error(os.str());
     }
     omega_prev = point.omega;
@@ -50,8 +49,7 @@ Results run_case(const CaseSpec& spec, const PointObserver& observer) {
       const LinearizedSystem sys = linearize(newton.assembler(), state);
       point.modes = eigen_modes(*rotor, state, sys, spec.eigen);
     }
-    point.seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    point.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     results.points.push_back(point);
     if (observer) observer(results.points.back(), p, count);
   }

@@ -3,10 +3,9 @@
 #include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
-
-#include <nlohmann/json.hpp>
 
 #include "analysis/equilibrium.hpp"
 #include "analysis/rotor_speed.hpp"
@@ -22,7 +21,7 @@ namespace {
 // on the blade (r = inertia - internal - applied = support load). Elements on the root node
 // are found once.
 class RootLoads {
-public:
+ public:
   explicit RootLoads(const RotorModel& rotor) : rotor_(rotor) {
     for (const BladeNodes& b : rotor.blades) {
       std::vector<std::pair<int, int>> list;  // (element, local node)
@@ -49,7 +48,7 @@ public:
     return load;
   }
 
-private:
+ private:
   const RotorModel& rotor_;
   std::vector<std::vector<std::pair<int, int>>> touching_;
   Eigen::VectorXd r_;
@@ -65,8 +64,9 @@ void fill_record(const RotorModel& rotor, const State& state, const RotorSpeed& 
   rec.root_loads.resize(static_cast<Eigen::Index>(nb), 6);
   for (size_t b = 0; b < nb; ++b) {
     const int tip = rotor.blades[b].nodes.back();
-    const Vec3 d = rotor.blades[b].root_frame.transpose() *
-                   (state.nodes[static_cast<size_t>(tip)].x - rotor.model.nodes()[static_cast<size_t>(tip)].x0);
+    const Vec3 d =
+        rotor.blades[b].root_frame.transpose() * (state.nodes[static_cast<size_t>(tip)].x -
+                                                  rotor.model.nodes()[static_cast<size_t>(tip)].x0);
     rec.tip_deflection.row(static_cast<Eigen::Index>(b)) = d.transpose();
     rec.root_loads.row(static_cast<Eigen::Index>(b)) = root_loads(state, b).transpose();
   }
@@ -111,8 +111,9 @@ MarchSummary run_march(const CaseSpec& spec, const MarchStart& on_start,
   opt.tolerance = spec.march.tolerance;
   GeneralizedAlpha integrator(rotor->model, opt);
   if (!integrator.initialize(state, data)) {
-    summary.message = "the mass matrix is singular: no consistent initial accelerations "
-                      "(a node without mass or rotary inertia)";
+    summary.message =
+        "the mass matrix is singular: no consistent initial accelerations "
+        "(a node without mass or rotary inertia)";
     return summary;
   }
   RootLoads root_loads(*rotor);
@@ -176,15 +177,16 @@ std::string march_summary_json(const CaseSpec& spec, const MarchSummary& s) {
 std::string march_summary_table(const CaseSpec& spec, const MarchSummary& s) {
   std::ostringstream os;
   os << "case: " << spec.path << "\nanalysis: march, " << (s.completed ? "completed" : "stopped")
-     << " at t = " << s.time << " s (" << s.steps << " steps, "
-     << s.last.azimuth / (2.0 * M_PI) << " revolutions)\n";
+     << " at t = " << s.time << " s (" << s.steps << " steps, " << s.last.azimuth / (2.0 * M_PI)
+     << " revolutions)\n";
   if (!s.message.empty()) os << "  stopped: " << s.message << "\n";
   os << "  Newton: " << s.newton_iterations << " iterations ("
      << (s.steps ? static_cast<double>(s.newton_iterations) / s.steps : 0.0) << " per step), "
      << s.factorizations << " factorizations, " << s.cut_steps << " cut steps; " << s.seconds
      << " s compute (" << (s.steps ? 1e3 * s.seconds / s.steps : 0.0) << " ms per step)\n";
   os << "  final Omega " << s.last.omega << " rad/s\n";
-  os << "  blade   tip axial [m]   tip lag [m]    tip flap [m]   root force x/y/z [N]            root moment x/y/z [N m]\n";
+  os << "  blade   tip axial [m]   tip lag [m]    tip flap [m]   root force x/y/z [N]            "
+        "root moment x/y/z [N m]\n";
   os << std::scientific << std::setprecision(4);
   for (Eigen::Index b = 0; b < s.last.tip_deflection.rows(); ++b) {
     os << "  " << std::setw(5) << b + 1;

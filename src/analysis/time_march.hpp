@@ -16,13 +16,13 @@ namespace colibri {
 struct MarchSummary {
   bool completed = false;
   int steps = 0;
-  double time = 0.0;               // reached [s]
+  double time = 0.0;  // reached [s]
   long newton_iterations = 0;
   long factorizations = 0;
-  int cut_steps = 0;               // steps that needed step cutting
-  double seconds = 0.0;            // compute time [s]
-  std::string message;             // why it stopped early
-  TimeRecord last;                 // the final record
+  int cut_steps = 0;     // steps that needed step cutting
+  double seconds = 0.0;  // compute time [s]
+  std::string message;   // why it stopped early
+  TimeRecord last;       // the final record
   std::vector<std::vector<int>> blade_nodes;
 };
 

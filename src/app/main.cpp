@@ -3,24 +3,24 @@
 //   colibri check CASE
 //   colibri template
 // Exit status: 0 success, 1 an analysis failed (results so far are kept), 2 bad input.
+#include <slepcsys.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <cstdlib>
 #include <cstring>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
-#include <slepcsys.h>
-
 #include "analysis/run_case.hpp"
 #include "analysis/time_march.hpp"
 #include "io/case_reader.hpp"
-#include "io/input_error.hpp"
 #include "io/history_writer.hpp"
+#include "io/input_error.hpp"
 #include "io/results_writer.hpp"
 #include "io/summary.hpp"
 
@@ -60,8 +60,10 @@ int run_march(const colibri::CaseSpec& spec, const std::string& output, const st
     last_print = now;
     const double elapsed = std::chrono::duration<double>(now - wall0).count();
     const double left = step > 0 ? elapsed * (total - step) / step : 0.0;
-    std::fprintf(stderr, "t %.4g s  step %d/%d  rev %.2f  Omega %.4g rad/s  tip flap %.4g m  "
-                 "Newton %d  ETA %.1f s\n", r.time, step, total, r.azimuth / (2.0 * M_PI), r.omega,
+    std::fprintf(stderr,
+                 "t %.4g s  step %d/%d  rev %.2f  Omega %.4g rad/s  tip flap %.4g m  "
+                 "Newton %d  ETA %.1f s\n",
+                 r.time, step, total, r.azimuth / (2.0 * M_PI), r.omega,
                  r.tip_deflection.rows() ? r.tip_deflection(0, 2) : 0.0, r.newton_iterations, left);
   };
   const colibri::MarchSummary result = colibri::run_march(spec, on_start, observer);
@@ -73,15 +75,15 @@ int run_march(const colibri::CaseSpec& spec, const std::string& output, const st
     if (!out) throw std::runtime_error("cannot write the summary file '" + summary + "'");
   }
   if (!result.completed) {
-    std::cerr << "error: the time march stopped at t = " << result.time << " s: " << result.message << "\n";
+    std::cerr << "error: the time march stopped at t = " << result.time << " s: " << result.message
+              << "\n";
     if (writer) std::cerr << "the records up to then are in " << output << "\n";
     return 1;
   }
   return 0;
 }
 
-int run(const std::string& case_path, std::string output, const std::string& summary,
-        bool quiet) {
+int run(const std::string& case_path, std::string output, const std::string& summary, bool quiet) {
   const colibri::CaseSpec spec = colibri::read_case(case_path);
   if (output.empty()) output = spec.output;
   if (spec.analysis == "march") return run_march(spec, output, summary, quiet);
@@ -96,7 +98,8 @@ int run(const std::string& case_path, std::string output, const std::string& sum
     if (writer) writer->write_point(point);
     partial.points.push_back(point);
     if (!quiet)
-      std::fprintf(stderr, "point %d/%d  omega %.4g rad/s  %d Newton iterations  %zu modes  %.3f s\n",
+      std::fprintf(stderr,
+                   "point %d/%d  omega %.4g rad/s  %d Newton iterations  %zu modes  %.3f s\n",
                    index + 1, count, point.omega, point.equilibrium.newton_iterations,
                    point.modes.size(), point.seconds);
   };
@@ -107,7 +110,9 @@ int run(const std::string& case_path, std::string output, const std::string& sum
     throw;
   } catch (const std::exception& e) {
     std::cerr << "error: " << e.what() << "\n";
-    if (writer) std::cerr << "results of the " << partial.points.size() << " completed points are in " << output << "\n";
+    if (writer)
+      std::cerr << "results of the " << partial.points.size() << " completed points are in "
+                << output << "\n";
     status = 1;
   }
   if (writer) writer->close();
@@ -145,12 +150,18 @@ int main(int argc, char** argv) {
       bool quiet = false;
       for (int i = 2; i < argc; ++i) {
         const std::string a = argv[i];
-        if ((a == "--output" || a == "-o") && i + 1 < argc) output = argv[++i];
-        else if (a == "--summary" && i + 1 < argc) summary = argv[++i];
-        else if (a == "--quiet" || a == "-q") quiet = true;
-        else if (!a.empty() && a[0] == '-') return usage_error("unknown option '" + a + "'");
-        else if (case_path.empty()) case_path = a;
-        else return usage_error("more than one case file given");
+        if ((a == "--output" || a == "-o") && i + 1 < argc)
+          output = argv[++i];
+        else if (a == "--summary" && i + 1 < argc)
+          summary = argv[++i];
+        else if (a == "--quiet" || a == "-q")
+          quiet = true;
+        else if (!a.empty() && a[0] == '-')
+          return usage_error("unknown option '" + a + "'");
+        else if (case_path.empty())
+          case_path = a;
+        else
+          return usage_error("more than one case file given");
       }
       if (case_path.empty()) return usage_error("run needs a case file");
       // PETSc/SLEPc only for analyses; no PETSc options are read from the command line.

@@ -3,6 +3,8 @@
 // each value with its type, range and unit. Values are converted to SI and radians here only.
 #include "io/case_reader.hpp"
 
+#include <yaml-cpp/yaml.h>
+
 #include <algorithm>
 #include <cassert>
 #include <cctype>
@@ -14,8 +16,6 @@
 #include <optional>
 #include <sstream>
 #include <vector>
-
-#include <yaml-cpp/yaml.h>
 
 #include "structure/section_law.hpp"
 
@@ -32,24 +32,24 @@ constexpr int kMaxSweepPoints = 100000;
 constexpr double kStationTolerance = 1e-9;  // relative to the blade length
 constexpr double kMinNodeSpacing = 1e-9;    // [m]
 
-const std::vector<std::string> kCaseKeys = {"title", "analysis", "omega", "sweep", "rotor",
-                                            "loads", "equilibrium", "eigen", "speed", "march",
-                                            "output"};
+const std::vector<std::string> kCaseKeys = {"title", "analysis", "omega",       "sweep",
+                                            "rotor", "loads",    "equilibrium", "eigen",
+                                            "speed", "march",    "output"};
 const std::vector<std::string> kSpeedKeys = {"profile", "omega", "time"};
-const std::vector<std::string> kMarchKeys = {"t_end", "dt", "rho_inf", "start", "output_every",
-                                             "flush_every", "tolerance"};
+const std::vector<std::string> kMarchKeys = {"t_end",        "dt",          "rho_inf",  "start",
+                                             "output_every", "flush_every", "tolerance"};
 const std::vector<std::string> kHistoryKeys = {"type", "frequency", "phase_deg", "t_on", "t_off"};
 const std::vector<std::string> kSweepKeys = {"omega", "omega_range"};
 const std::vector<std::string> kRangeKeys = {"from", "to", "points"};
 const std::vector<std::string> kRotorKeys = {"blades", "hub_radius", "precone_deg", "blade"};
-const std::vector<std::string> kBladeKeys = {"length", "elements", "root",
+const std::vector<std::string> kBladeKeys = {"length",         "elements",      "root",
                                              "curvature_flap", "curvature_lag", "sections"};
-const std::vector<std::string> kEngineeringKeys = {"EA", "GA_lag", "GA_flap", "GJ",
-                                                   "EI_flap", "EI_lag", "elastic_axis",
-                                                   "shear_centre"};
+const std::vector<std::string> kEngineeringKeys = {
+    "EA", "GA_lag", "GA_flap", "GJ", "EI_flap", "EI_lag", "elastic_axis", "shear_centre"};
 const std::vector<std::string> kSectionKeys = {
-    "r", "EA", "GA_lag", "GA_flap", "GJ", "EI_flap", "EI_lag", "elastic_axis", "shear_centre",
-    "stiffness_matrix", "mass", "cg", "inertia_flap", "inertia_lag", "inertia_polar",
+    "r",        "EA",     "GA_lag",       "GA_flap",      "GJ",
+    "EI_flap",  "EI_lag", "elastic_axis", "shear_centre", "stiffness_matrix",
+    "mass",     "cg",     "inertia_flap", "inertia_lag",  "inertia_polar",
     "twist_deg"};
 const std::vector<std::string> kLoadKeys = {"r", "force", "moment", "history"};
 const std::vector<std::string> kEquilibriumKeys = {"steps", "max_steps", "tolerance",
@@ -193,9 +193,7 @@ struct Value {
   int line = 1;
 
   std::string where() const { return location(file, line); }
-  [[noreturn]] void fail(const std::string& what) const {
-    throw InputError(where(), path, what);
-  }
+  [[noreturn]] void fail(const std::string& what) const { throw InputError(where(), path, what); }
   [[noreturn]] void wrong(const std::string& expected) const {
     fail("found " + found(node) + "; expected " + expected);
   }
@@ -258,7 +256,7 @@ struct Value {
 // A map of the case. Construction rejects a non-map, duplicate keys and keys not in
 // `accepted` (listing the accepted ones); the accessors read one key each.
 class MapReader {
-public:
+ public:
   MapReader(const Value& self, const std::vector<std::string>& accepted)
       : self_(self), accepted_(accepted) {
     if (!self.node.IsMap()) self.wrong(map_with_keys(accepted));
@@ -273,8 +271,8 @@ public:
       }
       const auto previous = entries_.find(key);
       if (previous != entries_.end()) {
-        entry.fail("duplicate key (first given on line " +
-                   std::to_string(previous->second.line) + "); expected each key once");
+        entry.fail("duplicate key (first given on line " + std::to_string(previous->second.line) +
+                   "); expected each key once");
       }
       entries_.emplace(key, entry);
     }
@@ -333,7 +331,7 @@ public:
     return at(key).template vec<N>(range, unit);
   }
 
-private:
+ private:
   Value self_;
   std::vector<std::string> accepted_;
   std::map<std::string, Value> entries_;
@@ -383,9 +381,9 @@ SectionSpec read_section(const MapReader& m) {
     for (const std::string& key : kEngineeringKeys) {
       if (m.has(key)) {
         m.at(key).fail("found both '" + key +
-                            "' and 'stiffness_matrix'; expected either the engineering "
-                            "properties (" + join(kEngineeringKeys, ", ") +
-                            ") or a stiffness_matrix, not both");
+                       "' and 'stiffness_matrix'; expected either the engineering "
+                       "properties (" +
+                       join(kEngineeringKeys, ", ") + ") or a stiffness_matrix, not both");
       }
     }
     const Value& matrix = m.at("stiffness_matrix");
@@ -394,9 +392,10 @@ SectionSpec read_section(const MapReader& m) {
   } else {
     if (std::none_of(kEngineeringKeys.begin(), kEngineeringKeys.end(),
                      [&](const std::string& key) { return m.has(key); })) {
-      m.self().fail("missing the section stiffness; expected the engineering properties "
-                    "EA, GA_lag, GA_flap, GJ, EI_flap, EI_lag (with optional elastic_axis and "
-                    "shear_centre) or a 6x6 stiffness_matrix");
+      m.self().fail(
+          "missing the section stiffness; expected the engineering properties "
+          "EA, GA_lag, GA_flap, GJ, EI_flap, EI_lag (with optional elastic_axis and "
+          "shear_centre) or a 6x6 stiffness_matrix");
     }
     const double ea = m.number("EA", positive(), "N");
     const double ga_lag = m.number("GA_lag", positive(), "N");
@@ -406,9 +405,9 @@ SectionSpec read_section(const MapReader& m) {
     const double ei_lag = m.number("EI_lag", positive(), "N m^2");
     const Eigen::Vector2d elastic_axis = m.vec<2>("elastic_axis", finite(), "m");
     const Eigen::Vector2d shear_centre = m.vec<2>("shear_centre", finite(), "m");
-    s.stiffness = stiffness_from_engineering(ea, ga_lag, ga_flap, gj, ei_flap, ei_lag,
-                                             elastic_axis(0), elastic_axis(1), shear_centre(0),
-                                             shear_centre(1));
+    s.stiffness =
+        stiffness_from_engineering(ea, ga_lag, ga_flap, gj, ei_flap, ei_lag, elastic_axis(0),
+                                   elastic_axis(1), shear_centre(0), shear_centre(1));
     check_section_stiffness(s.stiffness, m.self().where(), m.self().path);
   }
   s.mass = m.number("mass", positive(), "kg/m");
@@ -421,11 +420,11 @@ SectionSpec read_section(const MapReader& m) {
   if (m.has("inertia_polar")) {
     inertia_polar = m.number("inertia_polar", positive(), "kg m");
   } else if (!(inertia_polar > 0.0)) {
-    throw InputError(m.self().where(), m.path("inertia_polar"),
-                     "found no inertia_polar and inertia_flap + inertia_lag = " +
-                         format(inertia_polar) +
-                         "; expected a polar inertia > 0 [kg m]: give inertia_polar, or "
-                         "inertia_flap and inertia_lag");
+    throw InputError(
+        m.self().where(), m.path("inertia_polar"),
+        "found no inertia_polar and inertia_flap + inertia_lag = " + format(inertia_polar) +
+            "; expected a polar inertia > 0 [kg m]: give inertia_polar, or "
+            "inertia_flap and inertia_lag");
   }
   s.inertia = Eigen::Vector3d(inertia_polar, inertia_flap, inertia_lag).asDiagonal();
   s.twist = m.number("twist_deg", 0.0, finite(), "deg") * kDegree;
@@ -440,11 +439,11 @@ BladeSpec read_blade(const Value& value) {
   // Three-node elements: 2 elements + 1 equally spaced nodes.
   const double spacing = b.length / (2.0 * b.elements);
   if (spacing < kMinNodeSpacing) {
-    m.at("elements").fail("coincident nodes: length / (2 elements) = " + format(spacing) +
-                          " m between nodes (length " + format(b.length) + " m, " +
-                          std::to_string(b.elements) +
-                          " three-node elements); expected a node spacing >= " +
-                          format(kMinNodeSpacing) + " m");
+    m.at("elements")
+        .fail("coincident nodes: length / (2 elements) = " + format(spacing) +
+              " m between nodes (length " + format(b.length) + " m, " + std::to_string(b.elements) +
+              " three-node elements); expected a node spacing >= " + format(kMinNodeSpacing) +
+              " m");
   }
   b.root = m.choice("root", "clamped", {"clamped", "free"});
   b.curvature_flap = m.number("curvature_flap", 0.0, finite(), "1/m");
@@ -462,7 +461,8 @@ BladeSpec read_blade(const Value& value) {
       if (section.has("r") && std::abs(section.number("r", finite(), "m")) > tolerance) {
         section.at("r").wrong(
             "0 [m]: a single section describes a uniform blade (for a varying blade give "
-            "sections from r = 0 to r = length = " + format(b.length) + " m)");
+            "sections from r = 0 to r = length = " +
+            format(b.length) + " m)");
       }
       b.sections.back().r = 0.0;
     } else {
@@ -473,8 +473,8 @@ BladeSpec read_blade(const Value& value) {
   if (entries.size() > 1) {
     std::vector<SectionSpec>& s = b.sections;
     if (std::abs(s.front().r) > tolerance) {
-      stations.front().wrong("the first section at r = 0 [m] (sections span 0..length = " +
-                             format(b.length) + " m)");
+      stations.front().wrong(
+          "the first section at r = 0 [m] (sections span 0..length = " + format(b.length) + " m)");
     }
     if (std::abs(s.back().r - b.length) > tolerance) {
       stations.back().wrong("the last section at r = length = " + format(b.length) +
@@ -576,7 +576,8 @@ SpeedSpec read_speed(const Value& value) {
   sp.omega = m.number("omega", non_negative(), "rad/s");
   if (sp.profile == "constant") {
     if (m.has("time"))
-      m.at("time").fail("found 'time' with profile constant; expected it only with ramp or spin_up");
+      m.at("time").fail(
+          "found 'time' with profile constant; expected it only with ramp or spin_up");
   } else {
     sp.time = m.number("time", positive(), "s");
   }
@@ -605,8 +606,8 @@ EquilibriumSpec read_equilibrium(const Value& value) {
   e.max_steps = m.integer("max_steps", e.max_steps, 1, kNoLimit);
   if (e.max_steps < e.steps) {
     const Value& where = m.has("max_steps") ? m.at("max_steps") : m.at("steps");
-    where.fail("found max_steps = " + std::to_string(e.max_steps) + " < steps = " +
-               std::to_string(e.steps) + "; expected max_steps >= steps");
+    where.fail("found max_steps = " + std::to_string(e.max_steps) +
+               " < steps = " + std::to_string(e.steps) + "; expected max_steps >= steps");
   }
   e.tolerance = m.number("tolerance", e.tolerance, {0.0, 1e-2, true, false}, "dimensionless");
   e.max_iterations = m.integer("max_iterations", e.max_iterations, 1, kNoLimit);
@@ -639,25 +640,29 @@ CaseSpec read_case(const std::string& path) {
   }
   if (c.analysis == "fan_plot") {
     if (m.has("omega")) {
-      m.at("omega").fail("found omega with analysis fan_plot; expected the rotor speeds "
-                              "of a fan plot in sweep.omega or sweep.omega_range");
+      m.at("omega").fail(
+          "found omega with analysis fan_plot; expected the rotor speeds "
+          "of a fan plot in sweep.omega or sweep.omega_range");
     }
-    c.sweep_omega = read_sweep(m.get("sweep", map_with_keys(kSweepKeys) +
-                                                  " (required by analysis fan_plot)"));
+    c.sweep_omega =
+        read_sweep(m.get("sweep", map_with_keys(kSweepKeys) + " (required by analysis fan_plot)"));
   } else if (c.analysis == "march") {
     for (const char* key : {"omega", "sweep"}) {
       if (m.has(key))
-        m.at(key).fail("found '" + std::string(key) + "' with analysis march; expected the "
+        m.at(key).fail("found '" + std::string(key) +
+                       "' with analysis march; expected the "
                        "rotor speed history in 'speed'");
     }
-    c.speed = read_speed(m.get("speed", map_with_keys(kSpeedKeys) + " (required by analysis march)"));
-    c.march = read_march(m.get("march", map_with_keys(kMarchKeys) + " (required by analysis march)"));
+    c.speed =
+        read_speed(m.get("speed", map_with_keys(kSpeedKeys) + " (required by analysis march)"));
+    c.march =
+        read_march(m.get("march", map_with_keys(kMarchKeys) + " (required by analysis march)"));
     c.omega = c.speed.profile == "constant" ? c.speed.omega : 0.0;
   } else {
     c.omega = m.number("omega", 0.0, non_negative(), "rad/s");
     if (m.has("sweep")) {
       m.at("sweep").fail("found a sweep with analysis " + c.analysis +
-                              "; expected a sweep only with analysis fan_plot");
+                         "; expected a sweep only with analysis fan_plot");
     }
   }
   c.rotor = read_rotor(m.get("rotor", map_with_keys(kRotorKeys)),

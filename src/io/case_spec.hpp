@@ -16,29 +16,31 @@ namespace colibri {
 
 // Section properties at one span station, about the blade reference line.
 struct SectionSpec {
-  double r = 0.0;            // span station from the blade root along the reference line [m]
-  Mat6 stiffness = Mat6::Zero();  // 6x6 sectional stiffness about the reference line [N, N m, N m^2]
-  double mass = 0.0;         // mass per unit length [kg/m]
-  double cg_lag = 0.0;       // centre-of-mass offset along axis 2 [m]
-  double cg_flap = 0.0;      // centre-of-mass offset along axis 3 [m]
-  Mat3 inertia = Mat3::Zero();  // rotary inertia per unit length about the centre of mass, frame S [kg m]
-  double twist = 0.0;        // pretwist (rotation about axis 1) [rad]
-  int line = 0;              // line in the case file, for error messages
+  double r = 0.0;  // span station from the blade root along the reference line [m]
+  Mat6 stiffness =
+      Mat6::Zero();      // 6x6 sectional stiffness about the reference line [N, N m, N m^2]
+  double mass = 0.0;     // mass per unit length [kg/m]
+  double cg_lag = 0.0;   // centre-of-mass offset along axis 2 [m]
+  double cg_flap = 0.0;  // centre-of-mass offset along axis 3 [m]
+  Mat3 inertia =
+      Mat3::Zero();    // rotary inertia per unit length about the centre of mass, frame S [kg m]
+  double twist = 0.0;  // pretwist (rotation about axis 1) [rad]
+  int line = 0;        // line in the case file, for error messages
 };
 
 struct BladeSpec {
-  double length = 0.0;        // reference-line length [m]
-  int elements = 0;           // number of three-node finite-volume beam elements
+  double length = 0.0;                // reference-line length [m]
+  int elements = 0;                   // number of three-node finite-volume beam elements
   std::vector<SectionSpec> sections;  // sorted by r, first at 0, last at length
-  double curvature_flap = 0.0;  // initial curvature of the reference line about axis 2 [1/m]
-  double curvature_lag = 0.0;   // initial curvature about axis 3 [1/m]
-  std::string root = "clamped"; // "clamped" or "free" (free-free beam)
+  double curvature_flap = 0.0;        // initial curvature of the reference line about axis 2 [1/m]
+  double curvature_lag = 0.0;         // initial curvature about axis 3 [1/m]
+  std::string root = "clamped";       // "clamped" or "free" (free-free beam)
 };
 
 struct RotorSpec {
-  int blades = 1;             // identical blades, equally spaced in azimuth
-  double hub_radius = 0.0;    // root offset from the shaft axis [m]
-  double precone = 0.0;       // [rad], positive tip up
+  int blades = 1;           // identical blades, equally spaced in azimuth
+  double hub_radius = 0.0;  // root offset from the shaft axis [m]
+  double precone = 0.0;     // [rad], positive tip up
   BladeSpec blade;
 };
 
@@ -53,9 +55,9 @@ struct LoadHistorySpec {
 
 // A dead (fixed-direction) load applied at a blade station, components in the blade root frame.
 struct LoadSpec {
-  double r = 0.0;             // span station [m]; snapped to the nearest node
-  Vec3 force = Vec3::Zero();  // [N]
-  Vec3 moment = Vec3::Zero(); // [N m]
+  double r = 0.0;              // span station [m]; snapped to the nearest node
+  Vec3 force = Vec3::Zero();   // [N]
+  Vec3 moment = Vec3::Zero();  // [N m]
   LoadHistorySpec history;
 };
 
@@ -67,41 +69,41 @@ struct SpeedSpec {
 };
 
 struct MarchSpec {
-  double t_end = 0.0;          // [s]
-  double dt = 0.0;             // time step [s]
-  double rho_inf = 0.8;        // high-frequency spectral radius, 0..1
+  double t_end = 0.0;                 // [s]
+  double dt = 0.0;                    // time step [s]
+  double rho_inf = 0.8;               // high-frequency spectral radius, 0..1
   std::string start = "equilibrium";  // equilibrium (at the t = 0 speed and loads) | rest
-  int output_every = 1;        // steps between records
-  int flush_every = 100;       // records between HDF5 flushes
-  double tolerance = 1e-8;     // Newton, on the position error relative to the model size
+  int output_every = 1;               // steps between records
+  int flush_every = 100;              // records between HDF5 flushes
+  double tolerance = 1e-8;            // Newton, on the position error relative to the model size
 };
 
 struct EquilibriumSpec {
-  int steps = 1;              // initial number of continuation steps on the load factor
-  int max_steps = 64;         // give up after this many (cut) steps
-  double tolerance = 1e-10;   // Newton tolerance on the scaled residual
-  int max_iterations = 30;    // Newton iterations per continuation step
+  int steps = 1;             // initial number of continuation steps on the load factor
+  int max_steps = 64;        // give up after this many (cut) steps
+  double tolerance = 1e-10;  // Newton tolerance on the scaled residual
+  int max_iterations = 30;   // Newton iterations per continuation step
 };
 
 struct EigenSpec {
-  int modes = 10;             // number of modes requested
-  double target = 0.0;        // shift-invert target frequency [rad/s]
+  int modes = 10;       // number of modes requested
+  double target = 0.0;  // shift-invert target frequency [rad/s]
 };
 
 struct CaseSpec {
-  std::string path;           // the case file
-  std::string text;           // its full text (copied into the results)
+  std::string path;  // the case file
+  std::string text;  // its full text (copied into the results)
   std::string title;
-  std::string analysis;       // "equilibrium" | "eigen" | "fan_plot" | "march"
-  double omega = 0.0;         // rotor speed for equilibrium/eigen [rad/s]
+  std::string analysis;             // "equilibrium" | "eigen" | "fan_plot" | "march"
+  double omega = 0.0;               // rotor speed for equilibrium/eigen [rad/s]
   std::vector<double> sweep_omega;  // rotor speeds of a fan plot [rad/s]
   RotorSpec rotor;
   std::vector<LoadSpec> loads;
   EquilibriumSpec equilibrium;
   EigenSpec eigen;
-  SpeedSpec speed;            // march only
-  MarchSpec march;            // march only
-  std::string output;         // HDF5 results file ("" = none)
+  SpeedSpec speed;     // march only
+  MarchSpec march;     // march only
+  std::string output;  // HDF5 results file ("" = none)
 };
 
 }  // namespace colibri

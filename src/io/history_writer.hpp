@@ -20,7 +20,7 @@
 namespace colibri {
 
 class HistoryWriter {
-public:
+ public:
   // Creates (truncates) `path`, writes /case (the case file's path and text, analysis "march",
   // COLIBRI_VERSION), the empty one-dimensional /history datasets and the empty XDMF sidecar,
   // and flushes. `blade_nodes[b]` lists the node indices (rows of TimeRecord::positions) of
@@ -63,7 +63,7 @@ public:
   // appended ("out/run.h5" -> "out/run.xmf", "out/run.hdf5" -> "out/run.hdf5.xmf").
   static std::string xdmf_path_for(const std::string& path);
 
-private:
+ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -8,15 +8,16 @@
 namespace colibri {
 
 class InputError : public std::runtime_error {
-public:
+ public:
   // `where` is "file:line" (or "file" when no line is known); `key` the dotted key path.
   InputError(const std::string& where, const std::string& key, const std::string& what)
       : std::runtime_error(where + ": " + (key.empty() ? std::string() : "'" + key + "': ") + what),
-        where_(where), key_(key) {}
+        where_(where),
+        key_(key) {}
   const std::string& where() const { return where_; }
   const std::string& key() const { return key_; }
 
-private:
+ private:
   std::string where_;
   std::string key_;
 };

@@ -27,7 +27,8 @@ std::vector<std::vector<double>> read_reference_table(const std::string& path) {
       try {
         row.push_back(std::stod(cell));
       } catch (const std::exception&) {
-        throw std::runtime_error(path + ":" + std::to_string(number) + ": not a number: '" + cell + "'");
+        throw std::runtime_error(path + ":" + std::to_string(number) + ": not a number: '" + cell +
+                                 "'");
       }
     }
     rows.push_back(row);

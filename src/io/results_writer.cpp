@@ -20,9 +20,9 @@ using hdf5::vlen_string;
 using hdf5::write_attr;
 using hdf5::write_string;
 
-constexpr hsize_t kLabelChars = 16;    // fixed-length label strings in /sweep/label
-constexpr hsize_t kChunkRows = 16;     // /sweep chunk: rows (points) ...
-constexpr hsize_t kChunkCols = 32;     // ... and columns (modes)
+constexpr hsize_t kLabelChars = 16;  // fixed-length label strings in /sweep/label
+constexpr hsize_t kChunkRows = 16;   // /sweep chunk: rows (points) ...
+constexpr hsize_t kChunkCols = 32;   // ... and columns (modes)
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
@@ -62,8 +62,8 @@ H5::DataSet create_extendible(H5::Group& g, const std::string& name, const H5::D
 }
 
 // Writes `data` (rows x cols, row-major) into the block of `d` starting at (row0, col0).
-void write_block(H5::DataSet& d, const H5::DataType& type, hsize_t row0, hsize_t col0,
-                 hsize_t rows, hsize_t cols, const void* data) {
+void write_block(H5::DataSet& d, const H5::DataType& type, hsize_t row0, hsize_t col0, hsize_t rows,
+                 hsize_t cols, const void* data) {
   if (rows == 0 || cols == 0) return;
   H5::DataSpace file_space = d.getSpace();
   const hsize_t start[2] = {row0, col0};
@@ -162,13 +162,13 @@ void ResultsWriter::write_point(const SweepPoint& point) {
                      (mode.shape_imag.rows() == 0 || mode.shape_imag.cols() == 6);
     if (!same || !six) {
       throw std::invalid_argument(
-          "results file '" + impl_->path + "', point " + std::to_string(impl_->points) +
-          ", mode " + std::to_string(m) + ": shape_real and shape_imag must be n_nodes x 6 with " +
-          "the same n_nodes for every mode (mode 0 has " +
-          std::to_string(first.shape_real.rows()) + " rows, this one " +
-          std::to_string(mode.shape_real.rows()) + "x" + std::to_string(mode.shape_real.cols()) +
-          " and " + std::to_string(mode.shape_imag.rows()) + "x" +
-          std::to_string(mode.shape_imag.cols()) + ")");
+          "results file '" + impl_->path + "', point " + std::to_string(impl_->points) + ", mode " +
+          std::to_string(m) + ": shape_real and shape_imag must be n_nodes x 6 with " +
+          "the same n_nodes for every mode (mode 0 has " + std::to_string(first.shape_real.rows()) +
+          " rows, this one " + std::to_string(mode.shape_real.rows()) + "x" +
+          std::to_string(mode.shape_real.cols()) + " and " +
+          std::to_string(mode.shape_imag.rows()) + "x" + std::to_string(mode.shape_imag.cols()) +
+          ")");
     }
   }
   try {

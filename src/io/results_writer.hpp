@@ -12,12 +12,12 @@
 namespace colibri {
 
 class ResultsWriter {
-public:
+ public:
   // Creates (truncates) `path`, writes /case (the case file's path and text, the analysis
   // name and COLIBRI_VERSION), creates the empty /points and /sweep, and flushes.
   // Throws std::runtime_error naming `path` and HDF5's reason when the file cannot be created.
-  ResultsWriter(const std::string& path, const std::string& case_path,
-                const std::string& case_text, const std::string& analysis);
+  ResultsWriter(const std::string& path, const std::string& case_path, const std::string& case_text,
+                const std::string& analysis);
   ~ResultsWriter();  // calls close(), never throws
   ResultsWriter(ResultsWriter&&) noexcept;
   ResultsWriter& operator=(ResultsWriter&&) noexcept;
@@ -36,7 +36,7 @@ public:
   int points_written() const;
   const std::string& path() const;
 
-private:
+ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -1,14 +1,13 @@
 #include "io/summary.hpp"
 
 #include <cerrno>
-#include <cstdarg>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <stdexcept>
-
 #include <nlohmann/json.hpp>
+#include <stdexcept>
 
 namespace colibri {
 
@@ -102,11 +101,12 @@ std::string summary_table(const Results& r) {
     s += "\n";
     s += format("point %zu: Omega = %.6g rad/s (%.6g rpm), %.3g s\n", k, p.omega,
                 p.omega * 60.0 / kTwoPi, p.seconds);
-    s += format("  equilibrium: %s, %d continuation step%s, %d Newton iteration%s, "
-                "residual %.3e\n",
-                eq.converged ? "converged" : "NOT CONVERGED", eq.continuation_steps,
-                eq.continuation_steps == 1 ? "" : "s", eq.newton_iterations,
-                eq.newton_iterations == 1 ? "" : "s", eq.residual_norm);
+    s += format(
+        "  equilibrium: %s, %d continuation step%s, %d Newton iteration%s, "
+        "residual %.3e\n",
+        eq.converged ? "converged" : "NOT CONVERGED", eq.continuation_steps,
+        eq.continuation_steps == 1 ? "" : "s", eq.newton_iterations,
+        eq.newton_iterations == 1 ? "" : "s", eq.residual_norm);
     if (p.modes.empty()) {
       s += "  no modes\n";
       continue;
@@ -117,8 +117,8 @@ std::string summary_table(const Results& r) {
       const Mode& m = p.modes[i];
       const std::string per_rev =
           p.omega > 0.0 ? format("%7.4g", m.frequency / p.omega) : std::string("      -");
-      s += format("  %4zu  %12.6g  %10.6g  %s  %10.3e  %-9s  %4.2f  %4.2f  %4.2f  %5.2f\n",
-                  i + 1, m.frequency, m.frequency / kTwoPi, per_rev.c_str(), m.damping_ratio,
+      s += format("  %4zu  %12.6g  %10.6g  %s  %10.3e  %-9s  %4.2f  %4.2f  %4.2f  %5.2f\n", i + 1,
+                  m.frequency, m.frequency / kTwoPi, per_rev.c_str(), m.damping_ratio,
                   m.label.c_str(), m.share[0], m.share[1], m.share[2], m.share[3]);
     }
   }

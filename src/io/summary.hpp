@@ -2,9 +2,8 @@
 // Only nlohmann's forward declarations here; include <nlohmann/json.hpp> to use summary_json().
 #pragma once
 
-#include <string>
-
 #include <nlohmann/json_fwd.hpp>
+#include <string>
 
 #include "analysis/results.hpp"
 

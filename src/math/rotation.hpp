@@ -14,10 +14,10 @@
 
 namespace colibri {
 
-Mat3 skew(const Vec3& a);               // [a x]
-Mat3 exp_so3(const Vec3& psi);          // rotation matrix of the rotation vector psi
-Vec3 log_so3(const Mat3& R);            // rotation vector with |psi| <= pi
-Mat3 tangent_so3(const Vec3& psi);      // T(psi), left Jacobian
+Mat3 skew(const Vec3& a);                   // [a x]
+Mat3 exp_so3(const Vec3& psi);              // rotation matrix of the rotation vector psi
+Vec3 log_so3(const Mat3& R);                // rotation vector with |psi| <= pi
+Mat3 tangent_so3(const Vec3& psi);          // T(psi), left Jacobian
 Mat3 tangent_inverse_so3(const Vec3& psi);  // T(psi)^-1
 // D_psi [T(psi) a]: derivative of T(psi) a with respect to psi, for a fixed vector a.
 Mat3 tangent_derivative_so3(const Vec3& psi, const Vec3& a);

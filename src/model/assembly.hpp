@@ -1,10 +1,9 @@
 // Sparse assembly with the pattern built once and filled in place (STYLE.md).
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Core>
 #include <Eigen/SparseCore>
+#include <vector>
 
 #include "model/model.hpp"
 
@@ -13,7 +12,7 @@ namespace colibri {
 using SparseMatrix = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
 
 class Assembler {
-public:
+ public:
   explicit Assembler(const Model& model);
 
   // A matrix with the model's pattern (all blocks any element touches), values zero.
@@ -24,7 +23,7 @@ public:
   void assemble(const State& state, const JacobianCoefficients& c, Eigen::VectorXd& r,
                 SparseMatrix* J);
 
-private:
+ private:
   const Model& model_;
   SparseMatrix pattern_;
   // Per element, per (row node a, column node b, column c) the value index of the block's

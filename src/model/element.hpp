@@ -9,9 +9,8 @@
 // integrator's own for time marching.
 #pragma once
 
-#include <string>
-
 #include <Eigen/Core>
+#include <string>
 
 #include "model/state.hpp"
 
@@ -25,14 +24,14 @@ struct JacobianCoefficients {
 
 // Energy and momenta of the model in the inertial frame (for conservation checks).
 struct EnergyBalance {
-  double kinetic = 0.0;                       // [J]
-  double strain = 0.0;                        // [J]
-  Vec3 linear_momentum = Vec3::Zero();        // [kg m/s], hub-frame components
-  Vec3 angular_momentum = Vec3::Zero();       // about the hub origin [kg m^2/s]
+  double kinetic = 0.0;                  // [J]
+  double strain = 0.0;                   // [J]
+  Vec3 linear_momentum = Vec3::Zero();   // [kg m/s], hub-frame components
+  Vec3 angular_momentum = Vec3::Zero();  // about the hub origin [kg m^2/s]
 };
 
 class Element {
-public:
+ public:
   virtual ~Element() = default;
   virtual const std::string& label() const = 0;
   virtual int node_count() const = 0;

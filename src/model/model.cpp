@@ -11,7 +11,9 @@ int Model::add_node(const Node& node) {
   return static_cast<int>(nodes_.size()) - 1;
 }
 
-void Model::add_element(std::unique_ptr<Element> element) { elements_.push_back(std::move(element)); }
+void Model::add_element(std::unique_ptr<Element> element) {
+  elements_.push_back(std::move(element));
+}
 
 void Model::finalize() {
   first_dof_.assign(nodes_.size(), -1);
@@ -23,7 +25,8 @@ void Model::finalize() {
     }
   }
   max_element_dofs_ = 0;
-  for (const auto& e : elements_) max_element_dofs_ = std::max(max_element_dofs_, 6 * e->node_count());
+  for (const auto& e : elements_)
+    max_element_dofs_ = std::max(max_element_dofs_, 6 * e->node_count());
 }
 
 State Model::reference_state() const {

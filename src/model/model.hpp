@@ -11,13 +11,13 @@ namespace colibri {
 
 struct Node {
   std::string label;
-  Vec3 x0 = Vec3::Zero();     // reference position in H [m]
-  Mat3 R0 = Mat3::Identity(); // reference orientation
-  bool clamped = false;       // fixed to the hub frame: no unknowns
+  Vec3 x0 = Vec3::Zero();      // reference position in H [m]
+  Mat3 R0 = Mat3::Identity();  // reference orientation
+  bool clamped = false;        // fixed to the hub frame: no unknowns
 };
 
 class Model {
-public:
+ public:
   int add_node(const Node& node);
   void add_element(std::unique_ptr<Element> element);
   // Assigns dof numbers; call once after the last node/element is added.
@@ -35,7 +35,7 @@ public:
   // Applies the tangent-space increment dq (size dof_count) to positions and orientations.
   void retract(State& state, const Eigen::VectorXd& dq) const;
 
-private:
+ private:
   std::vector<Node> nodes_;
   std::vector<std::unique_ptr<Element>> elements_;
   std::vector<int> first_dof_;

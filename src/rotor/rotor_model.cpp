@@ -108,7 +108,8 @@ std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
       const double bounds[4] = {(i0)*h, s_a, s_b, (i0 + 2) * h};
       std::array<RigidInertia, 3> inertia;
       for (int j = 0; j < 3; ++j)
-        inertia[j] = volume_inertia(sections, ref, bounds[j], bounds[j + 1], x_B[i0 + j], R_B[i0 + j]);
+        inertia[j] =
+            volume_inertia(sections, ref, bounds[j], bounds[j + 1], x_B[i0 + j], R_B[i0 + j]);
       rotor->model.add_element(std::make_unique<FiniteVolumeBeam>(
           "blade" + std::to_string(k + 1) + ".beam" + std::to_string(e + 1), nodes, x0, R0, D,
           inertia));

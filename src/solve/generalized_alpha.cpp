@@ -186,7 +186,8 @@ StepStatus GeneralizedAlpha::step(State& state, double h, const TimeData& data) 
   for (size_t i = 0; i < model_.nodes().size(); ++i) {
     const int k = model_.first_dof(static_cast<int>(i));
     if (k >= 0 && worst >= k && worst < k + 6) {
-      where = model_.nodes()[i].label.empty() ? "node " + std::to_string(i) : model_.nodes()[i].label;
+      where =
+          model_.nodes()[i].label.empty() ? "node " + std::to_string(i) : model_.nodes()[i].label;
       where += worst - k < 3 ? " (force equation)" : " (moment equation)";
     }
   }

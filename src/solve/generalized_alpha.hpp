@@ -26,18 +26,18 @@
 namespace colibri {
 
 struct GeneralizedAlphaOptions {
-  double rho_inf = 0.8;       // spectral radius at infinite frequency, 0..1
-  double tolerance = 1e-10;   // Newton: on the increment of the positions, relative to L
-  int max_iterations = 12;    // per attempt
-  int max_halvings = 6;       // step cutting before giving up
+  double rho_inf = 0.8;      // spectral radius at infinite frequency, 0..1
+  double tolerance = 1e-10;  // Newton: on the increment of the positions, relative to L
+  int max_iterations = 12;   // per attempt
+  int max_halvings = 6;      // step cutting before giving up
 };
 
 struct StepStatus {
   bool converged = false;
-  int iterations = 0;         // Newton iterations of the accepted step (all sub-steps)
+  int iterations = 0;  // Newton iterations of the accepted step (all sub-steps)
   int factorizations = 0;
   int substeps = 1;
-  std::string message;        // when it failed: time, and what Newton saw
+  std::string message;  // when it failed: time, and what Newton saw
 };
 
 // Time-dependent data of the problem: the hub-frame motion and the load factor at time t.
@@ -47,7 +47,7 @@ struct TimeData {
 };
 
 class GeneralizedAlpha {
-public:
+ public:
   GeneralizedAlpha(const Model& model, const GeneralizedAlphaOptions& options);
   // Consistent initial accelerations: solves M vdot_0 = -r(q_0, v_0, 0, t_0) and sets the
   // algorithmic accelerations to them.
@@ -57,7 +57,7 @@ public:
 
   double length_scale() const { return length_scale_; }
 
-private:
+ private:
   bool attempt(State& state, double h, const TimeData& data, StepStatus& status);
   void update_kinematics(State& state, double h);  // from base_, vdot_ -> q, v, vdot
 
@@ -70,9 +70,9 @@ private:
   SparseLU lu_;
   bool factor_valid_ = false;
   double factor_h_ = 0.0;
-  State base_;                      // state at t_n
-  State start_;                     // state at the start of step(), for step cutting
-  Eigen::VectorXd a_, a_base_;      // algorithmic accelerations at t_{n+1}, t_n
+  State base_;                  // state at t_n
+  State start_;                 // state at the start of step(), for step cutting
+  Eigen::VectorXd a_, a_base_;  // algorithmic accelerations at t_{n+1}, t_n
   Eigen::VectorXd vdot_, vdot_base_, v_base_;
   Eigen::VectorXd r_, dv_, scratch_, a_start_, vdot_start_;
 };

@@ -19,8 +19,8 @@ struct IdaIntegrator::Impl {
   TimeData data;
   double rtol, atol;
   Assembler assembler;
-  State reference;   // orientations R_0 at the start
-  State work;        // the state rebuilt from y, y'
+  State reference;  // orientations R_0 at the start
+  State work;       // the state rebuilt from y, y'
   Eigen::VectorXd r;
   SUNContext ctx = nullptr;
   N_Vector yy = nullptr, yp = nullptr;
@@ -158,8 +158,8 @@ bool IdaIntegrator::advance(double t_out, State& state) {
   sunrealtype t_reached = 0.0;
   const int flag = IDASolve(s.mem, t_out, &t_reached, s.yy, s.yp, IDA_NORMAL);
   if (flag < 0) {
-    s.message = "IDA failed at t = " + std::to_string(t_reached) + " s (flag " +
-                std::to_string(flag) + ")";
+    s.message =
+        "IDA failed at t = " + std::to_string(t_reached) + " s (flag " + std::to_string(flag) + ")";
     return false;
   }
   s.unpack(t_reached, N_VGetArrayPointer(s.yy), N_VGetArrayPointer(s.yp));

@@ -23,7 +23,7 @@ struct IdaStatistics {
 };
 
 class IdaIntegrator {
-public:
+ public:
   // rtol, atol: IDA's relative and absolute tolerances (atol in the units of x, psi, v, w).
   IdaIntegrator(const Model& model, const TimeData& data, double rtol, double atol);
   ~IdaIntegrator();
@@ -40,7 +40,7 @@ public:
 
   struct Impl;
 
-private:
+ private:
   std::unique_ptr<Impl> impl_;
 };
 

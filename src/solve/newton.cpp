@@ -80,7 +80,8 @@ NewtonStatus NewtonSolver::solve(State& state, const NewtonOptions& options, dou
     }
     if (back > options.max_backtracks) {
       std::ostringstream os;
-      os << "residual not finite along the Newton step at iteration " << it << " (|r| = " << norm << ")";
+      os << "residual not finite along the Newton step at iteration " << it << " (|r| = " << norm
+         << ")";
       status.message = os.str();
       return status;
     }

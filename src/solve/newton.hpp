@@ -18,14 +18,14 @@ struct NewtonOptions {
 struct NewtonStatus {
   bool converged = false;
   int iterations = 0;
-  double residual = 0.0;      // final |r|_2
-  std::string message;        // why it stopped, when it failed
+  double residual = 0.0;  // final |r|_2
+  std::string message;    // why it stopped, when it failed
 };
 
 // Workspace for Newton: the Jacobian with the model pattern, the factorization and vectors,
 // allocated once.
 class NewtonSolver {
-public:
+ public:
   explicit NewtonSolver(const Model& model);
   // Solves the static problem for the state's frame motion and load factor, starting from
   // (and updating) `state`. force_scale: the size of the loads [N], so that |r| <=
@@ -35,7 +35,7 @@ public:
                      double length_scale);
   Assembler& assembler() { return assembler_; }
 
-private:
+ private:
   const Model& model_;
   Assembler assembler_;
   SparseMatrix K_;

@@ -1,8 +1,8 @@
 #include "solve/sparse_lu.hpp"
 
-#include <string>
-
 #include <suitesparse/klu.h>
+
+#include <string>
 
 namespace colibri {
 

@@ -10,7 +10,7 @@
 namespace colibri {
 
 class SparseLU {
-public:
+ public:
   SparseLU();
   ~SparseLU();
   // Numeric factorization; the first call (or a pattern change) also analyzes the pattern.
@@ -20,7 +20,7 @@ public:
   void solve(Eigen::VectorXd& b) const;
   const std::string& message() const;
 
-private:
+ private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -134,10 +134,10 @@ void FiniteVolumeBeam::add_energy(const State& state, EnergyBalance& balance) co
   constexpr double alpha = 0.93301270189221932338, beta = 0.06698729810778067662;
   const PointLoads a = evaluate(state, 0), b = evaluate(state, 1);
   const Mat6 D_mean = 0.5 * (stiffness_[0] + stiffness_[1]);
-  balance.strain += 0.5 * (alpha * (jacobian_[0] * a.strain.dot(stiffness_[0] * a.strain) +
-                                    jacobian_[1] * b.strain.dot(stiffness_[1] * b.strain)) +
-                           2.0 * beta * std::sqrt(jacobian_[0] * jacobian_[1]) *
-                               a.strain.dot(D_mean * b.strain));
+  balance.strain +=
+      0.5 * (alpha * (jacobian_[0] * a.strain.dot(stiffness_[0] * a.strain) +
+                      jacobian_[1] * b.strain.dot(stiffness_[1] * b.strain)) +
+             2.0 * beta * std::sqrt(jacobian_[0] * jacobian_[1]) * a.strain.dot(D_mean * b.strain));
   for (int i = 0; i < 3; ++i)
     add_rigid_energy(inertia_[static_cast<size_t>(i)],
                      state.nodes[static_cast<size_t>(nodes_[static_cast<size_t>(i)])], state.frame,

@@ -24,13 +24,14 @@
 namespace colibri {
 
 class FiniteVolumeBeam final : public Element {
-public:
+ public:
   // nodes: model indices; x0, R0: their reference positions and orientations (H);
   // stiffness: section law at the two evaluation points (section frame of each point);
   // inertia: the rigid inertia of each node's volume (use volume_inertia()).
   FiniteVolumeBeam(std::string label, const std::array<int, 3>& nodes,
                    const std::array<Vec3, 3>& x0, const std::array<Mat3, 3>& R0,
-                   const std::array<Mat6, 2>& stiffness, const std::array<RigidInertia, 3>& inertia);
+                   const std::array<Mat6, 2>& stiffness,
+                   const std::array<RigidInertia, 3>& inertia);
 
   const std::string& label() const override { return label_; }
   int node_count() const override { return 3; }
@@ -55,7 +56,7 @@ public:
   static std::array<double, 3> shape(double xi);
   static std::array<double, 3> shape_derivative(double xi);
 
-private:
+ private:
   std::string label_;
   std::array<int, 3> nodes_;
   std::array<Mat6, 2> stiffness_;

@@ -14,24 +14,30 @@ namespace colibri {
 struct LoadHistory {
   enum class Type { constant, harmonic, pulse };
   Type type = Type::constant;
-  double frequency = 0.0;  // [rad/s]
-  double phase = 0.0;      // [rad]
+  double frequency = 0.0;          // [rad/s]
+  double phase = 0.0;              // [rad]
   double t_on = 0.0, t_off = 0.0;  // [s]
   double operator()(double t) const {
     switch (type) {
-      case Type::harmonic: return std::cos(frequency * t + phase);
-      case Type::pulse: return (t >= t_on && t < t_off) ? 1.0 : 0.0;
-      case Type::constant: break;
+      case Type::harmonic:
+        return std::cos(frequency * t + phase);
+      case Type::pulse:
+        return (t >= t_on && t < t_off) ? 1.0 : 0.0;
+      case Type::constant:
+        break;
     }
     return 1.0;
   }
 };
 
 class PointLoad final : public Element {
-public:
+ public:
   PointLoad(std::string label, int node, const Vec3& force_H, const Vec3& moment_H,
             const LoadHistory& history = LoadHistory{})
-      : label_(std::move(label)), node_(node), force_(force_H), moment_(moment_H),
+      : label_(std::move(label)),
+        node_(node),
+        force_(force_H),
+        moment_(moment_H),
         history_(history) {}
   const std::string& label() const override { return label_; }
   int node_count() const override { return 1; }
@@ -43,7 +49,7 @@ public:
     r.segment<3>(3) -= f * moment_;
   }
 
-private:
+ private:
   std::string label_;
   int node_;
   Vec3 force_, moment_;

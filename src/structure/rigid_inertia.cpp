@@ -8,9 +8,9 @@ void add_rigid_inertia(const RigidInertia& body, const NodeState& n, const HubFr
                        Eigen::Ref<Vec6> r, Mat6* J, double c_q, double c_v, double c_a) {
   const double m = body.mass;
   const Vec3 b = n.R * body.offset;
-  const Mat3 Jn = n.R * body.inertia * n.R.transpose();       // about the node, H
+  const Mat3 Jn = n.R * body.inertia * n.R.transpose();  // about the node, H
   const Mat3 bx = skew(b);
-  const Mat3 Jc = Jn + m * bx * bx;                           // about the centre of mass
+  const Mat3 Jc = Jn + m * bx * bx;  // about the centre of mass
   const Vec3& W = hub.omega;
   const Vec3 omega = W + n.w;
   const Vec3 alpha = hub.omega_dot + n.wd + W.cross(n.w);

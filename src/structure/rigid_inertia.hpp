@@ -16,9 +16,9 @@
 namespace colibri {
 
 struct RigidInertia {
-  double mass = 0.0;           // [kg]
-  Vec3 offset = Vec3::Zero();  // centre of mass in the node frame [m]
-  Mat3 inertia = Mat3::Zero(); // about the node, node frame [kg m^2]
+  double mass = 0.0;            // [kg]
+  Vec3 offset = Vec3::Zero();   // centre of mass in the node frame [m]
+  Mat3 inertia = Mat3::Zero();  // about the node, node frame [kg m^2]
 };
 
 // Adds the inertial residual r (6) of a body on node `n`; when K is not null also the

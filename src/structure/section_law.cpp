@@ -1,10 +1,9 @@
 #include "structure/section_law.hpp"
 
-#include <cmath>
-#include <sstream>
-
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>
+#include <cmath>
+#include <sstream>
 
 #include "io/input_error.hpp"
 
@@ -14,9 +13,7 @@ namespace {
 
 Mat3 skew(const Vec3& v) {
   Mat3 s;
-  s << 0.0, -v.z(), v.y(),
-       v.z(), 0.0, -v.x(),
-       -v.y(), v.x(), 0.0;
+  s << 0.0, -v.z(), v.y(), v.z(), 0.0, -v.x(), -v.y(), v.x(), 0.0;
   return s;
 }
 
@@ -29,9 +26,9 @@ Mat6 offset_transform(double d_lag, double d_flap) {
 
 }  // namespace
 
-Mat6 stiffness_from_engineering(double EA, double GA_lag, double GA_flap, double GJ,
-                                double EI_flap, double EI_lag, double ea_lag, double ea_flap,
-                                double sc_lag, double sc_flap) {
+Mat6 stiffness_from_engineering(double EA, double GA_lag, double GA_flap, double GJ, double EI_flap,
+                                double EI_lag, double ea_lag, double ea_flap, double sc_lag,
+                                double sc_flap) {
   Vec6 at_elastic_axis;
   at_elastic_axis << EA, 0.0, 0.0, 0.0, EI_flap, EI_lag;
   Vec6 at_shear_centre;
@@ -46,8 +43,9 @@ Mat6 stiffness_from_engineering(double EA, double GA_lag, double GA_flap, double
 
 void check_section_stiffness(const Mat6& D, const std::string& where, const std::string& key) {
   if (!D.allFinite()) {
-    throw InputError(where, key, "the 6x6 section stiffness has a NaN or infinite entry; "
-                                 "expected finite numbers [N, N m, N m^2]");
+    throw InputError(where, key,
+                     "the 6x6 section stiffness has a NaN or infinite entry; "
+                     "expected finite numbers [N, N m, N m^2]");
   }
   const double scale = D.cwiseAbs().maxCoeff();
   const double asymmetry = (D - D.transpose()).cwiseAbs().maxCoeff();
@@ -59,8 +57,8 @@ void check_section_stiffness(const Mat6& D, const std::string& where, const std:
     msg.precision(12);
     msg << "the 6x6 section stiffness is not symmetric: D(" << i + 1 << "," << j + 1
         << ") = " << D(i, j) << " but D(" << j + 1 << "," << i + 1 << ") = " << D(j, i)
-        << " (max|D - D^T| = " << asymmetry << "); expected max|D - D^T| <= 1e-12 max|D| = "
-        << 1e-12 * scale;
+        << " (max|D - D^T| = " << asymmetry
+        << "); expected max|D - D^T| <= 1e-12 max|D| = " << 1e-12 * scale;
     throw InputError(where, key, msg.str());
   }
   const Eigen::LLT<Mat6> llt(D);

@@ -24,9 +24,9 @@ namespace colibri {
 // D about the reference line. Units: EA, GA_* [N]; GJ, EI_* [N m^2]; offsets [m], given as
 // (lag, flap) components along section axes 2 and 3: ea_* the elastic axis (tension and
 // bending centre), sc_* the shear centre.
-Mat6 stiffness_from_engineering(double EA, double GA_lag, double GA_flap, double GJ,
-                                double EI_flap, double EI_lag, double ea_lag, double ea_flap,
-                                double sc_lag, double sc_flap);
+Mat6 stiffness_from_engineering(double EA, double GA_lag, double GA_flap, double GJ, double EI_flap,
+                                double EI_lag, double ea_lag, double ea_flap, double sc_lag,
+                                double sc_flap);
 
 // Throws InputError(where, key, ...) unless D is finite, symmetric
 // (max|D - D^T| <= 1e-12 max|D|) and positive definite (Cholesky of the 6x6 succeeds).

@@ -1,8 +1,8 @@
 #include "structure/spanwise_sections.hpp"
 
-#include <algorithm>
-
 #include <gsl/gsl_interp.h>
+
+#include <algorithm>
 
 namespace colibri {
 

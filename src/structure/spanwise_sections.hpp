@@ -9,7 +9,7 @@
 namespace colibri {
 
 class SpanwiseSections {
-public:
+ public:
   explicit SpanwiseSections(const std::vector<SectionSpec>& stations);
   ~SpanwiseSections();
   SpanwiseSections(const SpanwiseSections&) = delete;
@@ -18,7 +18,7 @@ public:
   // Properties at span station s [m] (clamped to the table's ends, which span the blade).
   SectionSpec at(double s) const;
 
-private:
+ private:
   std::vector<double> r_;
   std::vector<std::vector<double>> columns_;  // one per scalar property
   std::vector<void*> interp_;                 // gsl_interp*, one per column
