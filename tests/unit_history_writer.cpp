@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
+#include "h5_read.hpp"
 #include "io/history_writer.hpp"
 
 namespace colibri {
@@ -85,19 +86,8 @@ std::vector<T> read_all(const H5::DataSet& d, const H5::PredType& type) {
   return v;
 }
 
-std::string read_string_attr(const H5::H5Object& o, const std::string& name) {
-  H5::Attribute a = o.openAttribute(name);
-  std::string s;
-  a.read(a.getStrType(), s);
-  return s;
-}
-
-std::string read_string(const H5::Group& g, const std::string& name) {
-  H5::DataSet d = g.openDataSet(name);
-  std::string s;
-  d.read(s, d.getStrType());
-  return s;
-}
+using test::read_string;
+using test::read_string_attr;
 
 std::string read_text(const std::string& path) {
   std::ifstream in(path);

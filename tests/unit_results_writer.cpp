@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "h5_read.hpp"
 #include "io/results_writer.hpp"
 #include "io/summary.hpp"
 
@@ -109,19 +110,8 @@ int read_int_attr(const H5::H5Object& o, const std::string& name) {
   return x;
 }
 
-std::string read_string_attr(const H5::H5Object& o, const std::string& name) {
-  H5::Attribute a = o.openAttribute(name);
-  std::string s;
-  a.read(a.getStrType(), s);
-  return s;
-}
-
-std::string read_string(const H5::Group& g, const std::string& name) {
-  H5::DataSet d = g.openDataSet(name);
-  std::string s;
-  d.read(s, d.getStrType());
-  return s;
-}
+using test::read_string;
+using test::read_string_attr;
 
 // Checks /points/NNNN against the point that was written.
 void expect_point(const H5::H5File& f, int k, const SweepPoint& p) {
