@@ -18,6 +18,22 @@ struct UniformBeam {
   std::string root = "clamped";
 };
 
+// The 10 m blade of the time-integration issue: m = 10 kg/m, EI_flap = 1e5, EI_lag = 4e5,
+// GJ = 1e5 N m^2, EA = GA = 1e9 N, small physical rotary inertia.
+inline UniformBeam ten_metre_blade(int elements) {
+  UniformBeam b;
+  b.length = 10.0;
+  b.mass = 10.0;
+  b.EA = b.GA = 1e9;
+  b.EI_flap = 1e5;
+  b.EI_lag = 4e5;
+  b.GJ = 1e5;
+  b.inertia_polar = 0.02;
+  b.inertia_flap = b.inertia_lag = 0.01;
+  b.elements = elements;
+  return b;
+}
+
 inline CaseSpec uniform_case(const UniformBeam& b) {
   CaseSpec spec;
   spec.path = "<test>";

@@ -14,15 +14,7 @@
 using namespace colibri;
 
 TEST(MarchFailure, StopsWithAStatusAndClosesTheFile) {
-  test::UniformBeam b;
-  b.length = 10.0;
-  b.mass = 10.0;
-  b.EA = b.GA = 1e9;
-  b.EI_flap = b.EI_lag = b.GJ = 1e5;
-  b.inertia_polar = 0.02;
-  b.inertia_flap = b.inertia_lag = 0.01;
-  b.elements = 4;
-  CaseSpec spec = test::uniform_case(b);
+  CaseSpec spec = test::uniform_case(test::ten_metre_blade(4));
   spec.analysis = "march";
   spec.speed.omega = 12.0;
   spec.march.t_end = 1.0;

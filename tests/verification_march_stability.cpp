@@ -17,18 +17,8 @@ using namespace colibri;
 
 namespace {
 
-CaseSpec blade_case(double EA, double EI_flap, double EI_lag, double GJ, int elements) {
-  test::UniformBeam b;
-  b.length = 10.0;
-  b.mass = 10.0;
-  b.EA = b.GA = EA;
-  b.EI_flap = EI_flap;
-  b.EI_lag = EI_lag;
-  b.GJ = GJ;
-  b.inertia_polar = 0.02;
-  b.inertia_flap = b.inertia_lag = 0.01;
-  b.elements = elements;
-  CaseSpec spec = test::uniform_case(b);
+CaseSpec blade_case(int elements) {
+  CaseSpec spec = test::uniform_case(test::ten_metre_blade(elements));
   spec.analysis = "march";
   LoadSpec kick;  // a short tip pulse in flap and lag
   kick.r = 10.0;
@@ -63,7 +53,7 @@ Envelope march(CaseSpec spec) {
 
 TEST(MarchStability, HundredRevolutionsAtRhoOneAndAtDefault) {
   const double omega = 12.0, revolution = 2.0 * M_PI / omega;
-  CaseSpec spec = blade_case(1e9, 1e5, 4e5, 1e5, 10);
+  CaseSpec spec = blade_case(10);
   spec.speed.omega = omega;
   spec.march.t_end = 100.0 * revolution;
   // (a) no numerical dissipation, dt = 1 ms.
@@ -101,7 +91,7 @@ TEST(MarchStability, HundredRevolutionsAtRhoOneAndAtDefault) {
 
 TEST(MarchStability, StiffBladeAtOneTwentiethOfTheFlapPeriod) {
   // EA L^2 / EI_flap = 1e9 * 100 / 1e5 = 1e6; the axial period is about 2e-3 s.
-  CaseSpec spec = blade_case(1e9, 1e5, 4e5, 1e5, 8);
+  CaseSpec spec = blade_case(8);
   spec.speed.omega = 0.0;
   // Released from the static deflection under the tip load (on at t = 0 only), so that the
   // coarse and fine steps see the same load history.

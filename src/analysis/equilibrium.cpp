@@ -6,12 +6,6 @@
 
 namespace colibri {
 
-double model_length_scale(const Model& model) {
-  double L = 0.0;
-  for (const Node& n : model.nodes()) L = std::max(L, n.x0.norm());
-  return std::max(L, 1e-3);
-}
-
 ContinuationStatus continue_equilibrium(const RotorModel& rotor, NewtonSolver& newton, State& state,
                                         double omega_from, double omega_to, double load_from,
                                         double load_to, const EquilibriumSpec& options) {
@@ -27,7 +21,7 @@ ContinuationStatus continue_equilibrium(const RotorModel& rotor, NewtonSolver& n
     newton.assembler().assemble(probe, JacobianCoefficients{0.0, 0.0, 0.0}, r, nullptr);
     force_scale = std::max(r.norm(), 1e-300);
   }
-  const double length_scale = model_length_scale(model);
+  const double length_scale = model.length_scale();
   NewtonOptions newton_options;
   newton_options.tolerance = options.tolerance;
   newton_options.max_iterations = options.max_iterations;

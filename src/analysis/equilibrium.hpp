@@ -29,7 +29,4 @@ ContinuationStatus continue_equilibrium(const RotorModel& rotor, NewtonSolver& n
 Equilibrium record_equilibrium(const RotorModel& rotor, const State& state, double omega,
                                const ContinuationStatus& status);
 
-// A length scale of the model (its largest node distance from the hub) [m].
-double model_length_scale(const Model& model);
-
 }  // namespace colibri

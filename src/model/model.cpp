@@ -24,6 +24,8 @@ void Model::finalize() {
       dof_count_ += 6;
     }
   }
+  length_scale_ = 1e-3;
+  for (const Node& n : nodes_) length_scale_ = std::max(length_scale_, n.x0.norm());
   max_element_dofs_ = 0;
   for (const auto& e : elements_)
     max_element_dofs_ = std::max(max_element_dofs_, 6 * e->node_count());

@@ -29,6 +29,9 @@ class Model {
   // First global dof of node i (6 consecutive), or -1 when the node is clamped.
   int first_dof(int node) const { return first_dof_[node]; }
   int max_element_dofs() const { return max_element_dofs_; }
+  // The model's size: the largest reference node distance from the hub origin, at least
+  // 1e-3 m. Solvers scale their position tolerances by it.
+  double length_scale() const { return length_scale_; }
 
   // A state at the reference configuration, at rest.
   State reference_state() const;
@@ -41,6 +44,7 @@ class Model {
   std::vector<int> first_dof_;
   int dof_count_ = 0;
   int max_element_dofs_ = 0;
+  double length_scale_ = 1e-3;
 };
 
 }  // namespace colibri

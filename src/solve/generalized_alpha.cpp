@@ -22,12 +22,6 @@ void gather(const Model& model, const State& s, Eigen::VectorXd& v, Eigen::Vecto
   }
 }
 
-double model_length(const Model& model) {
-  double L = 0.0;
-  for (const Node& n : model.nodes()) L = std::max(L, n.x0.norm());
-  return std::max(L, 1e-3);
-}
-
 }  // namespace
 
 GeneralizedAlpha::GeneralizedAlpha(const Model& model, const GeneralizedAlphaOptions& options)
@@ -37,7 +31,7 @@ GeneralizedAlpha::GeneralizedAlpha(const Model& model, const GeneralizedAlphaOpt
   alpha_f_ = rho / (rho + 1.0);
   gamma_ = 0.5 + alpha_f_ - alpha_m_;
   beta_ = 0.25 * (gamma_ + 0.5) * (gamma_ + 0.5);
-  length_scale_ = model_length(model);
+  length_scale_ = model.length_scale();
   const Eigen::Index n = model.dof_count();
   a_ = a_base_ = vdot_ = vdot_base_ = v_base_ = r_ = dv_ = Eigen::VectorXd::Zero(n);
   scratch_ = a_start_ = vdot_start_ = Eigen::VectorXd::Zero(n);
