@@ -239,12 +239,12 @@ TEST(ResultsWriter, WritesCasePointsAndSweepWithNaNPadding) {
   EXPECT_EQ(dims_of(dl), (std::vector<hsize_t>{2, 3}));
   H5::StrType lt = dl.getStrType();
   EXPECT_FALSE(lt.isVariableStr());
-  ASSERT_EQ(lt.getSize(), 16u);
-  std::vector<char> buf(2 * 3 * 16);
+  ASSERT_EQ(lt.getSize(), 24u);
+  std::vector<char> buf(2 * 3 * 24);
   dl.read(buf.data(), lt);
   auto label_at = [&](int row, int col) {
-    const char* b = &buf[static_cast<std::size_t>((row * 3 + col) * 16)];
-    return std::string(b, strnlen(b, 16));
+    const char* b = &buf[static_cast<std::size_t>((row * 3 + col) * 24)];
+    return std::string(b, strnlen(b, 24));
   };
   EXPECT_EQ(label_at(0, 0), "flap");
   EXPECT_EQ(label_at(0, 1), "lag");

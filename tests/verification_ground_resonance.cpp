@@ -53,7 +53,11 @@ struct GroundResonanceRotor {
       rotor.model.add_element(std::make_unique<HingedRigidBlade>(
           lag.label, q, 2.0 * M_PI * k / p.blades, HingedRigidBlade::Hinge::lag, b, hx, hy));
     }
-    rotor.model.add_element(std::make_unique<HubSupport>("hub", hx, hy, p.hub_mass, p.kx, p.cx));
+    HubSupportProperties h;
+    h.mass_x = h.mass_y = p.hub_mass;
+    h.stiffness_x = h.stiffness_y = p.kx;
+    h.damping_x = h.damping_y = p.cx;
+    rotor.model.add_element(std::make_unique<HubSupport>("hub", hx, hy, h, HubFrame::rotating));
     rotor.model.finalize();
   }
 

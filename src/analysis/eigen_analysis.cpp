@@ -13,6 +13,8 @@ namespace colibri {
 
 namespace {
 
+constexpr Eigen::Index kDenseEigenLimit = 200;  // first-order pencil size solved densely
+
 using RowSparse = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
 void check(PetscErrorCode ierr, const char* what) {
@@ -125,8 +127,7 @@ LinearizedSystem linearize(Assembler& assembler, const State& state) {
   return sys;
 }
 
-std::vector<Mode> eigen_modes(const RotorModel& rotor, const State& state,
-                              const LinearizedSystem& sys, const EigenSpec& options) {
+std::vector<EigenPair> eigen_pairs(const LinearizedSystem& sys, const EigenSpec& options) {
   const Eigen::Index n = sys.K.rows();
   // Block balance: w_ref^2 ~ |K| / |M| on the diagonals.
   double kmax = 0.0, mmax = 0.0;
@@ -163,7 +164,13 @@ std::vector<Mode> eigen_modes(const RotorModel& rotor, const State& state,
   check(EPSCreate(PETSC_COMM_SELF, &eps), "EPSCreate");
   check(EPSSetOperators(eps, pa, pb), "EPSSetOperators");
   check(EPSSetProblemType(eps, EPS_GNHEP), "EPSSetProblemType");
-  const int nev = std::min<int>(2 * options.modes + 2, static_cast<int>(2 * n));
+  // Small pencils (rigid-blade rotors, multiblade systems): every root, densely (LAPACK on
+  // the shift-inverted operator); a Krylov method there cannot hold nev + extra vectors and
+  // drops roots. Large ones: Krylov-Schur for the roots nearest the target.
+  const bool dense = 2 * n <= kDenseEigenLimit;
+  if (dense) check(EPSSetType(eps, EPSLAPACK), "EPSSetType");
+  const int nev = dense ? static_cast<int>(2 * n)
+                        : std::min<int>(2 * options.modes + 2, static_cast<int>(2 * n));
   check(EPSSetDimensions(eps, nev, PETSC_DEFAULT, PETSC_DEFAULT), "EPSSetDimensions");
   const double shift = -(options.target > 0.0 ? options.target : 1e-3);
   check(EPSSetTarget(eps, shift), "EPSSetTarget");
@@ -184,7 +191,15 @@ std::vector<Mode> eigen_modes(const RotorModel& rotor, const State& state,
   Vec xr, xi;
   check(MatCreateVecs(pa, &xr, nullptr), "MatCreateVecs");
   check(VecDuplicate(xr, &xi), "VecDuplicate");
-  std::vector<Mode> modes;
+  // The size of the spectrum found: a real pair +-sigma far below it is a zero pair split
+  // by rounding (sigma ~ sqrt(machine epsilon) times the size), not a divergence.
+  double spectrum = 0.0;
+  for (PetscInt j = 0; j < nconv; ++j) {
+    PetscScalar pr, pi;
+    check(EPSGetEigenvalue(eps, j, &pr, &pi), "EPSGetEigenvalue");
+    spectrum = std::max(spectrum, std::abs(std::complex<double>(pr, pi)));
+  }
+  std::vector<EigenPair> pairs;
   for (PetscInt j = 0; j < nconv; ++j) {
     PetscScalar kr, ki;
     check(EPSGetEigenpair(eps, j, &kr, &ki, xr, xi), "EPSGetEigenpair");
@@ -192,39 +207,51 @@ std::vector<Mode> eigen_modes(const RotorModel& rotor, const State& state,
     if (s.imag() < 0.0) continue;  // one of each conjugate pair
     // A real pair +-sigma (a rigid-body mode's defective zero pair split by rounding, or a
     // divergence of a conservative system) is one mode: keep its non-negative member.
-    if (s.imag() == 0.0 && s.real() < 0.0) {
-      bool paired = false;
+    bool paired = false;
+    if (s.imag() == 0.0 && s.real() != 0.0) {
       for (PetscInt k = 0; k < nconv && !paired; ++k) {
         PetscScalar pr, pi;
         check(EPSGetEigenvalue(eps, k, &pr, &pi), "EPSGetEigenvalue");
         paired = k != j && pi == 0.0 && std::abs(pr + s.real()) <= 1e-3 * std::abs(s.real());
       }
-      if (paired) continue;
+      if (paired && s.real() < 0.0) continue;
     }
-    Mode mode;
-    mode.real = s.real();
-    mode.imag = s.imag();
-    mode.frequency = std::abs(s);
-    mode.damping_ratio = mode.frequency > 0.0 ? -s.real() / mode.frequency : 0.0;
+    EigenPair pair;
+    pair.s = s;
+    if (paired && std::abs(s.real()) < 1e-6 * spectrum) pair.s = 0.0;
     const PetscScalar *ar, *ai;
     check(VecGetArrayRead(xr, &ar), "VecGetArrayRead");
     check(VecGetArrayRead(xi, &ai), "VecGetArrayRead");
-    Eigen::VectorXcd q(n);
-    for (Eigen::Index i = 0; i < n; ++i) q[i] = std::complex<double>(ar[i], ai[i]);
+    pair.q.resize(n);
+    for (Eigen::Index i = 0; i < n; ++i) pair.q[i] = std::complex<double>(ar[i], ai[i]);
     check(VecRestoreArrayRead(xr, &ar), "VecRestoreArrayRead");
     check(VecRestoreArrayRead(xi, &ai), "VecRestoreArrayRead");
-    classify(rotor, state, sys.M, q, mode);
-    modes.push_back(std::move(mode));
+    pairs.push_back(std::move(pair));
   }
   VecDestroy(&xr);
   VecDestroy(&xi);
   EPSDestroy(&eps);
   MatDestroy(&pa);
   MatDestroy(&pb);
-  std::sort(modes.begin(), modes.end(),
-            [](const Mode& a, const Mode& b) { return a.frequency < b.frequency; });
-  if (static_cast<int>(modes.size()) > options.modes)
-    modes.resize(static_cast<size_t>(options.modes));
+  std::sort(pairs.begin(), pairs.end(),
+            [](const EigenPair& a, const EigenPair& b) { return std::abs(a.s) < std::abs(b.s); });
+  if (static_cast<int>(pairs.size()) > options.modes)
+    pairs.resize(static_cast<size_t>(options.modes));
+  return pairs;
+}
+
+std::vector<Mode> eigen_modes(const RotorModel& rotor, const State& state,
+                              const LinearizedSystem& sys, const EigenSpec& options) {
+  std::vector<Mode> modes;
+  for (const EigenPair& pair : eigen_pairs(sys, options)) {
+    Mode mode;
+    mode.real = pair.s.real();
+    mode.imag = pair.s.imag();
+    mode.frequency = std::abs(pair.s);
+    mode.damping_ratio = mode.frequency > 0.0 ? -pair.s.real() / mode.frequency : 0.0;
+    classify(rotor, state, sys.M, pair.q, mode);
+    modes.push_back(std::move(mode));
+  }
   return modes;
 }
 

@@ -6,6 +6,7 @@
 // (PETSc's own LU does not pivot: deps.md, pitfall 6).
 #pragma once
 
+#include <complex>
 #include <vector>
 
 #include "analysis/results.hpp"
@@ -21,8 +22,19 @@ struct LinearizedSystem {
 
 LinearizedSystem linearize(Assembler& assembler, const State& state);
 
-// Modes sorted by |s|, upper half plane only (one per conjugate pair). Throws
-// std::runtime_error with SLEPc's reason when the eigen solver fails.
+// A root s of M s^2 + G s + K = 0 and its eigenvector q (displacement part).
+struct EigenPair {
+  std::complex<double> s;
+  Eigen::VectorXcd q;
+};
+
+// The roots nearest the target, upper half plane only (one per conjugate pair), sorted by
+// |s|, at most options.modes of them. Throws std::runtime_error with SLEPc's reason when the
+// eigen solver fails.
+std::vector<EigenPair> eigen_pairs(const LinearizedSystem& system, const EigenSpec& options);
+
+// The same, as modes of the rotor classified by their content (flap, lag, torsion, axial,
+// inflow, hub).
 std::vector<Mode> eigen_modes(const RotorModel& rotor, const State& state,
                               const LinearizedSystem& system, const EigenSpec& options);
 

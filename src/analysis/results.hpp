@@ -68,12 +68,18 @@ struct Results {
   std::string case_path;
   std::string case_text;
   std::string analysis;
+  // Coordinates of the modes: "rotating" (frequencies seen from the rotating hub frame) or
+  // "multiblade" (seen from the fixed frame).
+  std::string frame = "rotating";
   std::vector<SweepPoint> points;
   std::vector<StabilityBoundary> boundaries;  // fan plots
 };
 
-// The least stable mode's real part, and whether it counts as growing: Re s above 1e-9 of
-// the largest |s| (rounding of a neutral mode stays below).
+// The least stable mode's real part, and whether it counts as growing: Re s above
+// kNeutralRealPart times the largest |s|. Rounding of a neutral (undamped) mode stays below
+// (it reaches a few 1e-9 beside a defective zero pair, free hinges at Omega = 0); a growth
+// rate that small doubles over some 1e7 periods.
+constexpr double kNeutralRealPart = 1e-8;
 bool unstable(const std::vector<Mode>& modes, const Mode** least_stable = nullptr);
 
 }  // namespace colibri

@@ -7,6 +7,7 @@
 
 #include "analysis/eigen_analysis.hpp"
 #include "analysis/equilibrium.hpp"
+#include "analysis/multiblade.hpp"
 #include "rotor/rotor_model.hpp"
 
 namespace colibri {
@@ -19,10 +20,18 @@ bool unstable(const std::vector<Mode>& modes, const Mode** least_stable) {
     if (!worst || m.real > worst->real) worst = &m;
   }
   if (least_stable) *least_stable = worst;
-  return worst && worst->real > 1e-9 * size;
+  return worst && worst->real > kNeutralRealPart * size;
 }
 
 namespace {
+
+// The modes about an equilibrium, in the coordinates the case asks for (eigen.frame).
+std::vector<Mode> stability_modes(const CaseSpec& spec, const RotorModel& rotor,
+                                  NewtonSolver& newton, const State& state, double omega) {
+  if (spec.eigen.frame == "multiblade")
+    return multiblade_modes(rotor, newton.assembler(), state, omega, spec.eigen);
+  return eigen_modes(rotor, state, linearize(newton.assembler(), state), spec.eigen);
+}
 
 // Bisection of each change of stability between neighbouring sweep points, each trial
 // speed continued from the equilibrium on the stable/unstable side it refines.
@@ -42,8 +51,7 @@ void locate_boundaries(const CaseSpec& spec, const RotorModel& rotor, NewtonSolv
       const ContinuationStatus st =
           continue_equilibrium(rotor, newton, trial, start_omega, mid, 1.0, 1.0, spec.equilibrium);
       if (!st.converged) break;  // keep the bracket found so far
-      const std::vector<Mode> modes =
-          eigen_modes(rotor, trial, linearize(newton.assembler(), trial), spec.eigen);
+      const std::vector<Mode> modes = stability_modes(spec, rotor, newton, trial, mid);
       const Mode* worst = nullptr;
       const bool u = unstable(modes, &worst);
       if (u && worst) label = worst->label;
@@ -73,6 +81,7 @@ Results run_case(const CaseSpec& spec, const PointObserver& observer) {
   results.case_path = spec.path;
   results.case_text = spec.text;
   results.analysis = spec.analysis;
+  results.frame = spec.eigen.frame;
 
   if (spec.analysis == "collective_sweep") {
     // Each collective is its own model (the blade root frames turn): each point starts from
@@ -97,7 +106,7 @@ Results run_case(const CaseSpec& spec, const PointObserver& observer) {
            << p + 1 << " of " << count << ") did not converge: " << status.message;
         throw std::runtime_error(os.str());
       }
-      point.modes = eigen_modes(*rotor, state, linearize(newton.assembler(), state), spec.eigen);
+      point.modes = stability_modes(point_spec, *rotor, newton, state, spec.omega);
       point.seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       results.points.push_back(point);
@@ -138,8 +147,7 @@ Results run_case(const CaseSpec& spec, const PointObserver& observer) {
     omega_prev = point.omega;
     load_prev = 1.0;
     if (spec.analysis != "equilibrium") {
-      const LinearizedSystem sys = linearize(newton.assembler(), state);
-      point.modes = eigen_modes(*rotor, state, sys, spec.eigen);
+      point.modes = stability_modes(spec, *rotor, newton, state, point.omega);
     }
     point.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     results.points.push_back(point);

@@ -89,11 +89,13 @@ int run(const std::string& case_path, std::string output, const std::string& sum
   if (spec.analysis == "march") return run_march(spec, output, summary, quiet);
   std::unique_ptr<colibri::ResultsWriter> writer;
   if (!output.empty())
-    writer = std::make_unique<colibri::ResultsWriter>(output, spec.path, spec.text, spec.analysis);
+    writer = std::make_unique<colibri::ResultsWriter>(output, spec.path, spec.text, spec.analysis,
+                                                      spec.eigen.frame);
   colibri::Results partial;
   partial.case_path = spec.path;
   partial.case_text = spec.text;
   partial.analysis = spec.analysis;
+  partial.frame = spec.eigen.frame;
   auto observer = [&](const colibri::SweepPoint& point, int index, int count) {
     if (writer) writer->write_point(point);
     partial.points.push_back(point);

@@ -13,6 +13,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <vector>
@@ -50,9 +51,11 @@ const std::vector<std::string> kSweepKeys = {"omega", "omega_range"};
 const std::vector<std::string> kCollectiveSweepKeys = {"collective_deg", "collective_deg_range"};
 const std::vector<std::string> kRangeKeys = {"from", "to", "points"};
 const std::vector<std::string> kRotorKeys = {
-    "blades", "hub_radius", "precone_deg", "collective_deg", "blade", "rigid_blade", "hub"};
-const std::vector<std::string> kRigidBladeKeys = {"hinge", "hinge_offset", "length",
-                                                  "mass",  "spring",       "damper"};
+    "blades", "hub_radius",  "precone_deg", "collective_deg",
+    "blade",  "rigid_blade", "hub",         "blade_changes"};
+const std::vector<std::string> kRigidBladeKeys = {
+    "hinge", "hinge_offset", "length", "mass", "first_moment", "second_moment", "spring", "damper"};
+const std::vector<std::string> kBladeChangeKeys = {"blade", "damper", "spring"};
 const std::vector<std::string> kHubKeys = {"mass", "stiffness", "damping"};
 const std::vector<std::string> kBladeKeys = {"length",         "elements",      "root",
                                              "curvature_flap", "curvature_lag", "sections"};
@@ -66,7 +69,7 @@ const std::vector<std::string> kSectionKeys = {
 const std::vector<std::string> kLoadKeys = {"r", "force", "moment", "history"};
 const std::vector<std::string> kEquilibriumKeys = {"steps", "max_steps", "tolerance",
                                                    "max_iterations"};
-const std::vector<std::string> kEigenKeys = {"modes", "target"};
+const std::vector<std::string> kEigenKeys = {"modes", "target", "frame"};
 const std::vector<std::string> kOutputKeys = {"file"};
 const std::vector<std::string> kBladeFileKeys = {"blade"};
 
@@ -514,9 +517,27 @@ RotorSpec read_rotor(const Value& value, const std::filesystem::path& case_direc
   if (m.has("hub")) {
     const MapReader h(m.at("hub"), kHubKeys);
     rotor.hub.enabled = true;
-    rotor.hub.mass = h.number("mass", positive(), "kg");
-    rotor.hub.stiffness = h.number("stiffness", positive(), "N/m");
-    rotor.hub.damping = h.number("damping", 0.0, non_negative(), "N s/m");
+    // Each a number (both in-plane directions) or a list [x, y].
+    auto xy = [&h](const std::string& key, bool required, const Range& range,
+                   const std::string& unit, double& x, double& y) {
+      if (!h.has(key)) {
+        if (required) h.get(key, expected_number(range, unit) + " or a list [x, y] of them");
+        x = y = 0.0;
+        return;
+      }
+      const Value& v = h.at(key);
+      if (v.node.IsSequence()) {
+        const Eigen::Vector2d p = v.vec<2>(range, unit);
+        x = p.x();
+        y = p.y();
+      } else {
+        x = y = v.number(range, unit);
+      }
+    };
+    HubSpec& hub = rotor.hub;
+    xy("mass", true, positive(), "kg", hub.mass_x, hub.mass_y);
+    xy("stiffness", true, positive(), "N/m", hub.stiffness_x, hub.stiffness_y);
+    xy("damping", false, non_negative(), "N s/m", hub.damping_x, hub.damping_y);
   }
   if (m.has("rigid_blade")) {
     if (m.has("blade"))
@@ -526,10 +547,52 @@ RotorSpec read_rotor(const Value& value, const std::filesystem::path& case_direc
     b.enabled = true;
     b.hinge = r.choice("hinge", {"lag", "flap"});
     b.hinge_offset = r.number("hinge_offset", 0.0, non_negative(), "m");
-    b.length = r.number("length", positive(), "m");
     b.mass = r.number("mass", positive(), "kg");
+    // Either a uniform rod (length) or the mass moments about the hinge.
+    if (r.has("length")) {
+      for (const char* key : {"first_moment", "second_moment"})
+        if (r.has(key))
+          r.at(key).fail("found both 'length' and '" + std::string(key) +
+                         "'; expected either length (a uniform rod) or first_moment and "
+                         "second_moment");
+      b.length = r.number("length", positive(), "m");
+      b.first_moment = b.mass * b.length / 2.0;
+      b.second_moment = b.mass * b.length * b.length / 3.0;
+    } else {
+      const std::string expected = " (or give 'length' for a uniform rod)";
+      if (!r.has("first_moment"))
+        r.get("first_moment", expected_number(positive(), "kg m") + expected);
+      b.first_moment = r.number("first_moment", positive(), "kg m");
+      b.second_moment = r.number("second_moment", positive(), "kg m^2");
+      // Cauchy-Schwarz: (int s dm)^2 <= m int s^2 dm for any mass distribution.
+      if (b.first_moment * b.first_moment > b.mass * b.second_moment)
+        r.at("second_moment")
+            .wrong("at least first_moment^2 / mass = " +
+                   format(b.first_moment * b.first_moment / b.mass) +
+                   " kg m^2 (no mass distribution has a smaller second moment)");
+    }
     b.spring = r.number("spring", 0.0, non_negative(), "N m/rad");
     b.damper = r.number("damper", 0.0, non_negative(), "N m s/rad");
+    if (m.has("blade_changes")) {
+      const std::string expected =
+          "a list of maps (" + map_with_keys(kBladeChangeKeys) + "), one per modified blade";
+      for (const Value& entry : m.at("blade_changes").list(expected, 1)) {
+        const MapReader c(entry, kBladeChangeKeys);
+        BladeChangeSpec change;
+        change.blade = c.integer("blade", 1, rotor.blades);
+        change.has_damper = c.has("damper");
+        change.has_spring = c.has("spring");
+        change.damper = c.number("damper", b.damper, non_negative(), "N m s/rad");
+        change.spring = c.number("spring", b.spring, non_negative(), "N m/rad");
+        change.line = entry.line;
+        for (const BladeChangeSpec& other : rotor.blade_changes)
+          if (other.blade == change.blade)
+            c.at("blade").fail("blade " + std::to_string(change.blade) +
+                               " is changed twice (first on line " + std::to_string(other.line) +
+                               "); expected one entry per blade");
+        rotor.blade_changes.push_back(change);
+      }
+    }
     for (const char* key : {"hub_radius", "precone_deg", "collective_deg"})
       if (m.has(key))
         m.at(key).fail("found '" + std::string(key) +
@@ -537,6 +600,9 @@ RotorSpec read_rotor(const Value& value, const std::filesystem::path& case_direc
                        "rigid blade's hinge_offset places it)");
     return rotor;
   }
+  if (m.has("blade_changes"))
+    m.at("blade_changes")
+        .fail("blade_changes apply to rigid_blade rotors only (so far); expected a 'rigid_blade'");
   if (m.has("hub"))
     m.at("hub").fail(
         "hub degrees of freedom are modelled with rigid_blade rotors only (so "
@@ -689,7 +755,71 @@ EigenSpec read_eigen(const Value& value) {
   EigenSpec e;
   e.modes = m.integer("modes", e.modes, 1, kMaxModes);
   e.target = m.number("target", e.target, non_negative(), "rad/s");
+  e.frame = m.choice("frame", "auto", {"auto", "rotating", "multiblade"});
   return e;
+}
+
+// Which coordinates make the linearized rotor time-invariant, so that an eigen analysis is
+// right: the rotating frame for a rotor on an isotropic hub (any blades), multiblade
+// coordinates for identical blades (three or more on a moving hub) on any hub; neither for
+// dissimilar blades on an anisotropic hub (periodic in every frame: Floquet analysis).
+void resolve_stability_frame(const MapReader& m, CaseSpec& c) {
+  const RotorSpec& rotor = c.rotor;
+  const bool anisotropic = rotor.hub.enabled && !rotor.hub.isotropic();
+  const MapReader* eigen = nullptr;
+  std::unique_ptr<MapReader> eigen_reader;
+  if (m.has("eigen")) {
+    eigen_reader = std::make_unique<MapReader>(m.at("eigen"), kEigenKeys);
+    if (eigen_reader->has("frame")) eigen = eigen_reader.get();
+  }
+  const MapReader rotor_map(m.at("rotor"), kRotorKeys);
+  const std::string floquet =
+      ": its equations are periodic in every frame, so no eigen analysis is right for it; "
+      "it needs Floquet analysis, which colibri does not have yet";
+  if (anisotropic && !rotor.identical_blades()) {
+    const BladeChangeSpec& change = rotor.blade_changes.front();
+    const Value& where = rotor_map.at("blade_changes");
+    throw InputError(location(where.file, change.line), where.path,
+                     "blade " + std::to_string(change.blade) +
+                         " differs from the others on an anisotropic hub" + floquet +
+                         "; expected identical blades (remove blade_changes) or an isotropic hub");
+  }
+  if (anisotropic && rotor.blades < 3)
+    rotor_map.at("blades").fail("found " + std::to_string(rotor.blades) +
+                                " blades on an anisotropic hub" + floquet +
+                                " (multiblade coordinates are time-invariant from 3 blades); "
+                                "expected at least 3 blades or an isotropic hub");
+  auto fail_frame = [&](const std::string& what) {
+    if (eigen) eigen->at("frame").fail(what);
+    rotor_map.self().fail(what);
+  };
+  std::string& frame = c.eigen.frame;
+  if (frame == "auto") frame = anisotropic ? "multiblade" : "rotating";
+  if (frame == "rotating" && anisotropic)
+    fail_frame(
+        "found frame rotating with an anisotropic hub (x and y supports differ): its "
+        "equations are periodic in the rotating frame; expected frame: multiblade");
+  if (frame == "multiblade") {
+    if (!rotor.rigid_blade.enabled)
+      fail_frame(
+          "the multiblade route is implemented for rigid_blade rotors so far; expected frame: "
+          "rotating for elastic blades");
+    if (!rotor.identical_blades()) {
+      const BladeChangeSpec& change = rotor.blade_changes.front();
+      const Value& where = rotor_map.at("blade_changes");
+      throw InputError(location(where.file, change.line), where.path,
+                       "blade " + std::to_string(change.blade) +
+                           " differs from the others: in multiblade coordinates the rotor is "
+                           "periodic (the transform mixes the blades), so the multiblade route "
+                           "would be wrong; expected identical blades for frame multiblade, or "
+                           "frame: rotating (time-invariant on an isotropic hub)");
+    }
+    if (rotor.hub.enabled && rotor.blades < 3)
+      rotor_map.at("blades").fail("found " + std::to_string(rotor.blades) +
+                                  " blades on a moving hub with frame multiblade: periodic in "
+                                  "multiblade coordinates; expected at least 3 blades or frame: "
+                                  "rotating");
+  }
 }
 
 }  // namespace
@@ -867,8 +997,17 @@ CaseSpec read_case(const std::string& path) {
   }
   if (m.has("equilibrium")) c.equilibrium = read_equilibrium(m.at("equilibrium"));
   if (m.has("eigen")) c.eigen = read_eigen(m.at("eigen"));
+  resolve_stability_frame(m, c);
   if (m.has("output")) c.output = MapReader(m.at("output"), kOutputKeys).text("file", "");
   return c;
+}
+
+bool RotorSpec::identical_blades() const {
+  for (const BladeChangeSpec& change : blade_changes) {
+    if (change.has_damper && change.damper != rigid_blade.damper) return false;
+    if (change.has_spring && change.spring != rigid_blade.spring) return false;
+  }
+  return true;
 }
 
 }  // namespace colibri

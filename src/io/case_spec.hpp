@@ -37,23 +37,40 @@ struct BladeSpec {
   std::string root = "clamped";       // "clamped" or "free" (free-free beam)
 };
 
-// A rigid blade on a hinge (instead of an elastic blade): a uniform rod from the hinge.
+// A rigid blade on a hinge (instead of an elastic blade): a uniform rod from the hinge
+// (length and mass), or given mass moments about the hinge (first_moment, second_moment).
 struct RigidBladeSpec {
   bool enabled = false;
   std::string hinge = "lag";  // lag | flap
   double hinge_offset = 0.0;  // from the shaft [m]
-  double length = 0.0;        // hinge to tip [m]
+  double length = 0.0;        // hinge to tip [m] (0 when the moments are given)
   double mass = 0.0;          // the blade's mass [kg]
+  double first_moment = 0.0;  // S = int s dm about the hinge [kg m]
+  double second_moment = 0.0; // I = int s^2 dm about the hinge [kg m^2]
   double spring = 0.0;        // hinge spring [N m/rad]
   double damper = 0.0;        // hinge (lag) damper [N m s/rad]
 };
 
-// The hub on isotropic in-plane springs and dampers in the non-rotating frame.
+// One blade made different from the others (a damper failure study): what is given
+// replaces the rigid_blade value for that blade.
+struct BladeChangeSpec {
+  int blade = 1;          // 1-based
+  bool has_damper = false, has_spring = false;
+  double damper = 0.0;    // [N m s/rad]
+  double spring = 0.0;    // [N m/rad]
+  int line = 0;
+};
+
+// The hub on in-plane springs and dampers in the non-rotating frame (x, y values; equal
+// for an isotropic hub).
 struct HubSpec {
   bool enabled = false;
-  double mass = 0.0;       // hub/airframe mass without the blades [kg]
-  double stiffness = 0.0;  // each in-plane direction [N/m]
-  double damping = 0.0;    // each in-plane direction [N s/m]
+  double mass_x = 0.0, mass_y = 0.0;            // hub/airframe mass without the blades [kg]
+  double stiffness_x = 0.0, stiffness_y = 0.0;  // [N/m]
+  double damping_x = 0.0, damping_y = 0.0;      // [N s/m]
+  bool isotropic() const {
+    return mass_x == mass_y && stiffness_x == stiffness_y && damping_x == damping_y;
+  }
 };
 
 struct RotorSpec {
@@ -64,6 +81,8 @@ struct RotorSpec {
   BladeSpec blade;
   RigidBladeSpec rigid_blade;  // used instead of `blade` when enabled
   HubSpec hub;
+  std::vector<BladeChangeSpec> blade_changes;  // rigid blades only
+  bool identical_blades() const;               // no change makes a blade differ
 };
 
 // Aerodynamic section at a span station (linear between stations).
@@ -135,6 +154,11 @@ struct EquilibriumSpec {
 struct EigenSpec {
   int modes = 10;       // number of modes requested
   double target = 0.0;  // shift-invert target frequency [rad/s]
+  // Coordinates of the stability analysis: "rotating" (the hub frame H; time-invariant for
+  // isotropic rotors on isotropic hubs) or "multiblade" (multiblade coordinates of the
+  // blades and the hub in the fixed frame; time-invariant for identical blades on any hub).
+  // Resolved by the reader: multiblade when the hub is anisotropic, rotating otherwise.
+  std::string frame = "rotating";
 };
 
 struct CaseSpec {

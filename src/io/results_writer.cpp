@@ -20,7 +20,7 @@ using hdf5::vlen_string;
 using hdf5::write_attr;
 using hdf5::write_string;
 
-constexpr hsize_t kLabelChars = 16;  // fixed-length label strings in /sweep/label
+constexpr hsize_t kLabelChars = 24;  // fixed-length label strings in /sweep/label
 constexpr hsize_t kChunkRows = 16;   // /sweep chunk: rows (points) ...
 constexpr hsize_t kChunkCols = 32;   // ... and columns (modes)
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -88,7 +88,8 @@ struct ResultsWriter::Impl {
 };
 
 ResultsWriter::ResultsWriter(const std::string& path, const std::string& case_path,
-                             const std::string& case_text, const std::string& analysis)
+                             const std::string& case_text, const std::string& analysis,
+                             const std::string& frame)
     : impl_(std::make_unique<Impl>()) {
   H5::Exception::dontPrint();
   impl_->path = path;
@@ -103,6 +104,7 @@ ResultsWriter::ResultsWriter(const std::string& path, const std::string& case_pa
     write_string(c, "path", case_path);
     write_string(c, "text", case_text);
     write_attr(c, "analysis", analysis);
+    write_attr(c, "frame", frame);
     write_attr(c, "colibri_version", std::string(COLIBRI_VERSION));
 
     impl_->file.createGroup("/points");

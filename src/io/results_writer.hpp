@@ -14,10 +14,11 @@ namespace colibri {
 class ResultsWriter {
  public:
   // Creates (truncates) `path`, writes /case (the case file's path and text, the analysis
-  // name and COLIBRI_VERSION), creates the empty /points and /sweep, and flushes.
+  // name, the frame of the modes (rotating | multiblade) and COLIBRI_VERSION), creates the
+  // empty /points and /sweep, and flushes.
   // Throws std::runtime_error naming `path` and HDF5's reason when the file cannot be created.
   ResultsWriter(const std::string& path, const std::string& case_path, const std::string& case_text,
-                const std::string& analysis);
+                const std::string& analysis, const std::string& frame = "rotating");
   ~ResultsWriter();  // calls close(), never throws
   ResultsWriter(ResultsWriter&&) noexcept;
   ResultsWriter& operator=(ResultsWriter&&) noexcept;

@@ -81,6 +81,7 @@ nlohmann::json summary_json(const Results& r) {
                           {"tolerance", number(b.tolerance)}});
   return {{"case", r.case_path},
           {"analysis", r.analysis},
+          {"frame", r.frame},
           {"colibri_version", COLIBRI_VERSION},
           {"points", std::move(points)},
           {"stability_boundaries", std::move(boundaries)}};
@@ -118,6 +119,8 @@ std::string summary_table(const Results& r) {
   s += "case: " + (r.case_path.empty() ? std::string("(none)") : r.case_path) + "\n";
   s += "analysis: " + r.analysis + ", " + std::to_string(r.points.size()) + " point" +
        (r.points.size() == 1 ? "" : "s") + "\n";
+  if (r.frame == "multiblade")
+    s += "modes in multiblade coordinates: frequencies seen from the fixed frame\n";
   for (std::size_t k = 0; k < r.points.size(); ++k) {
     const SweepPoint& p = r.points[k];
     const Equilibrium& eq = p.equilibrium;
@@ -150,18 +153,18 @@ std::string summary_table(const Results& r) {
       s += "  no modes\n";
       continue;
     }
-    s += "  mode  freq [rad/s]   freq [Hz]  per-rev     damping  label      flap   lag  "
+    s += "  mode  freq [rad/s]   freq [Hz]  per-rev     damping  label            flap   lag  "
          "tors  axial\n";
     for (std::size_t i = 0; i < p.modes.size(); ++i) {
       const Mode& m = p.modes[i];
       const std::string per_rev =
           p.omega > 0.0 ? format("%7.4g", m.frequency / p.omega) : std::string("      -");
-      s += format("  %4zu  %12.6g  %10.6g  %s  %10.3e  %-9s  %4.2f  %4.2f  %4.2f  %5.2f\n", i + 1,
+      s += format("  %4zu  %12.6g  %10.6g  %s  %10.3e  %-15s  %4.2f  %4.2f  %4.2f  %5.2f\n", i + 1,
                   m.frequency, m.frequency / kTwoPi, per_rev.c_str(), m.damping_ratio,
                   m.label.c_str(), m.share[0], m.share[1], m.share[2], m.share[3]);
     }
     // Stability verdict: the least stable mode, and how fast it grows if it does. Real
-    // parts within 1e-9 of the largest |s| are rounding (an undamped system): neutral.
+    // parts within 1e-8 of the largest |s| are rounding (an undamped system): neutral.
     std::size_t worst = 0;
     double size = 1.0;
     for (std::size_t i = 0; i < p.modes.size(); ++i) {
@@ -174,7 +177,7 @@ std::string summary_table(const Results& r) {
           "  UNSTABLE: mode %zu (%s, %.6g rad/s) grows at %.4g 1/s (damping ratio %.3e): its "
           "amplitude doubles every %.3g s\n",
           worst + 1, w.label.c_str(), w.imag, w.real, w.damping_ratio, std::log(2.0) / w.real);
-    else if (w.real > -1e-9 * size)
+    else if (w.real > -kNeutralRealPart * size)
       s += format(
           "  neutral: no mode damped beyond rounding (least damped: mode %zu, %s, %.6g "
           "rad/s)\n",

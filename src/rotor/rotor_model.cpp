@@ -214,12 +214,24 @@ std::unique_ptr<RotorModel> build_rigid_rotor(const CaseSpec& spec) {
     hub.label = "hub.y";
     hy = rotor->model.add_scalar(hub);
   }
-  RigidBladeProperties p =
-      RigidBladeProperties::uniform_rod(rb.mass / rb.length, rb.length, rb.hinge_offset);
-  p.spring = rb.spring;
-  p.damper = rb.damper;
+  // The hub's coordinates in the fixed frame for the multiblade route (any hub), in the
+  // rotating frame otherwise (isotropic hubs: time-invariant there).
+  const HubFrame hub_frame =
+      spec.eigen.frame == "multiblade" ? HubFrame::fixed : HubFrame::rotating;
+  RigidBladeProperties p;
+  p.mass = rb.mass;
+  p.first_moment = rb.first_moment;
+  p.second_moment = rb.second_moment;
+  p.hinge_offset = rb.hinge_offset;
   const int nb = spec.rotor.blades;
   for (int k = 0; k < nb; ++k) {
+    p.spring = rb.spring;
+    p.damper = rb.damper;
+    for (const BladeChangeSpec& change : spec.rotor.blade_changes)
+      if (change.blade == k + 1) {
+        if (change.has_spring) p.spring = change.spring;
+        if (change.has_damper) p.damper = change.damper;
+      }
     Scalar angle;
     angle.second_order = true;
     angle.unit = "rad";
@@ -228,14 +240,25 @@ std::unique_ptr<RotorModel> build_rigid_rotor(const CaseSpec& spec) {
     rotor->model.add_element(std::make_unique<HingedRigidBlade>(
         angle.label, q, 2.0 * M_PI * k / nb,
         rb.hinge == "flap" ? HingedRigidBlade::Hinge::flap : HingedRigidBlade::Hinge::lag, p, hx,
-        hy));
+        hy, hub_frame));
     BladeNodes bn;
     bn.root_frame = exp_so3(2.0 * M_PI * k / nb * Vec3::UnitZ());
+    bn.coordinate = q;
     rotor->blades.push_back(std::move(bn));
   }
-  if (spec.rotor.hub.enabled)
-    rotor->model.add_element(std::make_unique<HubSupport>(
-        "hub", hx, hy, spec.rotor.hub.mass, spec.rotor.hub.stiffness, spec.rotor.hub.damping));
+  if (spec.rotor.hub.enabled) {
+    const HubSpec& h = spec.rotor.hub;
+    HubSupportProperties hp;
+    hp.mass_x = h.mass_x;
+    hp.mass_y = h.mass_y;
+    hp.stiffness_x = h.stiffness_x;
+    hp.stiffness_y = h.stiffness_y;
+    hp.damping_x = h.damping_x;
+    hp.damping_y = h.damping_y;
+    rotor->model.add_element(std::make_unique<HubSupport>("hub", hx, hy, hp, hub_frame));
+    rotor->hub_coordinates = {hx, hy};
+    rotor->hub_frame_fixed = hub_frame == HubFrame::fixed;
+  }
   rotor->model.finalize();
   return rotor;
 }

@@ -22,6 +22,7 @@ struct BladeNodes {
   Mat3 root_frame = Mat3::Identity();  // R_B
   std::vector<int> nodes;              // root to tip
   std::vector<double> span;            // reference arc length of each node [m]
+  int coordinate = -1;                 // rigid blade: model scalar of its hinge angle
 };
 
 struct RotorModel {
@@ -34,6 +35,10 @@ struct RotorModel {
   std::vector<const StripAerodynamics*> strips;
   int inflow_state = -1;           // scalar index of v_0 (uniform, linear, Pitt-Peters)
   std::vector<int> inflow_states;  // all inflow states (Pitt-Peters: v_0, v_s, v_c)
+  // Hub degrees of freedom (model scalars x, y; empty without a hub), written in the fixed
+  // frame F (multiblade route) or in the rotating frame H.
+  std::vector<int> hub_coordinates;
+  bool hub_frame_fixed = false;
   // Air velocity relative to the hub in the non-rotating shaft frame F (x downstream) [m/s].
   Vec3 air_velocity_F = Vec3::Zero();
 };

@@ -1,6 +1,7 @@
 #include "structure/hinged_rigid_blade.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "math/rotation.hpp"
 
@@ -33,23 +34,38 @@ HubMotion hub_motion_of(const State& state, int x, int y) {
   return h;
 }
 
-// a_hub = r'' + 2 Omega x r' + Omega x (Omega x r) + Omega_dot x r and its derivatives:
-// d a_hub = A_q dr + A_v dr' + dr''.
-Vec3 hub_acceleration(const HubFrameMotion& f, const HubMotion& h, Mat3& A_q, Mat3& A_v) {
-  A_q = skew(f.omega) * skew(f.omega) + skew(f.omega_dot);
-  A_v = 2.0 * skew(f.omega);
-  return h.rdd + A_v * h.rd + A_q * h.r;
+// The hub acceleration in H and its derivatives, d a_hub = A_q dr + A_v dr' + P dr'':
+//   rotating: a_hub = r'' + 2 Omega x r' + Omega x (Omega x r) + Omega_dot x r, P = I;
+//   fixed:    a_hub = P r'', P = Rz(-psi) (F components to H), A_q = A_v = 0.
+struct HubAcceleration {
+  Vec3 a = Vec3::Zero();
+  Mat3 A_q = Mat3::Zero(), A_v = Mat3::Zero(), P = Mat3::Identity();
+};
+
+HubAcceleration hub_acceleration(const HubFrameMotion& f, const HubMotion& h, HubFrame frame) {
+  HubAcceleration out;
+  if (frame == HubFrame::fixed) {
+    out.P = exp_so3(-f.azimuth * Vec3::UnitZ());
+    out.a = out.P * h.rdd;
+    return out;
+  }
+  out.A_q = skew(f.omega) * skew(f.omega) + skew(f.omega_dot);
+  out.A_v = 2.0 * skew(f.omega);
+  out.a = h.rdd + out.A_v * h.rd + out.A_q * h.r;
+  return out;
 }
 
 }  // namespace
 
 HingedRigidBlade::HingedRigidBlade(std::string label, int coordinate, double azimuth, Hinge hinge,
-                                   const RigidBladeProperties& properties, int hub_x, int hub_y)
+                                   const RigidBladeProperties& properties, int hub_x, int hub_y,
+                                   HubFrame hub_frame)
     : label_(std::move(label)),
       coordinate_(coordinate),
       hub_x_(hub_x),
       hub_y_(hub_y),
-      p_(properties) {
+      p_(properties),
+      hub_frame_(hub_frame) {
   r_hat_ = Vec3(std::cos(azimuth), std::sin(azimuth), 0.0);
   axis_ = hinge == Hinge::lag ? Vec3::UnitZ() : Vec3(r_hat_.cross(Vec3::UnitZ()));
 }
@@ -64,8 +80,8 @@ void HingedRigidBlade::add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
   const Vec3 m1 = S * e * r_hat_ + I * u;  // int s p dm (s from the hinge)
   const double W2 = f.omega.squaredNorm();
   const HubMotion hub = hub_motion_of(state, hub_x_, hub_y_);
-  Mat3 A_q, A_v;
-  const Vec3 a_o = f.acceleration + hub_acceleration(f, hub, A_q, A_v);
+  const HubAcceleration ha = hub_acceleration(f, hub, hub_frame_);
+  const Vec3 a_o = f.acceleration + ha.a;
   r[0] += I * q.a + p_.damper * q.v + p_.spring * q.q + S * du.dot(a_o) +
           f.omega_dot.dot(m1.cross(du)) + f.omega.dot(du) * f.omega.dot(m1) -
           W2 * S * e * du.dot(r_hat_);
@@ -77,8 +93,9 @@ void HingedRigidBlade::add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
   if (hub_on) {
     const Vec3 F = m * a_o + f.omega_dot.cross(c1) + f.omega.cross(f.omega.cross(c1)) +
                    2.0 * f.omega.cross(c1d) + c1dd;
-    r[1] += F.x();
-    r[2] += F.y();
+    const Vec3 F_hub = ha.P.transpose() * F;  // in the hub coordinates' frame
+    r[1] += F_hub.x();
+    r[2] += F_hub.y();
   }
   if (!J) return;
   // d/d beta with du/d beta = u' -> u'' = -u, d m1 = I u'.
@@ -87,42 +104,54 @@ void HingedRigidBlade::add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
                       W2 * S * e * u.dot(r_hat_);
   (*J)(0, 0) += c.stiffness * dr_q + c.damping * p_.damper + c.mass * I;
   if (!hub_on) return;
-  // Hinge row against the hub coordinates: S u' . (A_q dr + A_v dr' + dr'').
+  // Hinge row against the hub coordinates: S u' . (A_q dr + A_v dr' + P dr'').
   for (int k = 0; k < 2; ++k) {
-    (*J)(0, 1 + k) +=
-        S * (c.stiffness * du.dot(A_q.col(k)) + c.damping * du.dot(A_v.col(k)) + c.mass * du[k]);
+    (*J)(0, 1 + k) += S * (c.stiffness * du.dot(ha.A_q.col(k)) + c.damping * du.dot(ha.A_v.col(k)) +
+                           c.mass * du.dot(ha.P.col(k)));
   }
-  // Hub rows: d F = m (A_q dr + A_v dr' + dr'') + (dF/dbeta) dbeta + ...
-  const Vec3 dF_q = S * (f.omega_dot.cross(du) + f.omega.cross(f.omega.cross(du)) -
-                         2.0 * f.omega.cross(u) * q.v - u * q.a - du * q.v * q.v);
-  const Vec3 dF_v = S * (2.0 * f.omega.cross(du) - 2.0 * u * q.v);
-  const Vec3 dF_a = S * du;
+  // Hub rows P^T F: d F = m (A_q dr + A_v dr' + P dr'') + (dF/dbeta) dbeta + ...
+  const Vec3 dF_q = ha.P.transpose() * (S * (f.omega_dot.cross(du) +
+                                             f.omega.cross(f.omega.cross(du)) -
+                                             2.0 * f.omega.cross(u) * q.v - u * q.a - du * q.v * q.v));
+  const Vec3 dF_v = ha.P.transpose() * (S * (2.0 * f.omega.cross(du) - 2.0 * u * q.v));
+  const Vec3 dF_a = ha.P.transpose() * (S * du);
+  const Mat3 H_q = m * ha.P.transpose() * ha.A_q, H_v = m * ha.P.transpose() * ha.A_v;
   for (int i = 0; i < 2; ++i) {
     (*J)(1 + i, 0) += c.stiffness * dF_q[i] + c.damping * dF_v[i] + c.mass * dF_a[i];
     for (int k = 0; k < 2; ++k)
       (*J)(1 + i, 1 + k) +=
-          m * (c.stiffness * A_q(i, k) + c.damping * A_v(i, k) + c.mass * (i == k ? 1.0 : 0.0));
+          c.stiffness * H_q(i, k) + c.damping * H_v(i, k) + c.mass * m * (i == k ? 1.0 : 0.0);
   }
 }
 
-HubSupport::HubSupport(std::string label, int hub_x, int hub_y, double mass, double stiffness,
-                       double damping)
-    : label_(std::move(label)),
-      hub_x_(hub_x),
-      hub_y_(hub_y),
-      mass_(mass),
-      stiffness_(stiffness),
-      damping_(damping) {}
+HubSupport::HubSupport(std::string label, int hub_x, int hub_y,
+                       const HubSupportProperties& properties, HubFrame frame)
+    : label_(std::move(label)), hub_x_(hub_x), hub_y_(hub_y), p_(properties), frame_(frame) {
+  if (frame == HubFrame::rotating && !properties.isotropic())
+    throw std::invalid_argument(
+        "HubSupport: anisotropic supports are periodic in the rotating frame; write the hub in "
+        "the fixed frame");
+}
 
 void HubSupport::add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
                      Eigen::Ref<Eigen::MatrixXd>* J, const JacobianCoefficients& c) const {
   const HubFrameMotion& f = state.frame;
   const HubMotion hub = hub_motion_of(state, hub_x_, hub_y_);
-  Mat3 A_q, A_v;
-  const Vec3 a = f.acceleration + hub_acceleration(f, hub, A_q, A_v);
+  if (frame_ == HubFrame::fixed) {
+    const double M[2] = {p_.mass_x, p_.mass_y}, C[2] = {p_.damping_x, p_.damping_y},
+                 K[2] = {p_.stiffness_x, p_.stiffness_y};
+    for (int i = 0; i < 2; ++i) {
+      r[i] += M[i] * hub.rdd[i] + C[i] * hub.rd[i] + K[i] * hub.r[i];
+      if (J) (*J)(i, i) += c.stiffness * K[i] + c.damping * C[i] + c.mass * M[i];
+    }
+    return;
+  }
+  const double mass = p_.mass_x, damping = p_.damping_x, stiffness = p_.stiffness_x;
+  const HubAcceleration ha = hub_acceleration(f, hub, frame_);
+  const Vec3 a = f.acceleration + ha.a;
   // Damping on the velocity in the non-rotating frame: r' + Omega x r (H components).
   const Vec3 v_fixed = hub.rd + f.omega.cross(hub.r);
-  const Vec3 F = mass_ * a + damping_ * v_fixed + stiffness_ * hub.r;
+  const Vec3 F = mass * a + damping * v_fixed + stiffness * hub.r;
   r[0] += F.x();
   r[1] += F.y();
   if (!J) return;
@@ -130,8 +159,8 @@ void HubSupport::add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
   for (int i = 0; i < 2; ++i)
     for (int k = 0; k < 2; ++k) {
       const double id = i == k ? 1.0 : 0.0;
-      (*J)(i, k) += c.stiffness * (mass_ * A_q(i, k) + damping_ * Wx(i, k) + stiffness_ * id) +
-                    c.damping * (mass_ * A_v(i, k) + damping_ * id) + c.mass * mass_ * id;
+      (*J)(i, k) += c.stiffness * (mass * ha.A_q(i, k) + damping * Wx(i, k) + stiffness * id) +
+                    c.damping * (mass * ha.A_v(i, k) + damping * id) + c.mass * mass * id;
     }
 }
 

@@ -16,13 +16,14 @@
 // rigid-blade results. For the lag hinge the angle is positive about +z (the direction of
 // rotation: a lead); zeta = -beta is the lag angle.
 //
-// On a moving hub (HubSupport): the hub's in-plane displacement r (H components, two
-// second-order coordinates) adds a_hub = r'' + 2 Omega x r' + Omega x (Omega x r)
-// + Omega_dot x r to a_o, and the blade adds its inertial force
+// On a moving hub (HubSupport): the hub's in-plane displacement r (two second-order
+// coordinates) adds to a_o, for r in H, a_hub = r'' + 2 Omega x r' + Omega x (Omega x r)
+// + Omega_dot x r, and for r in the non-rotating frame F (rotated by the azimuth psi from
+// H), a_hub = Rz(-psi) r'' (F is inertial); and the blade adds its inertial force
 //   F = m a_o + Omega_dot x m1 + Omega x (Omega x m1) + 2 Omega x m1' + m1'',
 //   m1 = m e r_hat + S u   (first moment about the hub centre),
-// to the hub's two equations (x, y components in H): the linear momentum of hub and
-// blades together.
+// to the hub's two equations (x, y components in H, or F rotated back by Rz(psi)): the
+// linear momentum of hub and blades together.
 #pragma once
 
 #include <string>
@@ -30,6 +31,14 @@
 #include "model/element.hpp"
 
 namespace colibri {
+
+// Where the hub's displacement coordinates are written.
+//   rotating: r in the rotating hub frame H (isotropic supports only: they are invariant
+//             under the rotation, so the equations stay time-invariant in H);
+//   fixed:    r in the non-rotating frame F (any supports; the blades see the hub through
+//             the azimuth, the equations are periodic and the multiblade transform,
+//             analysis/multiblade.hpp, makes them time-invariant for identical blades).
+enum class HubFrame { rotating, fixed };
 
 struct RigidBladeProperties {
   double mass = 0.0;           // m [kg]
@@ -50,7 +59,8 @@ class HingedRigidBlade final : public Element {
   // azimuth: the blade's azimuth in H [rad]; hub_x, hub_y: the hub displacement
   // coordinates of a HubSupport, or -1 for a hub fixed to H.
   HingedRigidBlade(std::string label, int coordinate, double azimuth, Hinge hinge,
-                   const RigidBladeProperties& properties, int hub_x = -1, int hub_y = -1);
+                   const RigidBladeProperties& properties, int hub_x = -1, int hub_y = -1,
+                   HubFrame hub_frame = HubFrame::rotating);
 
   const std::string& label() const override { return label_; }
   int node_count() const override { return 0; }
@@ -65,18 +75,28 @@ class HingedRigidBlade final : public Element {
   int coordinate_, hub_x_, hub_y_;
   Vec3 r_hat_, axis_;
   RigidBladeProperties p_;
+  HubFrame hub_frame_;
 };
 
-// The hub (or airframe) on isotropic in-plane springs and dampers in the non-rotating
-// frame, with its displacement r written in the rotating hub frame H (two second-order
-// coordinates; isotropic supports are invariant under the rotation, so the equations stay
-// time-invariant in H; an anisotropic hub needs the multiblade route):
-//   M_h a_hub + C (r' + Omega x r) + K r = 0   (x, y components in H), plus the blades'
-// inertial forces (HingedRigidBlade).
+// In-plane supports of the hub in the non-rotating frame: x, y values.
+struct HubSupportProperties {
+  double mass_x = 0.0, mass_y = 0.0;            // hub/airframe without the blades [kg]
+  double stiffness_x = 0.0, stiffness_y = 0.0;  // [N/m]
+  double damping_x = 0.0, damping_y = 0.0;      // [N s/m]
+  bool isotropic() const {
+    return mass_x == mass_y && stiffness_x == stiffness_y && damping_x == damping_y;
+  }
+};
+
+// The hub (or airframe) on in-plane springs and dampers in the non-rotating frame, plus
+// the blades' inertial forces (HingedRigidBlade):
+//   rotating frame (isotropic): M a_hub + C (r' + Omega x r) + K r = 0 (x, y in H),
+//   fixed frame:                diag(M) r'' + diag(C) r' + diag(K) r = 0 (x, y in F).
 class HubSupport final : public Element {
  public:
-  HubSupport(std::string label, int hub_x, int hub_y, double mass, double stiffness,
-             double damping);
+  // Throws std::invalid_argument for anisotropic supports in the rotating frame.
+  HubSupport(std::string label, int hub_x, int hub_y, const HubSupportProperties& properties,
+             HubFrame frame);
   const std::string& label() const override { return label_; }
   int node_count() const override { return 0; }
   int node(int) const override { return -1; }
@@ -88,7 +108,8 @@ class HubSupport final : public Element {
  private:
   std::string label_;
   int hub_x_, hub_y_;
-  double mass_, stiffness_, damping_;
+  HubSupportProperties p_;
+  HubFrame frame_;
 };
 
 }  // namespace colibri
