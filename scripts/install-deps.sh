@@ -3,7 +3,7 @@
 set -euo pipefail
 packages=(build-essential cmake pkg-config ccache libgtest-dev
   libeigen3-dev libsundials-dev petsc-dev slepc-dev libgsl-dev libhdf5-dev
-  libyaml-cpp-dev nlohmann-json3-dev
+  libyaml-cpp-dev nlohmann-json3-dev openmpi-bin
   python3-numpy python3-matplotlib python3-h5py)
 missing=()
 for p in "${packages[@]}"; do

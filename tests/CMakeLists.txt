@@ -36,3 +36,16 @@ colibri_cli_test(cli_run_failure_is_reported
   COMMAND $<TARGET_FILE:colibri> run ${CMAKE_CURRENT_SOURCE_DIR}/data/run/rollup_no_steps.yaml --quiet
           --output ${CMAKE_CURRENT_BINARY_DIR}/rollup_no_steps.h5
   EXPECT_RC 1 EXPECT_REGEX "error: equilibrium at omega = 0 rad/s .*did not converge" EXPECT_STREAM stderr)
+
+# Sweeps spread over MPI ranks give one process's numbers (rotor issue): a ground-resonance
+# sweep with bisection (multiblade route) and an aeroelastic fan plot (continuation chains).
+find_program(COLIBRI_MPIRUN NAMES mpirun mpiexec)
+if(COLIBRI_MPIRUN)
+  foreach(case hammond1974_ground_resonance_undamped hover_aeroelastic_fan_plot)
+    add_test(NAME cli_mpi_same_numbers_${case}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_same_numbers.sh $<TARGET_FILE:colibri>
+              ${CMAKE_SOURCE_DIR}/cases/${case}.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi)
+    set_tests_properties(cli_mpi_same_numbers_${case} PROPERTIES LABELS cli
+      PASS_REGULAR_EXPRESSION "agree \\(every number within 1e-09 relative\\)")
+  endforeach()
+endif()

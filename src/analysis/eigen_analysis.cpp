@@ -249,6 +249,7 @@ std::vector<Mode> eigen_modes(const RotorModel& rotor, const State& state,
     mode.imag = pair.s.imag();
     mode.frequency = std::abs(pair.s);
     mode.damping_ratio = mode.frequency > 0.0 ? -pair.s.real() / mode.frequency : 0.0;
+    mode.vector = pair.q.normalized();
     classify(rotor, state, sys.M, pair.q, mode);
     modes.push_back(std::move(mode));
   }

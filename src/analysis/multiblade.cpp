@@ -214,6 +214,7 @@ std::vector<Mode> multiblade_modes(const RotorModel& rotor, Assembler& assembler
     mode.imag = pair.s.imag();
     mode.frequency = std::abs(pair.s);
     mode.damping_ratio = mode.frequency > 0.0 ? -pair.s.real() / mode.frequency : 0.0;
+    mode.vector = pair.q.normalized();
     classify(rotor, mbc, z, omega, pair.q, mode);
     modes.push_back(std::move(mode));
   }

@@ -20,6 +20,9 @@ struct Mode {
   // hub-frame components, real and imaginary parts, normalized to unit max displacement.
   Eigen::MatrixXd shape_real;  // n_nodes x 6
   Eigen::MatrixXd shape_imag;  // n_nodes x 6
+  // The eigenvector in the analysis' own coordinates (model dofs, or multiblade
+  // coordinates), unit norm: what mode tracking compares (modal assurance criterion).
+  Eigen::VectorXcd vector;
 };
 
 // The static equilibrium in the rotating hub frame.

@@ -8,6 +8,7 @@
 #include "analysis/eigen_analysis.hpp"
 #include "analysis/equilibrium.hpp"
 #include "analysis/multiblade.hpp"
+#include "analysis/sweep_ranks.hpp"
 #include "rotor/rotor_model.hpp"
 
 namespace colibri {
@@ -25,6 +26,15 @@ bool unstable(const std::vector<Mode>& modes, const Mode** least_stable) {
 
 namespace {
 
+// Sweep chains (see run_case): at most kMaxChains, each at least kMinChainLength points.
+constexpr int kMaxChains = 16;
+constexpr int kMinChainLength = 2;
+
+// A sweep point whose equilibrium did not converge (the message says where and why).
+struct PointFailure : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 // The modes about an equilibrium, in the coordinates the case asks for (eigen.frame).
 std::vector<Mode> stability_modes(const CaseSpec& spec, const RotorModel& rotor,
                                   NewtonSolver& newton, const State& state, double omega) {
@@ -33,16 +43,22 @@ std::vector<Mode> stability_modes(const CaseSpec& spec, const RotorModel& rotor,
   return eigen_modes(rotor, state, linearize(newton.assembler(), state), spec.eigen);
 }
 
-// Bisection of each change of stability between neighbouring sweep points, each trial
-// speed continued from the equilibrium on the stable/unstable side it refines.
-void locate_boundaries(const CaseSpec& spec, const RotorModel& rotor, NewtonSolver& newton,
-                       const std::vector<State>& states, Results& results) {
+// Bisection of each change of stability between sweep points p and p + 1 for the points
+// p = first .. first + states.size() - 1 this rank computed (states[p - first] is point p's
+// equilibrium), each trial speed continued from the equilibrium on the side it refines.
+std::vector<StabilityBoundary> locate_boundaries(const CaseSpec& spec, const RotorModel& rotor,
+                                                 NewtonSolver& newton,
+                                                 const std::vector<State>& states, int first,
+                                                 const std::vector<SweepPoint>& points) {
   const double tolerance = 1e-7;  // relative to the speed
-  for (size_t p = 0; p + 1 < results.points.size(); ++p) {
-    const bool a = unstable(results.points[p].modes), b = unstable(results.points[p + 1].modes);
+  std::vector<StabilityBoundary> boundaries;
+  for (size_t local = 0; local < states.size(); ++local) {
+    const size_t p = static_cast<size_t>(first) + local;
+    if (p + 1 >= points.size()) break;
+    const bool a = unstable(points[p].modes), b = unstable(points[p + 1].modes);
     if (a == b) continue;
-    double lo = results.points[p].omega, hi = results.points[p + 1].omega;
-    State start = states[p];
+    double lo = points[p].omega, hi = points[p + 1].omega;
+    State start = states[local];
     double start_omega = lo;
     std::string label;
     while (hi - lo > tolerance * std::max(1.0, hi)) {
@@ -68,10 +84,11 @@ void locate_boundaries(const CaseSpec& spec, const RotorModel& rotor, NewtonSolv
     boundary.becomes_unstable = !a;
     boundary.tolerance = hi - lo;
     const Mode* worst = nullptr;
-    unstable(results.points[a ? p : p + 1].modes, &worst);
+    unstable(points[a ? p : p + 1].modes, &worst);
     boundary.label = label.empty() && worst ? worst->label : label;
-    results.boundaries.push_back(boundary);
+    boundaries.push_back(boundary);
   }
+  return boundaries;
 }
 
 }  // namespace
@@ -82,79 +99,130 @@ Results run_case(const CaseSpec& spec, const PointObserver& observer) {
   results.case_text = spec.text;
   results.analysis = spec.analysis;
   results.frame = spec.eigen.frame;
-
-  if (spec.analysis == "collective_sweep") {
-    // Each collective is its own model (the blade root frames turn): each point starts from
-    // rest and continues on Omega.
-    const int count = static_cast<int>(spec.sweep_collective.size());
-    for (int p = 0; p < count; ++p) {
-      const auto start = std::chrono::steady_clock::now();
-      CaseSpec point_spec = spec;
-      point_spec.rotor.collective = spec.sweep_collective[static_cast<size_t>(p)];
-      const std::unique_ptr<RotorModel> rotor = build_rotor_model(point_spec);
-      NewtonSolver newton(rotor->model);
-      State state = rotor->model.reference_state();
-      SweepPoint point;
-      point.omega = spec.omega;
-      point.collective = point_spec.rotor.collective;
-      const ContinuationStatus status =
-          continue_equilibrium(*rotor, newton, state, 0.0, spec.omega, 0.0, 1.0, spec.equilibrium);
-      point.equilibrium = record_equilibrium(*rotor, state, spec.omega, status);
-      if (!status.converged) {
-        std::ostringstream os;
-        os << "equilibrium at collective " << point.collective * 180.0 / M_PI << " deg (point "
-           << p + 1 << " of " << count << ") did not converge: " << status.message;
-        throw std::runtime_error(os.str());
-      }
-      point.modes = stability_modes(point_spec, *rotor, newton, state, spec.omega);
-      point.seconds =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      results.points.push_back(point);
-      if (observer) observer(results.points.back(), p, count);
-    }
-    return results;
-  }
-
-  const std::unique_ptr<RotorModel> rotor = build_rotor_model(spec);
-  NewtonSolver newton(rotor->model);
-  State state = rotor->model.reference_state();
-  std::vector<State> states;  // each point's equilibrium (starts of the bisections)
-
+  const bool collective_sweep = spec.analysis == "collective_sweep";
   std::vector<double> omegas;
   if (spec.analysis == "fan_plot")
     omegas = spec.sweep_omega;
-  else
+  else if (!collective_sweep)
     omegas.push_back(spec.omega);
+  const int count =
+      collective_sweep ? static_cast<int>(spec.sweep_collective.size()) : static_cast<int>(omegas.size());
 
-  double omega_prev = 0.0;
-  double load_prev = 0.0;
-  const int count = static_cast<int>(omegas.size());
-  for (int p = 0; p < count; ++p) {
-    const auto start = std::chrono::steady_clock::now();
-    SweepPoint point;
-    point.omega = omegas[static_cast<size_t>(p)];
-    point.collective = spec.rotor.collective;
-    // Each point starts from the previous equilibrium (continuation along the sweep).
-    const ContinuationStatus status = continue_equilibrium(
-        *rotor, newton, state, omega_prev, point.omega, load_prev, 1.0, spec.equilibrium);
-    point.equilibrium = record_equilibrium(*rotor, state, point.omega, status);
-    if (!status.converged) {
-      std::ostringstream os;
-      os << "equilibrium at omega = " << point.omega << " rad/s (point " << p + 1 << " of " << count
-         << ") did not converge: " << status.message;
-      throw std::runtime_error(os.str());
-    }
-    omega_prev = point.omega;
-    load_prev = 1.0;
-    if (spec.analysis != "equilibrium") {
-      point.modes = stability_modes(spec, *rotor, newton, state, point.omega);
-    }
-    point.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    results.points.push_back(point);
-    states.push_back(state);
-    if (observer) observer(results.points.back(), p, count);
+  // The sweep in chains of consecutive points, the same for any number of processes: a fan
+  // plot continues each point from the previous one of its chain, each chain from rest, so
+  // that every point is computed alike by one process or by K (the same numbers, to the
+  // last bit). Each rank takes a block of whole chains.
+  const Ranks ranks = Ranks::world();
+  const int chain = std::max(kMinChainLength, (count + kMaxChains - 1) / kMaxChains);
+  const int chains = (count + chain - 1) / chain;
+  int first_chain = 0, end_chain = chains;
+  ranks.block(chains, first_chain, end_chain);
+  const int begin = std::min(count, first_chain * chain);
+  const int end = std::min(count, end_chain * chain);
+
+  // A collective sweep builds each point's own model (the blade root frames turn) and
+  // starts it from rest.
+  std::unique_ptr<RotorModel> rotor;
+  std::unique_ptr<NewtonSolver> newton;
+  State state;
+  if (!collective_sweep) {
+    rotor = build_rotor_model(spec);
+    newton = std::make_unique<NewtonSolver>(rotor->model);
+    state = rotor->model.reference_state();
   }
-  if (spec.analysis == "fan_plot") locate_boundaries(spec, *rotor, newton, states, results);
+  std::vector<State> states;  // each point's equilibrium (starts of the bisections)
+  RankSweep mine;
+  double omega_prev = 0.0, load_prev = 0.0;
+  for (int p = begin; p < end; ++p) {
+    if ((p - begin) % chain == 0 && rotor) {  // a chain starts from rest
+      state = rotor->model.reference_state();
+      omega_prev = 0.0;
+      load_prev = 0.0;
+    }
+    try {
+      const auto start = std::chrono::steady_clock::now();
+      SweepPoint point;
+      std::ostringstream where;
+      if (collective_sweep) {
+        CaseSpec point_spec = spec;
+        point_spec.rotor.collective = spec.sweep_collective[static_cast<size_t>(p)];
+        const std::unique_ptr<RotorModel> model = build_rotor_model(point_spec);
+        NewtonSolver point_newton(model->model);
+        State s = model->model.reference_state();
+        point.omega = spec.omega;
+        point.collective = point_spec.rotor.collective;
+        const ContinuationStatus status = continue_equilibrium(
+            *model, point_newton, s, 0.0, spec.omega, 0.0, 1.0, spec.equilibrium);
+        point.equilibrium = record_equilibrium(*model, s, spec.omega, status);
+        where << "equilibrium at collective " << point.collective * 180.0 / M_PI << " deg";
+        if (!status.converged) {
+          where << " (point " << p + 1 << " of " << count << ") did not converge: " << status.message;
+          throw PointFailure(where.str());
+        }
+        point.modes = stability_modes(point_spec, *model, point_newton, s, spec.omega);
+      } else {
+        point.omega = omegas[static_cast<size_t>(p)];
+        point.collective = spec.rotor.collective;
+        const ContinuationStatus status = continue_equilibrium(
+            *rotor, *newton, state, omega_prev, point.omega, load_prev, 1.0, spec.equilibrium);
+        point.equilibrium = record_equilibrium(*rotor, state, point.omega, status);
+        where << "equilibrium at omega = " << point.omega << " rad/s";
+        if (!status.converged) {
+          where << " (point " << p + 1 << " of " << count << ") did not converge: " << status.message;
+          throw PointFailure(where.str());
+        }
+        omega_prev = point.omega;
+        load_prev = 1.0;
+        if (spec.analysis != "equilibrium")
+          point.modes = stability_modes(spec, *rotor, *newton, state, point.omega);
+        states.push_back(state);
+      }
+      point.seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      mine.points.push_back(point);
+      mine.indices.push_back(p);
+      if (ranks.rank == 0 && observer) observer(mine.points.back(), p, count);
+    } catch (const PointFailure& e) {
+      mine.failed_point = p;
+      mine.error = e.what();
+      break;
+    } catch (const std::exception& e) {
+      std::ostringstream os;
+      os << "point " << p + 1 << " of " << count << " ("
+         << (collective_sweep
+                 ? "collective " +
+                       std::to_string(spec.sweep_collective[static_cast<size_t>(p)] * 180.0 / M_PI) +
+                       " deg"
+                 : "omega = " + std::to_string(omegas[static_cast<size_t>(p)]) + " rad/s")
+         << ") failed: " << e.what();
+      mine.failed_point = p;
+      mine.error = os.str();
+      break;
+    }
+  }
+
+  // Every rank's points in sweep order, up to the first failure.
+  const RankSweep all = gather_sweep(ranks, mine);
+  for (size_t i = 0; i < all.points.size(); ++i) {
+    const int p = all.indices[i];
+    if (all.failed_point >= 0 && p >= all.failed_point) break;
+    results.points.push_back(all.points[i]);
+    if (ranks.rank == 0 && observer && (p < begin || p >= end))
+      observer(results.points.back(), p, count);
+  }
+  if (all.failed_point >= 0) throw std::runtime_error(all.error);
+
+  if (spec.analysis == "fan_plot") {
+    std::vector<StabilityBoundary> boundaries;
+    std::string error;
+    try {
+      boundaries = locate_boundaries(spec, *rotor, *newton, states, begin, results.points);
+    } catch (const std::exception& e) {
+      error = std::string("locating the stability boundaries: ") + e.what();
+    }
+    results.boundaries = gather_boundaries(ranks, boundaries, error);
+    if (!error.empty()) throw std::runtime_error(error);
+  }
   return results;
 }
 

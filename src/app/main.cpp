@@ -1,5 +1,6 @@
 // colibri: the command-line program.
 //   colibri run CASE [--output FILE.h5] [--summary FILE.json] [--quiet]
+//   mpirun -np K colibri run CASE ...   (sweep points spread over K ranks)
 //   colibri check CASE
 //   colibri template
 // Exit status: 0 success, 1 an analysis failed (results so far are kept), 2 bad input.
@@ -17,6 +18,7 @@
 #include <string>
 
 #include "analysis/run_case.hpp"
+#include "analysis/sweep_ranks.hpp"
 #include "analysis/time_march.hpp"
 #include "io/case_reader.hpp"
 #include "io/history_writer.hpp"
@@ -25,6 +27,8 @@
 #include "io/summary.hpp"
 
 namespace {
+
+int g_rank = 0;  // MPI rank once PETSc is up (error messages from rank 0 only)
 
 const char* kUsage =
     "usage: colibri run CASE [--output FILE.h5] [--summary FILE.json] [--quiet]\n"
@@ -83,10 +87,27 @@ int run_march(const colibri::CaseSpec& spec, const std::string& output, const st
   return 0;
 }
 
+// Under mpirun, sweep points spread over the ranks (analysis/sweep_ranks.hpp); rank 0 alone
+// writes the results file, the summary and the terminal output.
 int run(const std::string& case_path, std::string output, const std::string& summary, bool quiet) {
+  const colibri::Ranks ranks = colibri::Ranks::world();
+  const bool root = ranks.rank == 0;
   const colibri::CaseSpec spec = colibri::read_case(case_path);
   if (output.empty()) output = spec.output;
-  if (spec.analysis == "march") return run_march(spec, output, summary, quiet);
+  if (spec.analysis == "march") {
+    // A time march is one history: rank 0 runs it, the others have nothing to do.
+    if (!root) return 0;
+    if (ranks.size > 1 && !quiet)
+      std::fprintf(stderr, "note: a time march runs on one process; ranks 1..%d idle\n",
+                   ranks.size - 1);
+    return run_march(spec, output, summary, quiet);
+  }
+  if (!root) {
+    output.clear();
+    quiet = true;
+  }
+  if (root && ranks.size > 1 && !quiet)
+    std::fprintf(stderr, "sweep points spread over %d MPI ranks\n", ranks.size);
   std::unique_ptr<colibri::ResultsWriter> writer;
   if (!output.empty())
     writer = std::make_unique<colibri::ResultsWriter>(output, spec.path, spec.text, spec.analysis,
@@ -113,6 +134,7 @@ int run(const std::string& case_path, std::string output, const std::string& sum
   } catch (const colibri::InputError&) {
     throw;
   } catch (const std::exception& e) {
+    if (!root) return 1;
     std::cerr << "error: " << e.what() << "\n";
     if (writer)
       std::cerr << "results of the " << partial.points.size() << " completed points are in "
@@ -120,6 +142,7 @@ int run(const std::string& case_path, std::string output, const std::string& sum
     status = 1;
   }
   if (writer) writer->close();
+  if (!root) return status;
   std::cout << colibri::summary_table(partial);
   if (!summary.empty()) colibri::write_summary_json(partial, summary);
   return status;
@@ -174,6 +197,7 @@ int main(int argc, char** argv) {
       int pargc = 1;
       char** pargv = argv;
       SlepcInitialize(&pargc, &pargv, nullptr, nullptr);
+      g_rank = colibri::Ranks::world().rank;
       int status = 1;
       try {
         status = run(case_path, output, summary, quiet);
@@ -186,10 +210,11 @@ int main(int argc, char** argv) {
     }
     return usage_error("unknown command '" + command + "'");
   } catch (const colibri::InputError& e) {
-    std::cerr << "error: " << e.what() << "\n";
+    // Every rank reads the case and fails alike: one message.
+    if (g_rank == 0) std::cerr << "error: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "error: " << e.what() << "\n";
+    if (g_rank == 0) std::cerr << "error: " << e.what() << "\n";
     return 1;
   }
 }
