@@ -2,6 +2,8 @@
 
 #include <slepceps.h>
 
+#include <Eigen/LU>
+#include <Eigen/QR>
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
@@ -37,6 +39,38 @@ Mat to_petsc(const RowSparse& A) {
   check(MatAssemblyBegin(m, MAT_FINAL_ASSEMBLY), "MatAssemblyBegin");
   check(MatAssemblyEnd(m, MAT_FINAL_ASSEMBLY), "MatAssemblyEnd");
   return m;
+}
+
+// Repeated roots (identical blades: N equal blade modes in the rotating frame; collective
+// and differential in multiblade coordinates) have no unique eigenvectors: the solver
+// returns any basis of their eigenspace, a different mix at each sweep point, which
+// scrambles labels and mode tracking. Each cluster of equal roots gets the basis that is
+// purest in the coordinates: with the k coordinates S picked by a column-pivoted QR of
+// V^T (V the cluster's vectors), W = V V_S^-1 has W_S = I (for identical blades in the
+// rotating frame: one blade each).
+void purify_degenerate(std::vector<EigenPair>& pairs) {
+  size_t a = 0;
+  while (a < pairs.size()) {
+    size_t b = a + 1;
+    const double tol = 1e-8 * std::max(1.0, std::abs(pairs[a].s));
+    while (b < pairs.size() && std::abs(pairs[b].s - pairs[a].s) <= tol) ++b;
+    const Eigen::Index k = static_cast<Eigen::Index>(b - a);
+    if (k > 1) {
+      const Eigen::Index n = pairs[a].q.size();
+      Eigen::MatrixXcd V(n, k);
+      for (Eigen::Index j = 0; j < k; ++j) V.col(j) = pairs[a + static_cast<size_t>(j)].q;
+      const Eigen::ColPivHouseholderQR<Eigen::MatrixXcd> qr(V.transpose());
+      Eigen::MatrixXcd VS(k, k);
+      for (Eigen::Index i = 0; i < k; ++i) VS.row(i) = V.row(qr.colsPermutation().indices()[i]);
+      const Eigen::FullPivLU<Eigen::MatrixXcd> lu(VS);
+      if (lu.isInvertible()) {
+        const Eigen::MatrixXcd W = V * lu.inverse();
+        for (Eigen::Index j = 0; j < k; ++j)
+          pairs[a + static_cast<size_t>(j)].q = W.col(j).normalized();
+      }
+    }
+    a = b;
+  }
 }
 
 // Displacement/energy share of a mode shape: flap, lag, torsion, axial, with the nodes'
@@ -235,6 +269,7 @@ std::vector<EigenPair> eigen_pairs(const LinearizedSystem& sys, const EigenSpec&
   MatDestroy(&pb);
   std::sort(pairs.begin(), pairs.end(),
             [](const EigenPair& a, const EigenPair& b) { return std::abs(a.s) < std::abs(b.s); });
+  purify_degenerate(pairs);
   if (static_cast<int>(pairs.size()) > options.modes)
     pairs.resize(static_cast<size_t>(options.modes));
   return pairs;

@@ -23,6 +23,10 @@ struct Mode {
   // The eigenvector in the analysis' own coordinates (model dofs, or multiblade
   // coordinates), unit norm: what mode tracking compares (modal assurance criterion).
   Eigen::VectorXcd vector;
+  // Mode tracking over a sweep (analysis/mode_tracking.hpp): the track this mode belongs
+  // to, and its MAC with the previous point's mode of that track (0 for a new track).
+  int track = -1;
+  double mac = 0.0;
 };
 
 // The static equilibrium in the rotating hub frame.

@@ -7,6 +7,7 @@
 
 #include "analysis/eigen_analysis.hpp"
 #include "analysis/equilibrium.hpp"
+#include "analysis/mode_tracking.hpp"
 #include "analysis/multiblade.hpp"
 #include "analysis/sweep_ranks.hpp"
 #include "rotor/rotor_model.hpp"
@@ -132,6 +133,7 @@ Results run_case(const CaseSpec& spec, const PointObserver& observer) {
   }
   std::vector<State> states;  // each point's equilibrium (starts of the bisections)
   RankSweep mine;
+  int next_track = 0;
   double omega_prev = 0.0, load_prev = 0.0;
   for (int p = begin; p < end; ++p) {
     if ((p - begin) % chain == 0 && rotor) {  // a chain starts from rest
@@ -179,6 +181,10 @@ Results run_case(const CaseSpec& spec, const PointObserver& observer) {
       }
       point.seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      // Rank 0 tracks its points as they come (its block starts the sweep), so that they
+      // can be written at once; the others' points are tracked after the gather.
+      if (ranks.rank == 0)
+        assign_tracks(mine.points.empty() ? nullptr : &mine.points.back(), point, next_track);
       mine.points.push_back(point);
       mine.indices.push_back(p);
       if (ranks.rank == 0 && observer) observer(mine.points.back(), p, count);
@@ -201,12 +207,22 @@ Results run_case(const CaseSpec& spec, const PointObserver& observer) {
     }
   }
 
-  // Every rank's points in sweep order, up to the first failure.
+  // Every rank's points in sweep order, up to the first failure; the points after rank 0's
+  // block tracked in order (the same on every rank).
   const RankSweep all = gather_sweep(ranks, mine);
+  int end_of_first = 0, ignored = 0;
+  Ranks{0, ranks.size}.block(chains, ignored, end_of_first);
+  end_of_first = std::min(count, end_of_first * chain);
+  next_track = 0;
+  for (const SweepPoint& point : all.points)
+    for (const Mode& m : point.modes) next_track = std::max(next_track, m.track + 1);
   for (size_t i = 0; i < all.points.size(); ++i) {
     const int p = all.indices[i];
     if (all.failed_point >= 0 && p >= all.failed_point) break;
     results.points.push_back(all.points[i]);
+    if (p >= end_of_first)
+      assign_tracks(results.points.size() > 1 ? &results.points[results.points.size() - 2] : nullptr,
+                    results.points.back(), next_track);
     if (ranks.rank == 0 && observer && (p < begin || p >= end))
       observer(results.points.back(), p, count);
   }

@@ -129,6 +129,8 @@ std::string pack_point(const SweepPoint& p) {
     w.put_matrix(m.shape_real);
     w.put_matrix(m.shape_imag);
     w.put_matrix(m.vector);
+    w.put(m.track);
+    w.put(m.mac);
   }
   return w.bytes;
 }
@@ -164,6 +166,8 @@ SweepPoint unpack_point(const std::string& bytes, size_t& offset) {
     r.get_matrix(m.shape_real);
     r.get_matrix(m.shape_imag);
     r.get_matrix(m.vector);
+    m.track = r.get<int>();
+    m.mac = r.get<double>();
     p.modes.push_back(std::move(m));
   }
   return p;

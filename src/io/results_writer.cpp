@@ -81,7 +81,7 @@ struct ResultsWriter::Impl {
   bool open = false;
   int points = 0;
   hsize_t columns = 0;  // current n_modes_max of /sweep
-  H5::DataSet omega, frequency, damping_ratio, real, imag, label;
+  H5::DataSet omega, frequency, damping_ratio, real, imag, track, label;
 
   void write_point(const SweepPoint& p);
   void append_sweep(const SweepPoint& p);
@@ -117,6 +117,7 @@ ResultsWriter::ResultsWriter(const std::string& path, const std::string& case_pa
     impl_->damping_ratio = create_extendible(s, "damping_ratio", dbl, 2, &nan);
     impl_->real = create_extendible(s, "real", dbl, 2, &nan);
     impl_->imag = create_extendible(s, "imag", dbl, 2, &nan);
+    impl_->track = create_extendible(s, "track", dbl, 2, &nan);
     impl_->label = create_extendible(s, "label", label_string(), 2, empty);
     impl_->file.flush(H5F_SCOPE_GLOBAL);
   } catch (const H5::Exception& e) {
@@ -281,7 +282,7 @@ void ResultsWriter::Impl::append_sweep(const SweepPoint& p) {
   const hsize_t dims2[2] = {row + 1, columns};
   const H5::PredType& dbl = H5::PredType::NATIVE_DOUBLE;
   const H5::StrType lab = label_string();
-  H5::DataSet* numeric[4] = {&frequency, &damping_ratio, &real, &imag};
+  H5::DataSet* numeric[5] = {&frequency, &damping_ratio, &real, &imag, &track};
   for (H5::DataSet* d : numeric) d->extend(dims2);
   label.extend(dims2);
 
@@ -293,7 +294,7 @@ void ResultsWriter::Impl::append_sweep(const SweepPoint& p) {
     write_block(label, lab, 0, old_columns, row, added, blank.data());
   }
 
-  std::vector<double> values[4];
+  std::vector<double> values[5];
   for (std::vector<double>& v : values) v.assign(columns, kNaN);
   std::vector<char> labels(columns * kLabelChars, '\0');
   for (hsize_t m = 0; m < n; ++m) {
@@ -302,10 +303,11 @@ void ResultsWriter::Impl::append_sweep(const SweepPoint& p) {
     values[1][m] = mode.damping_ratio;
     values[2][m] = mode.real;
     values[3][m] = mode.imag;
+    values[4][m] = mode.track;
     const std::size_t len = std::min<std::size_t>(mode.label.size(), kLabelChars);
     std::memcpy(&labels[m * kLabelChars], mode.label.data(), len);
   }
-  for (int k = 0; k < 4; ++k) write_block(*numeric[k], dbl, row, 0, 1, columns, values[k].data());
+  for (int k = 0; k < 5; ++k) write_block(*numeric[k], dbl, row, 0, 1, columns, values[k].data());
   write_block(label, lab, row, 0, 1, columns, labels.data());
 }
 
@@ -343,6 +345,7 @@ void ResultsWriter::close() {
     impl_->damping_ratio.close();
     impl_->real.close();
     impl_->imag.close();
+    impl_->track.close();
     impl_->label.close();
     impl_->file.flush(H5F_SCOPE_GLOBAL);
     impl_->file.close();

@@ -43,6 +43,8 @@ nlohmann::json summary_json(const Results& r) {
                        {"real", number(m.real)},
                        {"imag", number(m.imag)},
                        {"label", m.label},
+                       {"track", m.track},
+                       {"mac", number(m.mac)},
                        {"share",
                         {{"flap", number(m.share[0])},
                          {"lag", number(m.share[1])},
