@@ -29,6 +29,12 @@ RotorPerformance rotor_performance(const RotorModel& rotor, const State& state) 
       perf.stations.push_back(st);
     }
   }
+  for (const RigidBladeAerodynamics* blade : rotor.rigid_strips) {
+    double thrust = 0.0, torque = 0.0;
+    blade->loads(state, thrust, torque);
+    perf.thrust += thrust;
+    perf.torque += torque;
+  }
   const double omega = std::abs(state.frame.omega.dot(n));
   perf.power = omega * perf.torque;
   const double R = env.tip_radius;

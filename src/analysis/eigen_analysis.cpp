@@ -16,6 +16,7 @@ namespace colibri {
 namespace {
 
 constexpr Eigen::Index kDenseEigenLimit = 200;  // first-order pencil size solved densely
+constexpr double kInfiniteRoot = 1e6;           // |s| beyond this times w_ref: infinite
 
 using RowSparse = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
@@ -239,6 +240,9 @@ std::vector<EigenPair> eigen_pairs(const LinearizedSystem& sys, const EigenSpec&
     check(EPSGetEigenpair(eps, j, &kr, &ki, xr, xi), "EPSGetEigenpair");
     const std::complex<double> s(kr, ki);
     if (s.imag() < 0.0) continue;  // one of each conjugate pair
+    // An algebraic state (quasi-steady inflow: no mass, no damping) gives the pencil an
+    // infinite root; the dense solver returns it as a huge finite one. Not a mode.
+    if (dense && std::abs(s) > kInfiniteRoot * w_ref) continue;
     // A real pair +-sigma (a rigid-body mode's defective zero pair split by rounding, or a
     // divergence of a conservative system) is one mode: keep its non-negative member.
     bool paired = false;

@@ -129,6 +129,12 @@ Equilibrium record_equilibrium(const RotorModel& rotor, const State& state, doub
     const Vec3 span = Bt * (state.nodes[tip].x - state.nodes[root].x);
     eq.coning = std::atan2(span.z(), span.x());
   }
+  // Rigid flap blades: the coning is blade 1's flap angle.
+  if (!rotor.blades.empty() && rotor.blades[0].coordinate >= 0) {
+    const Scalar& sc = rotor.model.scalars()[static_cast<size_t>(rotor.blades[0].coordinate)];
+    if (sc.label.size() > 5 && sc.label.compare(sc.label.size() - 5, 5, ".flap") == 0)
+      eq.coning = state.scalars[static_cast<size_t>(rotor.blades[0].coordinate)].q;
+  }
   if (rotor.aero) {
     const RotorPerformance p = rotor_performance(rotor, state);
     eq.aero = true;

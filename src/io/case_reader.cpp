@@ -593,7 +593,7 @@ RotorSpec read_rotor(const Value& value, const std::filesystem::path& case_direc
         rotor.blade_changes.push_back(change);
       }
     }
-    for (const char* key : {"hub_radius", "precone_deg", "collective_deg"})
+    for (const char* key : {"hub_radius", "precone_deg"})
       if (m.has(key))
         m.at(key).fail("found '" + std::string(key) +
                        "' with a rigid_blade; expected it only with an elastic 'blade' (the "
@@ -968,10 +968,25 @@ CaseSpec read_case(const std::string& path) {
   c.rotor = read_rotor(m.get("rotor", map_with_keys(kRotorKeys)),
                        std::filesystem::path(path).parent_path());
   if (c.rotor.rigid_blade.enabled) {
-    for (const char* key : {"loads", "aerodynamics"})
-      if (m.has(key))
-        m.at(key).fail("found '" + std::string(key) +
-                       "' with a rigid_blade rotor; expected it only with elastic blades (so far)");
+    if (m.has("loads"))
+      m.at("loads").fail(
+          "found 'loads' with a rigid_blade rotor; expected them only with elastic blades (so far)");
+    if (m.has("aerodynamics")) {
+      const MapReader a(m.at("aerodynamics"), kAeroKeys);
+      if (c.rotor.hub.enabled)
+        m.at("aerodynamics")
+            .fail("aerodynamics on rigid blades on a moving hub are not modelled yet; expected "
+                  "either the hub or the aerodynamics");
+      if (a.has("inflow") && a.at("inflow").node.IsScalar() &&
+          a.at("inflow").node.Scalar() != "none" && a.at("inflow").node.Scalar() != "uniform")
+        a.at("inflow").wrong("none | uniform (the inflow models of rigid blades so far)");
+      if (!(c.rotor.rigid_blade.length > 0.0) ||
+          !MapReader(MapReader(m.at("rotor"), kRotorKeys).at("rigid_blade"), kRigidBladeKeys)
+               .has("length"))
+        m.at("aerodynamics")
+            .fail("aerodynamics on a rigid blade need its length; expected rotor.rigid_blade.length "
+                  "(a uniform rod) instead of first_moment and second_moment");
+    }
     if (c.analysis == "march")
       m.at("analysis")
           .fail(
@@ -985,10 +1000,14 @@ CaseSpec read_case(const std::string& path) {
     }
   }
   if (m.has("aerodynamics")) {
+    // Rigid blades: sections along the blade from the hinge.
+    const bool rigid = c.rotor.rigid_blade.enabled;
     c.aero = read_aero(m.at("aerodynamics"), std::filesystem::path(path).parent_path(),
-                       c.rotor.blade.length);
+                       rigid ? c.rotor.rigid_blade.length : c.rotor.blade.length);
     // The tip radius of a straight blade; a cut-out at or beyond it leaves no airfoil.
-    const double tip = c.rotor.hub_radius + c.rotor.blade.length * std::cos(c.rotor.precone);
+    const double tip =
+        rigid ? c.rotor.rigid_blade.hinge_offset + c.rotor.rigid_blade.length
+              : c.rotor.hub_radius + c.rotor.blade.length * std::cos(c.rotor.precone);
     const MapReader a(m.at("aerodynamics"), kAeroKeys);
     if (a.has("root_cutout") && !(c.aero.root_cutout < tip))
       a.at("root_cutout")

@@ -139,6 +139,8 @@ std::string summary_table(const Results& r) {
       s += format("  blade 1 tip: axial %.4g m, lag %.4g m, flap %.4g m; coning %.4g deg\n",
                   eq.tip_deflection.x(), eq.tip_deflection.y(), eq.tip_deflection.z(),
                   eq.coning * 180.0 / M_PI);
+    else if (eq.coning != 0.0)
+      s += format("  blade 1 flap hinge angle (coning) %.4g deg\n", eq.coning * 180.0 / M_PI);
     if (eq.aero) {
       s += format(
           "  rotor: thrust %.6g N, torque %.6g N m, power %.6g W, CT %.5g, CP %.5g, FM %.4f, "

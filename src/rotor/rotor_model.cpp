@@ -199,6 +199,84 @@ class AeroBuilder {
 
 }  // namespace
 
+// Strip aerodynamics on rigid blades (no hub; inflow none or uniform momentum): Gauss
+// stations over the aerodynamic span from the hinge (aerodynamics.stations of them),
+// chord linear between the sections, the airfoil of the section inboard of the station.
+void add_rigid_blade_aerodynamics(const CaseSpec& spec, RotorModel& rotor) {
+  const AeroSpec& a = spec.aero;
+  const RigidBladeSpec& rb = spec.rotor.rigid_blade;
+  auto env = std::make_shared<RotorAeroEnvironment>();
+  env->density = a.density;
+  env->speed_of_sound = a.speed_of_sound;
+  env->blades = spec.rotor.blades;
+  env->tip_radius = rb.hinge_offset + rb.length;
+  env->inflow = a.inflow == "none" ? InflowModel::none : InflowModel::uniform;
+  rotor.aero = env;
+  rotor.air_velocity_F = Vec3(a.forward_velocity * std::cos(a.shaft_tilt), 0.0,
+                              -a.forward_velocity * std::sin(a.shaft_tilt) - a.climb_velocity);
+  std::vector<const AirfoilTable*> tables;
+  std::vector<std::string> files;
+  for (const AeroSectionSpec& sec : a.sections) {
+    size_t i = 0;
+    while (i < files.size() && files[i] != sec.airfoil) ++i;
+    if (i == files.size()) {
+      rotor.airfoils.push_back(load_airfoil(sec.airfoil));
+      files.push_back(sec.airfoil);
+    }
+    tables.push_back(rotor.airfoils[i].get());
+  }
+  // Stations over [s_cut, L] (s from the hinge).
+  const double s_cut = std::clamp(a.root_cutout - rb.hinge_offset, 0.0, rb.length);
+  std::vector<RigidBladeStation> stations;
+  gsl_integration_glfixed_table* gauss =
+      gsl_integration_glfixed_table_alloc(static_cast<size_t>(a.stations));
+  for (size_t i = 0; i < gauss->n; ++i) {
+    RigidBladeStation st;
+    gsl_integration_glfixed_point(s_cut, rb.length, i, &st.s, &st.weight, gauss);
+    size_t k = 0;
+    while (k + 1 < a.sections.size() && st.s > a.sections[k + 1].r) ++k;
+    if (a.sections.size() == 1) {
+      st.chord = a.sections[0].chord;
+    } else {
+      const size_t j = std::min(k, a.sections.size() - 2);
+      const double t = std::clamp((st.s - a.sections[j].r) /
+                                      (a.sections[j + 1].r - a.sections[j].r), 0.0, 1.0);
+      st.chord = (1.0 - t) * a.sections[j].chord + t * a.sections[j + 1].chord;
+    }
+    st.airfoil = tables[k];
+    stations.push_back(st);
+  }
+  gsl_integration_glfixed_table_free(gauss);
+  if (env->inflow == InflowModel::uniform) {
+    // Starting guess: hover momentum and blade-element theory with a = 2 pi (Leishman 3.3).
+    const double R = env->tip_radius, omega = spec.omega;
+    double chord = 0.0;
+    for (const AeroSectionSpec& sec : a.sections) chord += sec.chord / a.sections.size();
+    const double sa = spec.rotor.blades * chord / (M_PI * R) * 2.0 * M_PI;
+    const double theta = std::max(0.0, spec.rotor.collective);
+    Scalar v0;
+    v0.label = "rotor.inflow";
+    v0.unit = "m/s";
+    v0.scale = std::max(1.0, 0.05 * omega * R);
+    v0.initial = sa / 16.0 * (std::sqrt(1.0 + 32.0 * theta / (3.0 * sa)) - 1.0) * omega * R;
+    v0.algebraic = true;
+    rotor.inflow_state = rotor.model.add_scalar(v0);
+    rotor.inflow_states.push_back(rotor.inflow_state);
+    rotor.model.add_element(
+        std::make_unique<MomentumInflow>("rotor.momentum_inflow", rotor.inflow_state, env));
+  }
+  const int nb = spec.rotor.blades;
+  for (int k = 0; k < nb; ++k) {
+    auto element = std::make_unique<RigidBladeAerodynamics>(
+        "blade" + std::to_string(k + 1) + ".aero", rotor.blades[static_cast<size_t>(k)].coordinate,
+        2.0 * M_PI * k / nb,
+        rb.hinge == "flap" ? RigidBladeAerodynamics::Hinge::flap : RigidBladeAerodynamics::Hinge::lag,
+        rb.hinge_offset, spec.rotor.collective, stations, env, rotor.inflow_state);
+    rotor.rigid_strips.push_back(element.get());
+    rotor.model.add_element(std::move(element));
+  }
+}
+
 // N rigid blades on hinges, optionally on a hub with in-plane degrees of freedom.
 std::unique_ptr<RotorModel> build_rigid_rotor(const CaseSpec& spec) {
   auto rotor = std::make_unique<RotorModel>();
@@ -259,6 +337,7 @@ std::unique_ptr<RotorModel> build_rigid_rotor(const CaseSpec& spec) {
     rotor->hub_coordinates = {hx, hy};
     rotor->hub_frame_fixed = hub_frame == HubFrame::fixed;
   }
+  if (spec.aero.enabled) add_rigid_blade_aerodynamics(spec, *rotor);
   rotor->model.finalize();
   return rotor;
 }

@@ -12,6 +12,7 @@
 #include <memory>
 #include <vector>
 
+#include "aero/rigid_blade_aerodynamics.hpp"
 #include "aero/strip_aerodynamics.hpp"
 #include "io/case_spec.hpp"
 #include "model/model.hpp"
@@ -33,6 +34,7 @@ struct RotorModel {
   std::shared_ptr<RotorAeroEnvironment> aero;
   std::vector<std::shared_ptr<const AirfoilTable>> airfoils;
   std::vector<const StripAerodynamics*> strips;
+  std::vector<const RigidBladeAerodynamics*> rigid_strips;  // rigid blades: one per blade
   int inflow_state = -1;           // scalar index of v_0 (uniform, linear, Pitt-Peters)
   std::vector<int> inflow_states;  // all inflow states (Pitt-Peters: v_0, v_s, v_c)
   // Hub degrees of freedom (model scalars x, y; empty without a hub), written in the fixed

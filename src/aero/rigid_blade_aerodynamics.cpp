@@ -1,0 +1,147 @@
+#include "aero/rigid_blade_aerodynamics.hpp"
+
+#include <cmath>
+
+#include "math/rotation.hpp"
+
+namespace colibri {
+
+namespace {
+
+// One station's force per unit span in H and its derivatives with respect to the hinge
+// angle beta, its rate and v_0.
+struct StationForce {
+  Vec3 f = Vec3::Zero();
+  Vec3 d_beta = Vec3::Zero(), d_rate = Vec3::Zero(), d_inflow = Vec3::Zero();
+};
+
+}  // namespace
+
+RigidBladeAerodynamics::RigidBladeAerodynamics(std::string label, int coordinate, double azimuth,
+                                               Hinge hinge, double hinge_offset, double collective,
+                                               std::vector<RigidBladeStation> stations,
+                                               std::shared_ptr<const RotorAeroEnvironment> environment,
+                                               int inflow_state)
+    : label_(std::move(label)),
+      coordinate_(coordinate),
+      inflow_state_(inflow_state),
+      hinge_(hinge),
+      e_(hinge_offset),
+      cos_theta_(std::cos(collective)),
+      sin_theta_(std::sin(collective)),
+      stations_(std::move(stations)),
+      env_(std::move(environment)) {
+  r_hat_ = Vec3(std::cos(azimuth), std::sin(azimuth), 0.0);
+  axis_ = hinge == Hinge::lag ? Vec3::UnitZ() : Vec3(r_hat_.cross(Vec3::UnitZ()));
+}
+
+void RigidBladeAerodynamics::add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
+                                 Eigen::Ref<Eigen::MatrixXd>* J,
+                                 const JacobianCoefficients& c) const {
+  const ScalarState& q = state.scalars[static_cast<size_t>(coordinate_)];
+  const double v0 = inflow_state_ >= 0 ? state.scalars[static_cast<size_t>(inflow_state_)].q : 0.0;
+  const HubFrameMotion& fr = state.frame;
+  const Vec3 z = Vec3::UnitZ();
+  const Vec3 u = exp_so3(q.q * axis_) * r_hat_;
+  const Vec3 du = axis_.cross(u), ddu = axis_.cross(du);
+  // Section axes and their beta derivatives.
+  Vec3 t, dt, n, dn;
+  if (hinge_ == Hinge::flap) {
+    t = z.cross(r_hat_);
+    dt.setZero();
+    n = u.cross(t);
+    dn = du.cross(t);
+  } else {
+    t = du;
+    dt = ddu;
+    n = z;
+    dn.setZero();
+  }
+  const Vec3 ch = cos_theta_ * t + sin_theta_ * n, dch = cos_theta_ * dt + sin_theta_ * dn;
+  const Vec3 m = -sin_theta_ * t + cos_theta_ * n, dm = -sin_theta_ * dt + cos_theta_ * dn;
+  const double rho = env_->density, a_sound = env_->speed_of_sound;
+
+  double Q = 0.0, dQ_beta = 0.0, dQ_rate = 0.0, dQ_inflow = 0.0;
+  double T = 0.0, dT_beta = 0.0, dT_rate = 0.0, dT_inflow = 0.0;
+  for (const RigidBladeStation& st : stations_) {
+    const double s = st.s;
+    const Vec3 p = e_ * r_hat_ + s * u;
+    const Vec3 V = fr.omega.cross(p) + s * q.v * du;
+    const Vec3 w = fr.air_velocity - v0 * z - V;
+    const Vec3 dw_beta = -(fr.omega.cross(s * du) + s * q.v * ddu);
+    const Vec3 dw_rate = -s * du;
+    const Vec3 dw_inflow = -z;
+    const double u2 = ch.dot(w), u3 = m.dot(w);
+    const double U2 = u2 * u2 + u3 * u3, U = std::sqrt(U2);
+    if (!(U > 1e-9)) continue;
+    const double alpha = std::atan2(u3, -u2);
+    const AirfoilCoefficients k = st.airfoil->evaluate(alpha, U / a_sound);
+    const double half = 0.5 * rho * st.chord;
+    const double g2 = k.cl * u3 + k.cd * u2, g3 = -k.cl * u2 + k.cd * u3;
+    StationForce sf;
+    sf.f = half * U * (g2 * ch + g3 * m);
+    // Partials of (f2, f3) in (u2, u3).
+    const double dU2 = u2 / U, dU3 = u3 / U;
+    const double da2 = u3 / U2, da3 = -u2 / U2;
+    const double dcl2 = k.dcl_dalpha * da2 + k.dcl_dmach * dU2 / a_sound;
+    const double dcl3 = k.dcl_dalpha * da3 + k.dcl_dmach * dU3 / a_sound;
+    const double dcd2 = k.dcd_dalpha * da2 + k.dcd_dmach * dU2 / a_sound;
+    const double dcd3 = k.dcd_dalpha * da3 + k.dcd_dmach * dU3 / a_sound;
+    const double f2_2 = half * (dU2 * g2 + U * (dcl2 * u3 + dcd2 * u2 + k.cd));
+    const double f2_3 = half * (dU3 * g2 + U * (dcl3 * u3 + k.cl + dcd3 * u2));
+    const double f3_2 = half * (dU2 * g3 + U * (-dcl2 * u2 - k.cl + dcd2 * u3));
+    const double f3_3 = half * (dU3 * g3 + U * (-dcl3 * u2 + dcd3 * u3 + k.cd));
+    const double f2 = half * U * g2, f3 = half * U * g3;
+    auto chain = [&](const Vec3& dw, double du2_axes, double du3_axes) {
+      const double du2 = ch.dot(dw) + du2_axes, du3 = m.dot(dw) + du3_axes;
+      return Vec3((f2_2 * du2 + f2_3 * du3) * ch + (f3_2 * du2 + f3_3 * du3) * m);
+    };
+    sf.d_beta = chain(dw_beta, dch.dot(w), dm.dot(w)) + f2 * dch + f3 * dm;
+    sf.d_rate = chain(dw_rate, 0.0, 0.0);
+    sf.d_inflow = chain(dw_inflow, 0.0, 0.0);
+    const double ws = st.weight * s;
+    Q += ws * du.dot(sf.f);
+    dQ_beta += ws * (ddu.dot(sf.f) + du.dot(sf.d_beta));
+    dQ_rate += ws * du.dot(sf.d_rate);
+    dQ_inflow += ws * du.dot(sf.d_inflow);
+    T += st.weight * z.dot(sf.f);
+    dT_beta += st.weight * z.dot(sf.d_beta);
+    dT_rate += st.weight * z.dot(sf.d_rate);
+    dT_inflow += st.weight * z.dot(sf.d_inflow);
+  }
+  r[0] -= Q;
+  if (inflow_state_ >= 0) r[1] -= T;
+  if (!J) return;
+  (*J)(0, 0) -= c.stiffness * dQ_beta + c.damping * dQ_rate;
+  if (inflow_state_ < 0) return;
+  (*J)(0, 1) -= c.scalar_value() * dQ_inflow;
+  (*J)(1, 0) -= c.stiffness * dT_beta + c.damping * dT_rate;
+  (*J)(1, 1) -= c.scalar_value() * dT_inflow;
+}
+
+void RigidBladeAerodynamics::loads(const State& state, double& thrust, double& torque) const {
+  const ScalarState& q = state.scalars[static_cast<size_t>(coordinate_)];
+  const double v0 = inflow_state_ >= 0 ? state.scalars[static_cast<size_t>(inflow_state_)].q : 0.0;
+  const HubFrameMotion& fr = state.frame;
+  const Vec3 z = Vec3::UnitZ();
+  const Vec3 u = exp_so3(q.q * axis_) * r_hat_;
+  const Vec3 du = axis_.cross(u);
+  const Vec3 t = hinge_ == Hinge::flap ? Vec3(z.cross(r_hat_)) : du;
+  const Vec3 n = hinge_ == Hinge::flap ? Vec3(u.cross(t)) : z;
+  const Vec3 ch = cos_theta_ * t + sin_theta_ * n, m = -sin_theta_ * t + cos_theta_ * n;
+  thrust = torque = 0.0;
+  for (const RigidBladeStation& st : stations_) {
+    const Vec3 p = e_ * r_hat_ + st.s * u;
+    const Vec3 w = fr.air_velocity - v0 * z - (fr.omega.cross(p) + st.s * q.v * du);
+    const double u2 = ch.dot(w), u3 = m.dot(w), U = std::hypot(u2, u3);
+    if (!(U > 1e-9)) continue;
+    const AirfoilCoefficients k =
+        st.airfoil->evaluate(std::atan2(u3, -u2), U / env_->speed_of_sound);
+    const Vec3 f = 0.5 * env_->density * st.chord * U *
+                   ((k.cl * u3 + k.cd * u2) * ch + (-k.cl * u2 + k.cd * u3) * m);
+    thrust += st.weight * z.dot(f);
+    torque -= st.weight * z.dot(p.cross(f));  // the drag torque the shaft must supply
+  }
+}
+
+}  // namespace colibri

@@ -1,0 +1,66 @@
+// Quasi-steady strip aerodynamics on a rigid blade hinged at an offset (HingedRigidBlade),
+// the same blade-element model as the beams' (aero/strip_aerodynamics.hpp) on the rigid
+// blade's kinematics, for rotors whose case needs no elastic modes (Lock-number flap
+// dynamics, aeromechanical stability with rigid blades).
+//
+// A station at distance s from the hinge (Gauss points over the aerodynamic span) is at
+// p = e r_hat + s u, u = exp(beta a) r_hat, moving with V = Omega x p + s beta' u' (u' = a x u)
+// in the hub frame H. Its section frame: span u, lead t and normal n (flap hinge: t = z x
+// r_hat fixed, n = u x t; lag hinge: t = u', n = z), turned by the collective theta about u:
+// chord c = cos(theta) t + sin(theta) n, normal m = -sin(theta) t + cos(theta) n. The air
+// relative to the section, w = A + i - V (freestream A, induced i = -v_0 z), gives
+// u2 = c . w, u3 = m . w, U = |(u2, u3)|, alpha = atan2(u3, -u2), Mach U / a, and the force
+// per unit span f = rho U chord / 2 ((cl u3 + cd u2) c + (-cl u2 + cd u3) m). The hinge
+// coordinate's generalized force is Q = sum_w s u' . f, subtracted from its residual; with
+// uniform momentum inflow the element also subtracts its thrust z . sum_w f from v_0's row
+// (aero/inflow.hpp). The Jacobian (beta, beta', v_0) is analytic.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "aero/airfoil_table.hpp"
+#include "aero/strip_aerodynamics.hpp"
+
+namespace colibri {
+
+struct RigidBladeStation {
+  double s = 0.0;       // distance from the hinge along the blade [m]
+  double weight = 0.0;  // span it stands for [m]
+  double chord = 0.0;   // [m]
+  const AirfoilTable* airfoil = nullptr;
+};
+
+class RigidBladeAerodynamics final : public Element {
+ public:
+  enum class Hinge { flap, lag };
+  // coordinate: model scalar of the hinge angle; inflow_state: v_0 (uniform inflow) or -1.
+  RigidBladeAerodynamics(std::string label, int coordinate, double azimuth, Hinge hinge,
+                         double hinge_offset, double collective,
+                         std::vector<RigidBladeStation> stations,
+                         std::shared_ptr<const RotorAeroEnvironment> environment,
+                         int inflow_state);
+
+  const std::string& label() const override { return label_; }
+  int node_count() const override { return 0; }
+  int node(int) const override { return -1; }
+  int scalar_count() const override { return inflow_state_ >= 0 ? 2 : 1; }
+  int scalar(int i) const override { return i == 0 ? coordinate_ : inflow_state_; }
+  void add(const State& state, Eigen::Ref<Eigen::VectorXd> r, Eigen::Ref<Eigen::MatrixXd>* J,
+           const JacobianCoefficients& c) const override;
+
+  // Thrust (along the shaft) and the torque about it that the blade's air loads make [N, N m].
+  void loads(const State& state, double& thrust, double& torque) const;
+
+ private:
+  std::string label_;
+  int coordinate_, inflow_state_;
+  Vec3 r_hat_, axis_;
+  Hinge hinge_;
+  double e_, cos_theta_, sin_theta_;
+  std::vector<RigidBladeStation> stations_;
+  std::shared_ptr<const RotorAeroEnvironment> env_;
+};
+
+}  // namespace colibri
