@@ -128,8 +128,16 @@ int run(const std::string& case_path, std::string output, const std::string& sum
                    point.equilibrium.newton_iterations, point.modes.size(), point.seconds);
   };
   int status = 0;
+  const auto wall0 = std::chrono::steady_clock::now();
   try {
     partial.boundaries = colibri::run_case(spec, observer).boundaries;
+    if (!quiet)
+      std::fprintf(stderr, "%s: %zu point%s, %zu stability boundar%s, %.3f s on %d rank%s\n",
+                   spec.analysis.c_str(), partial.points.size(),
+                   partial.points.size() == 1 ? "" : "s", partial.boundaries.size(),
+                   partial.boundaries.size() == 1 ? "y" : "ies",
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(),
+                   ranks.size, ranks.size == 1 ? "" : "s");
     if (writer) writer->write_boundaries(partial.boundaries);
   } catch (const colibri::InputError&) {
     throw;
