@@ -56,19 +56,27 @@ rotor:               # required
   hub_radius: 0.0    # m, >= 0, default 0: blade root offset from the shaft axis
   precone_deg: 0.0   # deg, -30..30, default 0: precone angle, positive tip up
   collective_deg: 0.0  # deg, -90..90, default 0: blade root pitch about the span axis,
-                     # nose up (rotates the whole blade, structure included)
-  # rigid_blade:      # instead of `blade`: a rigid uniform blade on a hinge (no hub_radius,
-  #                  # precone_deg, collective_deg, loads, aerodynamics or march with it)
+                     # nose up (rotates the whole blade, structure included; rigid blades:
+                     # the pitch of their aerodynamic sections)
+  # rigid_blade:      # instead of `blade`: a rigid blade on a hinge (no hub_radius,
+  #                  # precone_deg, loads or march with it)
   #   hinge: lag     # lag | flap, required
   #   hinge_offset: 0.3  # m, >= 0, default 0: hinge distance from the shaft
-  #   length: 5.0    # m, > 0, required: hinge to tip
+  #   length: 5.0    # m, > 0: hinge to tip, a uniform rod (required with aerodynamics);
+  #                  # or, instead, both moments below
+  #   first_moment: 125.0   # kg m, > 0: S = int s dm about the hinge
+  #   second_moment: 416.7  # kg m^2, >= first_moment^2 / mass: I = int s^2 dm
   #   mass: 50.0     # kg, > 0, required: the blade's mass
   #   spring: 0.0    # N m/rad, >= 0, default 0: hinge spring
   #   damper: 0.0    # N m s/rad, >= 0, default 0: hinge (lag) damper
-  # hub:             # with rigid_blade only: the hub on isotropic in-plane supports
+  # blade_changes:   # with rigid_blade only, optional: blades made different (damper
+  #                  # failure studies); refused where it makes the rotor periodic
+  #   - {blade: 2, damper: 0.0, spring: 0.0}  # blade 1..blades; damper, spring as above
+  # hub:             # with rigid_blade only: the hub on in-plane springs and dampers in the
+  #                  # non-rotating frame; each value a number (x and y) or a list [x, y]
   #   mass: 1800.0   # kg, > 0, required: hub/airframe mass without the blades
-  #   stiffness: 3.2e5   # N/m, > 0, required: each in-plane direction
-  #   damping: 0.0   # N s/m, >= 0, default 0: each in-plane direction
+  #   stiffness: 3.2e5   # N/m, > 0, required
+  #   damping: 0.0   # N s/m, >= 0, default 0
   blade:             # required: a map as below, or the path of a blade file (text, relative
                      # to this case file's directory) whose only top-level key is `blade:`
     length: 10.0     # m, > 0, required: length of the blade reference line
@@ -134,13 +142,16 @@ loads:               # optional list, default none: dead (fixed-direction) loads
       # t_on: 0.0        # s, >= 0: pulse on for t_on <= t < t_off (pulse only, required)
       # t_off: 0.1       # s, > t_on (pulse only, required)
 
-# aerodynamics:      # optional: quasi-steady strip theory on the beams (none without it)
+# aerodynamics:      # optional: quasi-steady strip theory on the beams or the rigid blades
+#                    # (rigid blades: inflow none or uniform, no hub; sections' r from the
+#                    # hinge; none without it)
 #   inflow: uniform  # none | uniform | linear | bemt | pitt_peters, default uniform:
 #                    # Glauert momentum inflow as an unknown (uniform), with linear
 #                    # gradients (linear), blade-element momentum solved station by station
 #                    # (bemt, hover/axial), or Pitt-Peters three-state dynamic inflow
 #   tip_loss: false  # true | false, default false: Prandtl tip loss (bemt only)
-#   stations: 2      # integer 1..20, default 2: Gauss points per node volume
+#   stations: 2      # integer 1..20, default 2: Gauss points per node volume (rigid
+#                    # blades: over the whole aerodynamic span)
 #   root_cutout: 0.0 # m, >= 0, default 0: radius from the shaft where the airfoil begins
 #   air: {altitude: 0.0}   # ISA altitude, m, -1000..11000; or {density: 1.225 (kg/m^3, > 0),
 #                    # speed_of_sound: 340.294 (m/s, > 0)}, the defaults
@@ -163,6 +174,11 @@ equilibrium:         # optional: Newton with continuation on the load factor
 eigen:               # optional
   modes: 10          # integer 1..500, default 10: number of modes
   target: 0.0        # rad/s, >= 0, default 0: shift-invert target frequency
+  frame: auto        # auto | rotating | multiblade, default auto: coordinates of the modes:
+                     # rotating (hub frame H; time-invariant on an isotropic hub) or
+                     # multiblade (identical rigid blades, the hub in the fixed frame;
+                     # frequencies seen from the fixed frame); auto: multiblade for an
+                     # anisotropic hub, rotating otherwise
 
 output:              # optional
   file: results.h5   # text, default "" (no results file): HDF5 results file; a relative
