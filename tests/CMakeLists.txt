@@ -41,7 +41,8 @@ colibri_cli_test(cli_run_failure_is_reported
 # sweep with bisection (multiblade route) and an aeroelastic fan plot (continuation chains).
 find_program(COLIBRI_MPIRUN NAMES mpirun mpiexec)
 if(COLIBRI_MPIRUN)
-  foreach(case hammond1974_ground_resonance_undamped hover_aeroelastic_fan_plot)
+  foreach(case hammond1974_ground_resonance_undamped hover_aeroelastic_fan_plot
+          ground_resonance_damper_sweep)
     add_test(NAME cli_mpi_same_numbers_${case}
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_same_numbers.sh $<TARGET_FILE:colibri>
               ${CMAKE_SOURCE_DIR}/cases/${case}.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi)

@@ -259,3 +259,47 @@ TEST(Multiblade, FixedFrameHubJacobiansMatchFiniteDifferences) {
 }
 
 }  // namespace
+
+namespace {
+
+// A parameter sweep (analysis parameter_sweep) over the lag damper at 18 rad/s, inside the
+// isotropic rotor's band: the damper that makes it stable, by the case's bisection, against
+// the independent model's (bisection on the damper of its largest real part).
+TEST(ParameterSweep, LagDamperThatStabilizesMatchesTheReference) {
+  const Results r = run_case(read_case("cases/ground_resonance_damper_sweep.yaml"), nullptr);
+  ASSERT_EQ(r.points.size(), 17u);
+  ASSERT_EQ(r.boundaries.size(), 1u);
+  EXPECT_FALSE(r.boundaries[0].becomes_unstable);
+  EXPECT_EQ(r.parameter, "rotor.rigid_blade.damper");
+  gr::Params p;
+  p.blades = 4;
+  p.blade_mass = 50.0;
+  p.blade_length = 5.0;
+  p.hinge_offset = 0.3;
+  p.hub_mass = 1800.0;
+  p.kx = p.ky = 3.2e5;
+  p.cx = p.cy = 2530.0;
+  double lo = 0.0, hi = 8000.0;  // unstable at lo, stable at hi
+  auto grows = [&](double c) {
+    gr::Params q = p;
+    q.lag_damper = c;
+    // colibri's criterion: growing when Re s > kNeutralRealPart max |s|.
+    double size = 1.0;
+    for (const auto& z : gr::eigenvalues(q, 18.0)) size = std::max(size, std::abs(z));
+    return gr::max_real_part(q, 18.0) > kNeutralRealPart * size;
+  };
+  ASSERT_TRUE(grows(lo));
+  ASSERT_FALSE(grows(hi));
+  while (hi - lo > 1e-8) ((grows(0.5 * (lo + hi))) ? lo : hi) = 0.5 * (lo + hi);
+  std::printf("stabilizing lag damper at 18 rad/s: colibri %.6f, reference %.6f N m s/rad\n",
+              r.boundaries[0].parameter, 0.5 * (lo + hi));
+  // 1e-6: the criterion's threshold is relative to the largest |s|, which the rotating
+  // frame (colibri here) and the fixed frame (the reference) see shifted by Omega: 2e-7 apart.
+  EXPECT_NEAR(r.boundaries[0].parameter / (0.5 * (lo + hi)), 1.0, 1e-6);
+  // Every point on the right side of it.
+  for (const SweepPoint& point : r.points)
+    EXPECT_EQ(unstable(point.modes), point.parameter < r.boundaries[0].parameter)
+        << "damper " << point.parameter;
+}
+
+}  // namespace

@@ -58,6 +58,7 @@ struct Equilibrium {
 struct SweepPoint {
   double omega = 0.0;       // [rad/s]
   double collective = 0.0;  // blade root pitch [rad]
+  double parameter = 0.0;   // the swept parameter's value (parameter sweeps), SI
   Equilibrium equilibrium;
   std::vector<Mode> modes;  // sorted by frequency
   double seconds = 0.0;     // compute time of this point [s]
@@ -68,7 +69,8 @@ struct StabilityBoundary {
   double omega = 0.0;            // [rad/s]
   bool becomes_unstable = true;  // with increasing Omega
   std::string label;             // the least stable mode on the unstable side
-  double tolerance = 0.0;        // bracket width left [rad/s]
+  double tolerance = 0.0;        // bracket width left [rad/s, or the parameter's SI unit]
+  double parameter = 0.0;        // parameter sweeps: where, SI (omega is the sweep's speed)
 };
 
 struct Results {
@@ -78,6 +80,8 @@ struct Results {
   // Coordinates of the modes: "rotating" (frequencies seen from the rotating hub frame) or
   // "multiblade" (seen from the fixed frame).
   std::string frame = "rotating";
+  // Collective and parameter sweeps: the varied case key (e.g. rotor.rigid_blade.damper).
+  std::string parameter;
   std::vector<SweepPoint> points;
   std::vector<StabilityBoundary> boundaries;  // fan plots
 };

@@ -1,5 +1,6 @@
 #include "analysis/run_case.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include "analysis/mode_tracking.hpp"
 #include "analysis/multiblade.hpp"
 #include "analysis/sweep_ranks.hpp"
+#include "io/sweep_parameter.hpp"
 #include "rotor/rotor_model.hpp"
 
 namespace colibri {
@@ -92,6 +94,84 @@ std::vector<StabilityBoundary> locate_boundaries(const CaseSpec& spec, const Rot
   return boundaries;
 }
 
+// The case value of a parameter sweep's SI value (degrees for the collective).
+double display_value(const CaseSpec& spec, double si) {
+  if (spec.analysis == "collective_sweep") return si * 180.0 / M_PI;
+  const SweepParameter* p = find_sweep_parameter(spec.sweep_parameter);
+  return p ? si / p->to_si : si;
+}
+
+// One point of a collective or parameter sweep: the model with the value applied, its
+// equilibrium at spec.omega continued from rest, the modes about it. Throws PointFailure
+// when the equilibrium does not converge.
+SweepPoint independent_point(const CaseSpec& spec, double value, std::ostringstream& where) {
+  CaseSpec point_spec = spec;
+  if (spec.analysis == "collective_sweep")
+    point_spec.rotor.collective = value;
+  else
+    find_sweep_parameter(spec.sweep_parameter)->apply(point_spec, value);
+  const std::unique_ptr<RotorModel> model = build_rotor_model(point_spec);
+  NewtonSolver newton(model->model);
+  State s = model->model.reference_state();
+  SweepPoint point;
+  point.omega = spec.omega;
+  point.collective = point_spec.rotor.collective;
+  point.parameter = value;
+  const ContinuationStatus status =
+      continue_equilibrium(*model, newton, s, 0.0, spec.omega, 0.0, 1.0, spec.equilibrium);
+  point.equilibrium = record_equilibrium(*model, s, spec.omega, status);
+  where << "equilibrium at " << (spec.analysis == "collective_sweep" ? "rotor.collective_deg"
+                                                                     : spec.sweep_parameter)
+        << " = " << display_value(spec, value);
+  if (!status.converged) {
+    where << " did not converge: " << status.message;
+    throw PointFailure(where.str());
+  }
+  point.modes = stability_modes(point_spec, *model, newton, s, spec.omega);
+  return point;
+}
+
+// Bisection of each change of stability of a parameter sweep between its points p and
+// p + 1, for the p this rank computed; each trial is an independent point.
+std::vector<StabilityBoundary> locate_parameter_boundaries(const CaseSpec& spec, int begin,
+                                                           int end,
+                                                           const std::vector<SweepPoint>& points) {
+  std::vector<StabilityBoundary> boundaries;
+  for (int p = begin; p < end && p + 1 < static_cast<int>(points.size()); ++p) {
+    const SweepPoint& a = points[static_cast<size_t>(p)];
+    const SweepPoint& b = points[static_cast<size_t>(p) + 1];
+    const bool ua = unstable(a.modes), ub = unstable(b.modes);
+    if (ua == ub) continue;
+    double lo = a.parameter, hi = b.parameter;
+    const double tolerance = 1e-7 * std::max({1.0, std::abs(lo), std::abs(hi)});
+    std::string label;
+    while (std::abs(hi - lo) > tolerance) {
+      const double mid = 0.5 * (lo + hi);
+      std::ostringstream where;
+      SweepPoint trial;
+      try {
+        trial = independent_point(spec, mid, where);
+      } catch (const PointFailure&) {
+        break;  // keep the bracket found so far
+      }
+      const Mode* worst = nullptr;
+      const bool u = unstable(trial.modes, &worst);
+      if (u && worst) label = worst->label;
+      (u == ua ? lo : hi) = mid;
+    }
+    StabilityBoundary boundary;
+    boundary.omega = spec.omega;
+    boundary.parameter = 0.5 * (lo + hi);
+    boundary.becomes_unstable = !ua;
+    boundary.tolerance = std::abs(hi - lo);
+    const Mode* worst = nullptr;
+    unstable((ua ? a : b).modes, &worst);
+    boundary.label = label.empty() && worst ? worst->label : label;
+    boundaries.push_back(boundary);
+  }
+  return boundaries;
+}
+
 }  // namespace
 
 Results run_case(const CaseSpec& spec, const PointObserver& observer) {
@@ -100,14 +180,18 @@ Results run_case(const CaseSpec& spec, const PointObserver& observer) {
   results.case_text = spec.text;
   results.analysis = spec.analysis;
   results.frame = spec.eigen.frame;
+  // Collective and parameter sweeps: every point its own model at spec.omega (the value
+  // changes the model), started from rest. Fan plots: one model, continued along Omega.
   const bool collective_sweep = spec.analysis == "collective_sweep";
+  const bool independent = collective_sweep || spec.analysis == "parameter_sweep";
+  const std::vector<double>& values = collective_sweep ? spec.sweep_collective : spec.sweep_values;
+  results.parameter = collective_sweep ? "rotor.collective_deg" : spec.sweep_parameter;
   std::vector<double> omegas;
   if (spec.analysis == "fan_plot")
     omegas = spec.sweep_omega;
-  else if (!collective_sweep)
+  else if (!independent)
     omegas.push_back(spec.omega);
-  const int count =
-      collective_sweep ? static_cast<int>(spec.sweep_collective.size()) : static_cast<int>(omegas.size());
+  const int count = independent ? static_cast<int>(values.size()) : static_cast<int>(omegas.size());
 
   // The sweep in chains of consecutive points, the same for any number of processes: a fan
   // plot continues each point from the previous one of its chain, each chain from rest, so
@@ -126,7 +210,7 @@ Results run_case(const CaseSpec& spec, const PointObserver& observer) {
   std::unique_ptr<RotorModel> rotor;
   std::unique_ptr<NewtonSolver> newton;
   State state;
-  if (!collective_sweep) {
+  if (!independent) {
     rotor = build_rotor_model(spec);
     newton = std::make_unique<NewtonSolver>(rotor->model);
     state = rotor->model.reference_state();
@@ -145,23 +229,9 @@ Results run_case(const CaseSpec& spec, const PointObserver& observer) {
       const auto start = std::chrono::steady_clock::now();
       SweepPoint point;
       std::ostringstream where;
-      if (collective_sweep) {
-        CaseSpec point_spec = spec;
-        point_spec.rotor.collective = spec.sweep_collective[static_cast<size_t>(p)];
-        const std::unique_ptr<RotorModel> model = build_rotor_model(point_spec);
-        NewtonSolver point_newton(model->model);
-        State s = model->model.reference_state();
-        point.omega = spec.omega;
-        point.collective = point_spec.rotor.collective;
-        const ContinuationStatus status = continue_equilibrium(
-            *model, point_newton, s, 0.0, spec.omega, 0.0, 1.0, spec.equilibrium);
-        point.equilibrium = record_equilibrium(*model, s, spec.omega, status);
-        where << "equilibrium at collective " << point.collective * 180.0 / M_PI << " deg";
-        if (!status.converged) {
-          where << " (point " << p + 1 << " of " << count << ") did not converge: " << status.message;
-          throw PointFailure(where.str());
-        }
-        point.modes = stability_modes(point_spec, *model, point_newton, s, spec.omega);
+      if (independent) {
+        const double value = values[static_cast<size_t>(p)];
+        point = independent_point(spec, value, where);
       } else {
         point.omega = omegas[static_cast<size_t>(p)];
         point.collective = spec.rotor.collective;
@@ -195,11 +265,9 @@ Results run_case(const CaseSpec& spec, const PointObserver& observer) {
     } catch (const std::exception& e) {
       std::ostringstream os;
       os << "point " << p + 1 << " of " << count << " ("
-         << (collective_sweep
-                 ? "collective " +
-                       std::to_string(spec.sweep_collective[static_cast<size_t>(p)] * 180.0 / M_PI) +
-                       " deg"
-                 : "omega = " + std::to_string(omegas[static_cast<size_t>(p)]) + " rad/s")
+         << (independent ? results.parameter + " = " + std::to_string(display_value(
+                                                                spec, values[static_cast<size_t>(p)]))
+                         : "omega = " + std::to_string(omegas[static_cast<size_t>(p)]) + " rad/s")
          << ") failed: " << e.what();
       mine.failed_point = p;
       mine.error = os.str();
@@ -228,11 +296,13 @@ Results run_case(const CaseSpec& spec, const PointObserver& observer) {
   }
   if (all.failed_point >= 0) throw std::runtime_error(all.error);
 
-  if (spec.analysis == "fan_plot") {
+  if (spec.analysis == "fan_plot" || spec.analysis == "parameter_sweep") {
     std::vector<StabilityBoundary> boundaries;
     std::string error;
     try {
-      boundaries = locate_boundaries(spec, *rotor, *newton, states, begin, results.points);
+      boundaries = spec.analysis == "fan_plot"
+                       ? locate_boundaries(spec, *rotor, *newton, states, begin, results.points)
+                       : locate_parameter_boundaries(spec, begin, end, results.points);
     } catch (const std::exception& e) {
       error = std::string("locating the stability boundaries: ") + e.what();
     }

@@ -105,6 +105,7 @@ std::string pack_point(const SweepPoint& p) {
   Writer w;
   w.put(p.omega);
   w.put(p.collective);
+  w.put(p.parameter);
   w.put(p.seconds);
   const Equilibrium& e = p.equilibrium;
   w.put(e.omega);
@@ -140,6 +141,7 @@ SweepPoint unpack_point(const std::string& bytes, size_t& offset) {
   SweepPoint p;
   p.omega = r.get<double>();
   p.collective = r.get<double>();
+  p.parameter = r.get<double>();
   p.seconds = r.get<double>();
   Equilibrium& e = p.equilibrium;
   e.omega = r.get<double>();
@@ -216,6 +218,7 @@ std::vector<StabilityBoundary> gather_boundaries(const Ranks& ranks,
     w.put(static_cast<int>(b.becomes_unstable));
     w.put_string(b.label);
     w.put(b.tolerance);
+    w.put(b.parameter);
   }
   std::vector<StabilityBoundary> all;
   error.clear();  // every rank's own failure comes back in the parts
@@ -231,11 +234,13 @@ std::vector<StabilityBoundary> gather_boundaries(const Ranks& ranks,
       b.becomes_unstable = r.get<int>() != 0;
       b.label = r.get_string();
       b.tolerance = r.get<double>();
+      b.parameter = r.get<double>();
       all.push_back(b);
     }
   }
-  std::stable_sort(all.begin(), all.end(), [](const StabilityBoundary& a,
-                                              const StabilityBoundary& b) { return a.omega < b.omega; });
+  std::stable_sort(all.begin(), all.end(), [](const StabilityBoundary& a, const StabilityBoundary& b) {
+    return a.omega < b.omega || (a.omega == b.omega && a.parameter < b.parameter);
+  });
   return all;
 }
 

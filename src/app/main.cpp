@@ -25,6 +25,7 @@
 #include "io/input_error.hpp"
 #include "io/results_writer.hpp"
 #include "io/summary.hpp"
+#include "io/sweep_parameter.hpp"
 
 namespace {
 
@@ -117,15 +118,25 @@ int run(const std::string& case_path, std::string output, const std::string& sum
   partial.case_text = spec.text;
   partial.analysis = spec.analysis;
   partial.frame = spec.eigen.frame;
+  partial.parameter =
+      spec.analysis == "collective_sweep" ? std::string("rotor.collective_deg") : spec.sweep_parameter;
   auto observer = [&](const colibri::SweepPoint& point, int index, int count) {
     if (writer) writer->write_point(point);
     partial.points.push_back(point);
-    if (!quiet)
-      std::fprintf(stderr,
-                   "point %d/%d  omega %.4g rad/s  collective %.4g deg  %d Newton iterations  "
-                   "%zu modes  %.3f s\n",
-                   index + 1, count, point.omega, point.collective * 180.0 / M_PI,
-                   point.equilibrium.newton_iterations, point.modes.size(), point.seconds);
+    if (quiet) return;
+    std::string where;
+    if (spec.analysis == "parameter_sweep") {
+      const colibri::SweepParameter* p = colibri::find_sweep_parameter(spec.sweep_parameter);
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "  %s %.6g %s", spec.sweep_parameter.c_str(),
+                    point.parameter / p->to_si, p->unit.c_str());
+      where = buf;
+    }
+    std::fprintf(stderr,
+                 "point %d/%d  omega %.4g rad/s  collective %.4g deg%s  %d Newton iterations  "
+                 "%zu modes  %.3f s\n",
+                 index + 1, count, point.omega, point.collective * 180.0 / M_PI, where.c_str(),
+                 point.equilibrium.newton_iterations, point.modes.size(), point.seconds);
   };
   int status = 0;
   const auto wall0 = std::chrono::steady_clock::now();

@@ -18,6 +18,7 @@
 #include <sstream>
 #include <vector>
 
+#include "io/sweep_parameter.hpp"
 #include "structure/section_law.hpp"
 
 namespace colibri {
@@ -50,6 +51,7 @@ const std::vector<std::string> kHistoryKeys = {"type", "frequency", "phase_deg",
 const std::vector<std::string> kSweepKeys = {"omega", "omega_range"};
 const std::vector<std::string> kCollectiveSweepKeys = {"collective_deg", "collective_deg_range"};
 const std::vector<std::string> kRangeKeys = {"from", "to", "points"};
+const std::vector<std::string> kParameterSweepKeys = {"parameter", "values", "range"};
 const std::vector<std::string> kRotorKeys = {
     "blades", "hub_radius",  "precone_deg", "collective_deg",
     "blade",  "rigid_blade", "hub",         "blade_changes"};
@@ -676,6 +678,31 @@ std::vector<double> read_collective_sweep(const Value& value) {
   return out;
 }
 
+// sweep: {parameter: NAME, values: [...] | range: {from, to, points}} (case-file units).
+void read_parameter_sweep(const Value& value, CaseSpec& c) {
+  const MapReader m(value, kParameterSweepKeys);
+  std::vector<std::string> names;
+  for (const SweepParameter& p : sweep_parameters()) names.push_back(p.name);
+  c.sweep_parameter = m.choice("parameter", names);
+  const SweepParameter& p = *find_sweep_parameter(c.sweep_parameter);
+  const Range range{p.min, p.max, p.min_open, false};
+  if (m.has("values") == m.has("range"))
+    value.fail("expected exactly one of 'values' (a list [" + p.unit + "]) or 'range' (" +
+               map_with_keys(kRangeKeys) + ")");
+  if (m.has("values")) {
+    for (const Value& entry : m.at("values").list("a list of at least one value [" + p.unit + "]", 1))
+      c.sweep_values.push_back(entry.number(range, p.unit) * p.to_si);
+  } else {
+    const MapReader r(m.at("range"), kRangeKeys);
+    const double from = r.number("from", range, p.unit);
+    const double to = r.number("to", Range{from, p.max, true, false}, p.unit);
+    const int points = r.integer("points", 2, kMaxSweepPoints);
+    for (int i = 0; i < points; ++i)
+      c.sweep_values.push_back((i + 1 == points ? to : from + (to - from) * i / (points - 1)) *
+                               p.to_si);
+  }
+}
+
 LoadSpec read_load(const Value& value, double length) {
   const MapReader m(value, kLoadKeys);
   LoadSpec load;
@@ -924,7 +951,8 @@ CaseSpec read_case(const std::string& path) {
 
   c.title = m.text("title", "");
   c.analysis =
-      m.choice("analysis", {"equilibrium", "eigen", "fan_plot", "collective_sweep", "march"});
+      m.choice("analysis",
+               {"equilibrium", "eigen", "fan_plot", "collective_sweep", "parameter_sweep", "march"});
   for (const char* key : {"speed", "march"}) {
     if (c.analysis != "march" && m.has(key))
       m.at(key).fail("found '" + std::string(key) + "' with analysis " + c.analysis +
@@ -958,6 +986,11 @@ CaseSpec read_case(const std::string& path) {
       m.self().fail(
           "analysis collective_sweep needs an 'aerodynamics' section (thrust and "
           "power against collective)");
+  } else if (c.analysis == "parameter_sweep") {
+    c.omega = m.number("omega", 0.0, non_negative(), "rad/s");
+    read_parameter_sweep(
+        m.get("sweep", map_with_keys(kParameterSweepKeys) + " (required by analysis parameter_sweep)"),
+        c);
   } else {
     c.omega = m.number("omega", 0.0, non_negative(), "rad/s");
     if (m.has("sweep")) {
@@ -1017,6 +1050,13 @@ CaseSpec read_case(const std::string& path) {
   if (m.has("equilibrium")) c.equilibrium = read_equilibrium(m.at("equilibrium"));
   if (m.has("eigen")) c.eigen = read_eigen(m.at("eigen"));
   resolve_stability_frame(m, c);
+  if (c.analysis == "parameter_sweep") {
+    const SweepParameter& p = *find_sweep_parameter(c.sweep_parameter);
+    if (!p.applies(c))
+      MapReader(m.at("sweep"), kParameterSweepKeys)
+          .at("parameter")
+          .fail("found parameter " + p.name + "; it needs " + p.needs + " in the case");
+  }
   if (m.has("output")) c.output = MapReader(m.at("output"), kOutputKeys).text("file", "");
   return c;
 }

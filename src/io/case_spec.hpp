@@ -165,10 +165,13 @@ struct CaseSpec {
   std::string path;  // the case file
   std::string text;  // its full text (copied into the results)
   std::string title;
-  std::string analysis;  // "equilibrium" | "eigen" | "fan_plot" | "collective_sweep" | "march"
+  std::string analysis;  // "equilibrium" | "eigen" | "fan_plot" | "collective_sweep" |
+                         // "parameter_sweep" | "march"
   double omega = 0.0;    // rotor speed for equilibrium/eigen [rad/s]
   std::vector<double> sweep_omega;       // rotor speeds of a fan plot [rad/s]
   std::vector<double> sweep_collective;  // collectives of a collective sweep [rad]
+  std::string sweep_parameter;           // parameter sweep: the case key varied
+  std::vector<double> sweep_values;      // its values, SI
   RotorSpec rotor;
   std::vector<LoadSpec> loads;
   AeroSpec aero;

@@ -15,13 +15,21 @@ std::string case_template() {
 
 title: "Two-station rotating cantilever"  # optional text, default ""
 
-analysis: fan_plot   # required: equilibrium | eigen | fan_plot | collective_sweep | march
+analysis: fan_plot   # required: equilibrium | eigen | fan_plot | collective_sweep |
+                     #   parameter_sweep | march
                      #   equilibrium: static equilibrium in the rotating hub frame at omega
                      #   eigen:       equilibrium at omega, then the modes about it
                      #   fan_plot:    eigen at every rotor speed of the sweep
                      #   collective_sweep: eigen at omega for every collective of the sweep
                      #                (sweep: collective_deg: [list] or collective_deg_range:
                      #                {from, to, points}; needs aerodynamics)
+                     #   parameter_sweep: eigen at omega for every value of one case
+                     #                parameter (sweep: parameter: NAME, values: [list] or
+                     #                range: {from, to, points}, in the parameter's case
+                     #                unit; NAME one of rotor.collective_deg,
+                     #                rotor.rigid_blade.damper, rotor.rigid_blade.spring,
+                     #                rotor.hub.damping, rotor.hub.stiffness, rotor.hub.mass);
+                     #                changes of stability located by bisection
                      #   march:       time integration under the speed history `speed`
                      #                (keys `speed` and `march`, accepted only then):
 # speed:             # march only, required there: rotor speed history Omega(t)

@@ -191,6 +191,7 @@ void ResultsWriter::Impl::write_point(const SweepPoint& p) {
   H5::Group g = file.createGroup(name);
   write_attr(g, "omega", p.omega);
   write_attr(g, "collective", p.collective);
+  write_attr(g, "parameter", p.parameter);
   write_attr(g, "seconds", p.seconds);
 
   const Equilibrium& eq = p.equilibrium;

@@ -1,5 +1,7 @@
 #include "io/summary.hpp"
 
+#include "io/sweep_parameter.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -18,6 +20,16 @@ constexpr double kTwoPi = 6.283185307179586;
 
 // NaN and infinity are not JSON numbers; nlohmann would write null anyway, but say so here.
 nlohmann::json number(double x) { return std::isfinite(x) ? nlohmann::json(x) : nlohmann::json(); }
+
+// A swept parameter's value in the case file's unit (SI when the name is unknown).
+double case_value(const Results& r, double si) {
+  const SweepParameter* p = find_sweep_parameter(r.parameter);
+  return p ? si / p->to_si : si;
+}
+std::string case_unit(const Results& r) {
+  const SweepParameter* p = find_sweep_parameter(r.parameter);
+  return p ? p->unit : std::string("SI");
+}
 
 std::string format(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
 
@@ -73,17 +85,25 @@ nlohmann::json summary_json(const Results& r) {
                         {"inflow", number(eq.inflow)},
                         {"mach_out_of_range", eq.mach_out_of_range},
                         {"bemt_unconverged", eq.bemt_unconverged}};
+    if (!r.parameter.empty() && r.analysis == "parameter_sweep")
+      point["parameter"] = number(case_value(r, p.parameter));
     points.push_back(std::move(point));
   }
   nlohmann::json boundaries = nlohmann::json::array();
-  for (const StabilityBoundary& b : r.boundaries)
+  const bool parameter_sweep = r.analysis == "parameter_sweep";
+  for (const StabilityBoundary& b : r.boundaries) {
     boundaries.push_back({{"omega", number(b.omega)},
                           {"becomes", b.becomes_unstable ? "unstable" : "stable"},
                           {"mode", b.label},
-                          {"tolerance", number(b.tolerance)}});
+                          {"tolerance", number(parameter_sweep ? case_value(r, b.tolerance)
+                                                               : b.tolerance)}});
+    if (parameter_sweep) boundaries.back()["parameter"] = number(case_value(r, b.parameter));
+  }
   return {{"case", r.case_path},
           {"analysis", r.analysis},
           {"frame", r.frame},
+          {"parameter", parameter_sweep ? nlohmann::json(r.parameter) : nlohmann::json()},
+          {"parameter_unit", parameter_sweep ? nlohmann::json(case_unit(r)) : nlohmann::json()},
           {"colibri_version", COLIBRI_VERSION},
           {"points", std::move(points)},
           {"stability_boundaries", std::move(boundaries)}};
@@ -129,6 +149,9 @@ std::string summary_table(const Results& r) {
     s += "\n";
     s += format("point %zu: Omega = %.6g rad/s (%.6g rpm), collective %.4g deg, %.3g s\n", k,
                 p.omega, p.omega * 60.0 / kTwoPi, p.collective * 180.0 / M_PI, p.seconds);
+    if (r.analysis == "parameter_sweep")
+      s += format("  %s = %.9g %s\n", r.parameter.c_str(), case_value(r, p.parameter),
+                  case_unit(r).c_str());
     s += format(
         "  equilibrium: %s, %d continuation step%s, %d Newton iteration%s, "
         "residual %.3e\n",
@@ -191,7 +214,13 @@ std::string summary_table(const Results& r) {
                   worst + 1, w.label.c_str(), w.imag, w.damping_ratio);
   }
   for (const StabilityBoundary& b : r.boundaries)
-    s += format("\nstability boundary: %s at Omega = %.9g rad/s (+- %.1e, bisection; mode %s)\n",
+    if (r.analysis == "parameter_sweep")
+      s += format("\nstability boundary: %s at %s = %.9g %s (+- %.1e, bisection; mode %s)\n",
+                  b.becomes_unstable ? "becomes UNSTABLE" : "becomes stable again",
+                  r.parameter.c_str(), case_value(r, b.parameter), case_unit(r).c_str(),
+                  0.5 * case_value(r, b.tolerance), b.label.c_str());
+    else
+      s += format("\nstability boundary: %s at Omega = %.9g rad/s (+- %.1e, bisection; mode %s)\n",
                 b.becomes_unstable ? "becomes UNSTABLE" : "becomes stable again", b.omega,
                 0.5 * b.tolerance, b.label.c_str());
   return s;
