@@ -31,7 +31,7 @@ TEST(MarchFailure, StopsWithAStatusAndClosesTheFile) {
   std::unique_ptr<HistoryWriter> writer;
   const MarchSummary s = run_march(
       spec,
-      [&](const std::vector<std::vector<int>>& nodes) {
+      [&](const std::vector<std::vector<int>>& nodes, const std::vector<std::string>&) {
         writer = std::make_unique<HistoryWriter>(path, "<test>", "", nodes, 3);
       },
       [&](const TimeRecord& r, int, int) { writer->append(r); });

@@ -228,11 +228,18 @@ std::vector<EigenPair> eigen_pairs(const LinearizedSystem& sys, const EigenSpec&
   check(VecDuplicate(xr, &xi), "VecDuplicate");
   // The size of the spectrum found: a real pair +-sigma far below it is a zero pair split
   // by rounding (sigma ~ sqrt(machine epsilon) times the size), not a divergence.
+  // An algebraic state (quasi-steady inflow: no mass, no damping) gives the pencil an
+  // infinite root; the dense solver returns it as inf or a huge finite one. Not a mode, and
+  // not part of the spectrum's size.
+  auto infinite = [&](const std::complex<double>& s) {
+    return !std::isfinite(std::abs(s)) || (dense && std::abs(s) > kInfiniteRoot * w_ref);
+  };
   double spectrum = 0.0;
   for (PetscInt j = 0; j < nconv; ++j) {
     PetscScalar pr, pi;
     check(EPSGetEigenvalue(eps, j, &pr, &pi), "EPSGetEigenvalue");
-    spectrum = std::max(spectrum, std::abs(std::complex<double>(pr, pi)));
+    const std::complex<double> s(pr, pi);
+    if (!infinite(s)) spectrum = std::max(spectrum, std::abs(s));
   }
   std::vector<EigenPair> pairs;
   for (PetscInt j = 0; j < nconv; ++j) {
@@ -240,9 +247,7 @@ std::vector<EigenPair> eigen_pairs(const LinearizedSystem& sys, const EigenSpec&
     check(EPSGetEigenpair(eps, j, &kr, &ki, xr, xi), "EPSGetEigenpair");
     const std::complex<double> s(kr, ki);
     if (s.imag() < 0.0) continue;  // one of each conjugate pair
-    // An algebraic state (quasi-steady inflow: no mass, no damping) gives the pencil an
-    // infinite root; the dense solver returns it as a huge finite one. Not a mode.
-    if (dense && std::abs(s) > kInfiniteRoot * w_ref) continue;
+    if (infinite(s)) continue;
     // A real pair +-sigma (a rigid-body mode's defective zero pair split by rounding, or a
     // divergence of a conservative system) is one mode: keep its non-negative member.
     bool paired = false;
@@ -250,7 +255,8 @@ std::vector<EigenPair> eigen_pairs(const LinearizedSystem& sys, const EigenSpec&
       for (PetscInt k = 0; k < nconv && !paired; ++k) {
         PetscScalar pr, pi;
         check(EPSGetEigenvalue(eps, k, &pr, &pi), "EPSGetEigenvalue");
-        paired = k != j && pi == 0.0 && std::abs(pr + s.real()) <= 1e-3 * std::abs(s.real());
+        paired = k != j && pi == 0.0 && !infinite(std::complex<double>(pr, pi)) &&
+                 std::abs(pr + s.real()) <= 1e-3 * std::abs(s.real());
       }
       if (paired && s.real() < 0.0) continue;
     }

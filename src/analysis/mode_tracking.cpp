@@ -26,7 +26,11 @@ void assign_tracks(const SweepPoint* previous, SweepPoint& current, int& next_tr
     std::vector<Pair> pairs;
     for (size_t i = 0; i < previous->modes.size(); ++i)
       for (size_t j = 0; j < modes.size(); ++j) {
-        const double mac = modal_assurance(previous->modes[i].vector, modes[j].vector);
+        // Also against the conjugate: a fixed-frame root crossing zero frequency is kept as
+        // its conjugate (upper half plane), whose eigenvector is the conjugate one.
+        const Eigen::VectorXcd& a = previous->modes[i].vector;
+        const Eigen::VectorXcd& b = modes[j].vector;
+        const double mac = std::max(modal_assurance(a, b), modal_assurance(a, b.conjugate()));
         if (mac >= kMinMac) pairs.push_back({mac, i, j});
       }
     // Best pairs first; ties in the order of the modes (deterministic).

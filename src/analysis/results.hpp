@@ -110,6 +110,10 @@ struct TimeRecord {
   Eigen::MatrixXd root_loads;      // n_blades x 6: force and moment the root support exerts on the
                                    // blade, B [N, N m]
   Eigen::MatrixXd positions;       // n_nodes x 3: node positions in the hub frame H [m]
+                                   // (rigid blades: hinge and tip of each blade)
+  // The model's generalized coordinates (hinge angles [rad], hub displacements [m], inflow
+  // states [m/s]) in the order of the model's scalars; empty without any.
+  Eigen::VectorXd coordinates;
   // Rotor aerodynamics (zero without): thrust [N], shaft power [W], inflow v_0 [m/s].
   double thrust = 0.0, power = 0.0, inflow = 0.0;
   long mach_out_of_range = 0, bemt_unconverged = 0;  // counts since the model was built

@@ -278,6 +278,7 @@ Results run_case(const CaseSpec& spec, const PointObserver& observer) {
   // Every rank's points in sweep order, up to the first failure; the points after rank 0's
   // block tracked in order (the same on every rank).
   const RankSweep all = gather_sweep(ranks, mine);
+  std::string observer_error;
   int end_of_first = 0, ignored = 0;
   Ranks{0, ranks.size}.block(chains, ignored, end_of_first);
   end_of_first = std::min(count, end_of_first * chain);
@@ -291,8 +292,15 @@ Results run_case(const CaseSpec& spec, const PointObserver& observer) {
     if (p >= end_of_first)
       assign_tracks(results.points.size() > 1 ? &results.points[results.points.size() - 2] : nullptr,
                     results.points.back(), next_track);
-    if (ranks.rank == 0 && observer && (p < begin || p >= end))
-      observer(results.points.back(), p, count);
+    // Rank 0 writes the other ranks' points; a failure there is reported after the
+    // collective calls that the other ranks still make.
+    if (ranks.rank == 0 && observer && (p < begin || p >= end) && observer_error.empty()) {
+      try {
+        observer(results.points.back(), p, count);
+      } catch (const std::exception& e) {
+        observer_error = e.what();
+      }
+    }
   }
   if (all.failed_point >= 0) throw std::runtime_error(all.error);
 
@@ -309,6 +317,7 @@ Results run_case(const CaseSpec& spec, const PointObserver& observer) {
     results.boundaries = gather_boundaries(ranks, boundaries, error);
     if (!error.empty()) throw std::runtime_error(error);
   }
+  if (!observer_error.empty()) throw std::runtime_error(observer_error);
   return results;
 }
 

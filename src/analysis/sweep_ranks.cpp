@@ -238,9 +238,8 @@ std::vector<StabilityBoundary> gather_boundaries(const Ranks& ranks,
       all.push_back(b);
     }
   }
-  std::stable_sort(all.begin(), all.end(), [](const StabilityBoundary& a, const StabilityBoundary& b) {
-    return a.omega < b.omega || (a.omega == b.omega && a.parameter < b.parameter);
-  });
+  // Rank blocks are contiguous and in sweep order: their boundaries concatenated are in
+  // sweep order, as one rank finds them.
   return all;
 }
 

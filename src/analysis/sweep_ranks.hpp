@@ -32,7 +32,7 @@ struct RankSweep {
 // first failure over all ranks (the lowest failed point; -1 when none).
 RankSweep gather_sweep(const Ranks& ranks, const RankSweep& mine);
 
-// Every rank's boundaries, gathered on every rank, sorted by rotor speed; `error` in: this
+// Every rank's boundaries, gathered on every rank in sweep order; `error` in: this
 // rank's failure ("" for none), out: the first rank's failure.
 std::vector<StabilityBoundary> gather_boundaries(const Ranks& ranks,
                                                  const std::vector<StabilityBoundary>& mine,

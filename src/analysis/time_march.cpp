@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -26,6 +27,10 @@ class RootLoads {
   explicit RootLoads(const RotorModel& rotor) : rotor_(rotor) {
     for (const BladeNodes& b : rotor.blades) {
       std::vector<std::pair<int, int>> list;  // (element, local node)
+      if (b.nodes.empty()) {  // a rigid blade: no root node
+        touching_.push_back(list);
+        continue;
+      }
       const auto& elements = rotor.model.elements();
       for (size_t e = 0; e < elements.size(); ++e)
         for (int a = 0; a < elements[e]->node_count(); ++a)
@@ -55,6 +60,32 @@ class RootLoads {
   Eigen::VectorXd r_;
 };
 
+// Rigid blades: each drawn as a stick from its hinge to its tip (positions rows 2b, 2b + 1,
+// in H, moved with the hub), the tip's displacement in B; no root loads (NaN: the hinge
+// reaction is not computed).
+void fill_rigid_record(const RotorModel& rotor, const State& state, TimeRecord& rec) {
+  const size_t nb = rotor.blades.size();
+  Vec3 hub = Vec3::Zero();
+  if (!rotor.hub_coordinates.empty()) {
+    hub = Vec3(state.scalars[static_cast<size_t>(rotor.hub_coordinates[0])].q,
+               state.scalars[static_cast<size_t>(rotor.hub_coordinates[1])].q, 0.0);
+    if (rotor.hub_frame_fixed) hub = exp_so3(-state.frame.azimuth * Vec3::UnitZ()) * hub;
+  }
+  rec.positions.resize(static_cast<Eigen::Index>(2 * nb), 3);
+  for (size_t b = 0; b < nb; ++b) {
+    const BladeNodes& bn = rotor.blades[b];
+    const double angle = state.scalars[static_cast<size_t>(bn.coordinate)].q;
+    const Vec3 hinge = bn.hinge_offset * bn.r_hat + hub;
+    const Vec3 tip = hinge + bn.length * (exp_so3(angle * bn.hinge_axis) * bn.r_hat);
+    const Vec3 tip0 = (bn.hinge_offset + bn.length) * bn.r_hat;
+    const auto row = static_cast<Eigen::Index>(b);
+    rec.positions.row(2 * row) = hinge.transpose();
+    rec.positions.row(2 * row + 1) = tip.transpose();
+    rec.tip_deflection.row(row) = (bn.root_frame.transpose() * (tip - tip0)).transpose();
+    rec.root_loads.row(row).setConstant(std::numeric_limits<double>::quiet_NaN());
+  }
+}
+
 void fill_record(const RotorModel& rotor, const State& state, const RotorSpeed& speed,
                  RootLoads& root_loads, TimeRecord& rec) {
   const size_t nb = rotor.blades.size();
@@ -63,6 +94,13 @@ void fill_record(const RotorModel& rotor, const State& state, const RotorSpeed& 
   rec.azimuth = speed.azimuth(state.time);
   rec.tip_deflection.resize(static_cast<Eigen::Index>(nb), 3);
   rec.root_loads.resize(static_cast<Eigen::Index>(nb), 6);
+  rec.coordinates.resize(static_cast<Eigen::Index>(state.scalars.size()));
+  for (size_t i = 0; i < state.scalars.size(); ++i)
+    rec.coordinates[static_cast<Eigen::Index>(i)] = state.scalars[i].q;
+  if (!rotor.blades.empty() && rotor.blades[0].nodes.empty()) {
+    fill_rigid_record(rotor, state, rec);
+    return;
+  }
   for (size_t b = 0; b < nb; ++b) {
     const int tip = rotor.blades[b].nodes.back();
     const Vec3 d =
@@ -91,8 +129,13 @@ MarchSummary run_march(const CaseSpec& spec, const MarchStart& on_start,
   const auto t0 = std::chrono::steady_clock::now();
   MarchSummary summary;
   const std::unique_ptr<RotorModel> rotor = build_rotor_model(spec);
-  for (const BladeNodes& b : rotor->blades) summary.blade_nodes.push_back(b.nodes);
-  if (on_start) on_start(summary.blade_nodes);
+  for (size_t b = 0; b < rotor->blades.size(); ++b)
+    summary.blade_nodes.push_back(
+        rotor->blades[b].nodes.empty()
+            ? std::vector<int>{static_cast<int>(2 * b), static_cast<int>(2 * b + 1)}  // sticks
+            : rotor->blades[b].nodes);
+  for (const Scalar& s : rotor->model.scalars()) summary.coordinate_labels.push_back(s.label);
+  if (on_start) on_start(summary.blade_nodes, summary.coordinate_labels);
   const RotorSpeed speed(spec.speed);
   const Vec3 axis = rotor->shaft_axis;
   TimeData data;
@@ -115,6 +158,10 @@ MarchSummary run_march(const CaseSpec& spec, const MarchStart& on_start,
       return summary;
     }
   }
+  // Initial disturbances of generalized coordinates (labels validated by the reader).
+  for (const auto& [label, value] : spec.march.initial)
+    for (size_t i = 0; i < rotor->model.scalars().size(); ++i)
+      if (rotor->model.scalars()[i].label == label) state.scalars[i].q = value;
   GeneralizedAlphaOptions opt;
   opt.rho_inf = spec.march.rho_inf;
   opt.tolerance = spec.march.tolerance;

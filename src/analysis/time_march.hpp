@@ -24,12 +24,16 @@ struct MarchSummary {
   std::string message;   // why it stopped early
   TimeRecord last;       // the final record
   std::vector<std::vector<int>> blade_nodes;
+  std::vector<std::string> coordinate_labels;  // the model's scalars (TimeRecord::coordinates)
 };
 
 // Called with each record and the step count so far / in total.
 using RecordObserver = std::function<void(const TimeRecord&, int step, int total)>;
 // Called once the model is built, before the first record (e.g. to open the output file).
-using MarchStart = std::function<void(const std::vector<std::vector<int>>& blade_nodes)>;
+// blade_nodes: rows of TimeRecord::positions per blade (rigid blades: hinge and tip);
+// coordinate_labels: the labels of TimeRecord::coordinates.
+using MarchStart = std::function<void(const std::vector<std::vector<int>>& blade_nodes,
+                                      const std::vector<std::string>& coordinate_labels)>;
 
 MarchSummary run_march(const CaseSpec& spec, const MarchStart& on_start,
                        const RecordObserver& observer);

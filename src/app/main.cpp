@@ -4,6 +4,7 @@
 //   colibri check CASE
 //   colibri template
 // Exit status: 0 success, 1 an analysis failed (results so far are kept), 2 bad input.
+#include <mpi.h>
 #include <slepcsys.h>
 
 #include <chrono>
@@ -50,10 +51,11 @@ int run_march(const colibri::CaseSpec& spec, const std::string& output, const st
   std::unique_ptr<colibri::HistoryWriter> writer;
   auto wall0 = std::chrono::steady_clock::now();
   auto last_print = wall0;
-  auto on_start = [&](const std::vector<std::vector<int>>& blade_nodes) {
+  auto on_start = [&](const std::vector<std::vector<int>>& blade_nodes,
+                      const std::vector<std::string>& coordinate_labels) {
     if (!output.empty())
       writer = std::make_unique<colibri::HistoryWriter>(output, spec.path, spec.text, blade_nodes,
-                                                        spec.march.flush_every);
+                                                        spec.march.flush_every, coordinate_labels);
   };
   long iterations = 0;
   auto observer = [&](const colibri::TimeRecord& r, int step, int total) {
@@ -110,9 +112,19 @@ int run(const std::string& case_path, std::string output, const std::string& sum
   if (root && ranks.size > 1 && !quiet)
     std::fprintf(stderr, "sweep points spread over %d MPI ranks\n", ranks.size);
   std::unique_ptr<colibri::ResultsWriter> writer;
-  if (!output.empty())
-    writer = std::make_unique<colibri::ResultsWriter>(output, spec.path, spec.text, spec.analysis,
-                                                      spec.eigen.frame);
+  if (!output.empty()) {
+    try {
+      writer = std::make_unique<colibri::ResultsWriter>(output, spec.path, spec.text,
+                                                        spec.analysis, spec.eigen.frame);
+    } catch (const std::exception& e) {
+      // The other ranks would wait for rank 0 in the sweep's gather: stop them all.
+      if (ranks.size > 1) {
+        std::cerr << "error: " << e.what() << "\n";
+        MPI_Abort(PETSC_COMM_WORLD, 1);
+      }
+      throw;
+    }
+  }
   colibri::Results partial;
   partial.case_path = spec.path;
   partial.case_text = spec.text;

@@ -45,8 +45,9 @@ const std::vector<std::string> kFlightKeys = {"climb_velocity", "forward_velocit
 const std::vector<std::string> kLinearInflowKeys = {"kx", "ky"};
 const std::vector<std::string> kAeroSectionKeys = {"r", "chord", "ac_offset", "airfoil"};
 const std::vector<std::string> kSpeedKeys = {"profile", "omega", "time"};
-const std::vector<std::string> kMarchKeys = {"t_end",        "dt",          "rho_inf",  "start",
-                                             "output_every", "flush_every", "tolerance"};
+const std::vector<std::string> kMarchKeys = {"t_end",       "dt",        "rho_inf", "start",
+                                             "output_every", "flush_every", "tolerance", "initial"};
+const std::vector<std::string> kInitialKeys = {"coordinate", "value"};
 const std::vector<std::string> kHistoryKeys = {"type", "frequency", "phase_deg", "t_on", "t_off"};
 const std::vector<std::string> kSweepKeys = {"omega", "omega_range"};
 const std::vector<std::string> kCollectiveSweepKeys = {"collective_deg", "collective_deg_range"};
@@ -56,7 +57,9 @@ const std::vector<std::string> kRotorKeys = {
     "blades", "hub_radius",  "precone_deg", "collective_deg",
     "blade",  "rigid_blade", "hub",         "blade_changes"};
 const std::vector<std::string> kRigidBladeKeys = {
-    "hinge", "hinge_offset", "length", "mass", "first_moment", "second_moment", "spring", "damper"};
+    "hinge",  "hinge_offset", "length",           "mass",
+    "first_moment", "second_moment", "spring", "damper",
+    "damper_law",   "damper_knee_rate", "damper_post_knee"};
 const std::vector<std::string> kBladeChangeKeys = {"blade", "damper", "spring"};
 const std::vector<std::string> kHubKeys = {"mass", "stiffness", "damping"};
 const std::vector<std::string> kBladeKeys = {"length",         "elements",      "root",
@@ -575,6 +578,17 @@ RotorSpec read_rotor(const Value& value, const std::filesystem::path& case_direc
     }
     b.spring = r.number("spring", 0.0, non_negative(), "N m/rad");
     b.damper = r.number("damper", 0.0, non_negative(), "N m s/rad");
+    b.damper_law = r.choice("damper_law", "linear", {"linear", "piecewise_linear"});
+    if (b.damper_law == "piecewise_linear") {
+      b.damper_knee_rate = r.number("damper_knee_rate", positive(), "rad/s");
+      b.damper_post_knee = r.number("damper_post_knee", non_negative(), "N m s/rad");
+    } else {
+      for (const char* key : {"damper_knee_rate", "damper_post_knee"})
+        if (r.has(key))
+          r.at(key).fail("found '" + std::string(key) +
+                         "' with damper_law linear; expected it only with damper_law "
+                         "piecewise_linear");
+    }
     if (m.has("blade_changes")) {
       const std::string expected =
           "a list of maps (" + map_with_keys(kBladeChangeKeys) + "), one per modified blade";
@@ -759,6 +773,15 @@ MarchSpec read_march(const Value& value) {
   ms.output_every = m.integer("output_every", ms.output_every, 1, kNoLimit);
   ms.flush_every = m.integer("flush_every", ms.flush_every, 1, kNoLimit);
   ms.tolerance = m.number("tolerance", ms.tolerance, {0.0, 1e-2, true, false}, "dimensionless");
+  if (m.has("initial")) {
+    const std::string expected = "a list of maps (" + map_with_keys(kInitialKeys) + ")";
+    for (const Value& entry : m.at("initial").list(expected, 1)) {
+      const MapReader e(entry, kInitialKeys);
+      const Value& name = e.get("coordinate", "the label of a generalized coordinate");
+      ms.initial.emplace_back(name.text(), e.number("value", finite(), "rad or m"));
+      ms.initial_lines.push_back(name.line);
+    }
+  }
   return ms;
 }
 
@@ -786,6 +809,15 @@ EigenSpec read_eigen(const Value& value) {
   return e;
 }
 
+// The first blade change that makes its blade differ from the others.
+const BladeChangeSpec& first_difference(const RotorSpec& rotor) {
+  for (const BladeChangeSpec& change : rotor.blade_changes)
+    if ((change.has_damper && change.damper != rotor.rigid_blade.damper) ||
+        (change.has_spring && change.spring != rotor.rigid_blade.spring))
+      return change;
+  return rotor.blade_changes.front();
+}
+
 // Which coordinates make the linearized rotor time-invariant, so that an eigen analysis is
 // right: the rotating frame for a rotor on an isotropic hub (any blades), multiblade
 // coordinates for identical blades (three or more on a moving hub) on any hub; neither for
@@ -804,7 +836,7 @@ void resolve_stability_frame(const MapReader& m, CaseSpec& c) {
       ": its equations are periodic in every frame, so no eigen analysis is right for it; "
       "it needs Floquet analysis, which colibri does not have yet";
   if (anisotropic && !rotor.identical_blades()) {
-    const BladeChangeSpec& change = rotor.blade_changes.front();
+    const BladeChangeSpec& change = first_difference(rotor);
     const Value& where = rotor_map.at("blade_changes");
     throw InputError(location(where.file, change.line), where.path,
                      "blade " + std::to_string(change.blade) +
@@ -832,7 +864,7 @@ void resolve_stability_frame(const MapReader& m, CaseSpec& c) {
           "the multiblade route is implemented for rigid_blade rotors so far; expected frame: "
           "rotating for elastic blades");
     if (!rotor.identical_blades()) {
-      const BladeChangeSpec& change = rotor.blade_changes.front();
+      const BladeChangeSpec& change = first_difference(rotor);
       const Value& where = rotor_map.at("blade_changes");
       throw InputError(location(where.file, change.line), where.path,
                        "blade " + std::to_string(change.blade) +
@@ -1020,12 +1052,29 @@ CaseSpec read_case(const std::string& path) {
             .fail("aerodynamics on a rigid blade need its length; expected rotor.rigid_blade.length "
                   "(a uniform rod) instead of first_moment and second_moment");
     }
-    if (c.analysis == "march")
-      m.at("analysis")
-          .fail(
-              "analysis march is not available for rigid_blade rotors yet; "
-              "expected equilibrium, eigen or fan_plot");
+    if (c.analysis == "march") {
+      // The labels of the rotor's coordinates (rotor/rotor_model.cpp).
+      std::vector<std::string> labels;
+      for (int k = 1; k <= c.rotor.blades; ++k)
+        labels.push_back("blade" + std::to_string(k) + "." + c.rotor.rigid_blade.hinge);
+      if (c.rotor.hub.enabled) {
+        labels.push_back("hub.x");
+        labels.push_back("hub.y");
+      }
+      const MapReader march(m.at("march"), kMarchKeys);
+      for (size_t i = 0; i < c.march.initial.size(); ++i)
+        if (std::find(labels.begin(), labels.end(), c.march.initial[i].first) == labels.end())
+          throw InputError(location(march.at("initial").file, c.march.initial_lines[i]),
+                           march.path("initial") + "[" + std::to_string(i) + "].coordinate",
+                           "found '" + c.march.initial[i].first + "'; expected one of: " +
+                               join(labels, " | "));
+    }
   }
+  if (c.analysis == "march" && !c.rotor.rigid_blade.enabled && !c.march.initial.empty())
+    MapReader(m.at("march"), kMarchKeys)
+        .at("initial")
+        .fail("initial coordinates are for rigid_blade rotors (hinge angles, hub) so far; "
+              "expected no 'initial' with elastic blades");
   if (m.has("loads")) {
     const std::string expected = "a list of load maps (" + map_with_keys(kLoadKeys) + ")";
     for (const Value& entry : m.at("loads").list(expected, 0)) {

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "math/types.hpp"
@@ -49,6 +50,11 @@ struct RigidBladeSpec {
   double second_moment = 0.0; // I = int s^2 dm about the hinge [kg m^2]
   double spring = 0.0;        // hinge spring [N m/rad]
   double damper = 0.0;        // hinge (lag) damper [N m s/rad]
+  // Damper law: "linear", or "piecewise_linear" (slope `damper` up to knee_rate, then
+  // post_knee: a relief valve or saturation).
+  std::string damper_law = "linear";
+  double damper_knee_rate = 0.0;  // [rad/s]
+  double damper_post_knee = 0.0;  // [N m s/rad]
 };
 
 // One blade made different from the others (a damper failure study): what is given
@@ -142,6 +148,10 @@ struct MarchSpec {
   int output_every = 1;               // steps between records
   int flush_every = 100;              // records between HDF5 flushes
   double tolerance = 1e-8;            // Newton, on the position error relative to the model size
+  // Initial values of generalized coordinates (rigid rotors): label ("blade2.lag", "hub.x")
+  // and value [rad or m], set after the start state (a disturbance to watch grow or decay).
+  std::vector<std::pair<std::string, double>> initial;
+  std::vector<int> initial_lines;  // their lines in the case file
 };
 
 struct EquilibriumSpec {

@@ -149,18 +149,19 @@ struct HistoryWriter::Impl {
   int buffered = 0;
 
   // Fixed by the first record; -1 before it.
-  Eigen::Index n_blades = -1, n_nodes = -1;
+  Eigen::Index n_blades = -1, n_nodes = -1, n_coords = -1;
+  std::vector<std::string> coord_labels;
 
   // Buffers for flush_every records, C order, allocated at the first record (no allocation
   // per append afterwards).
-  std::vector<double> time, omega, azimuth, thrust, power, inflow, tip, loads, positions;
+  std::vector<double> time, omega, azimuth, thrust, power, inflow, tip, loads, positions, coords;
   std::vector<int> newton, factorizations, substeps;
   std::string xdmf_grids;  // the sidecar's <Grid> of every record on disk
 
   H5::Group history;
   H5::DataSet d_time, d_omega, d_azimuth, d_newton, d_factorizations, d_substeps;
   H5::DataSet d_thrust, d_power, d_inflow;  // rotor aerodynamics (0 without)
-  H5::DataSet d_tip, d_loads, d_positions;
+  H5::DataSet d_tip, d_loads, d_positions, d_coords;
   bool have_3d = false;  // the (n, *, *) datasets exist
 
   void check_shapes(const TimeRecord& r) const;
@@ -179,7 +180,8 @@ std::string HistoryWriter::xdmf_path_for(const std::string& path) {
 
 HistoryWriter::HistoryWriter(const std::string& path, const std::string& case_path,
                              const std::string& case_text,
-                             const std::vector<std::vector<int>>& blade_nodes, int flush_every)
+                             const std::vector<std::vector<int>>& blade_nodes, int flush_every,
+                             const std::vector<std::string>& coordinate_labels)
     : impl_(std::make_unique<Impl>()) {
   const std::string where = "time-history file '" + path + "': ";
   if (flush_every < 1) {
@@ -207,6 +209,7 @@ HistoryWriter::HistoryWriter(const std::string& path, const std::string& case_pa
   const std::size_t slash = path.find_last_of('/');
   m.h5_name = slash == std::string::npos ? path : path.substr(slash + 1);
   m.blade_nodes = blade_nodes;
+  m.coord_labels = coordinate_labels;
   m.topology = polyline_topology(blade_nodes);
   m.flush_every = flush_every;
 
@@ -290,7 +293,8 @@ void HistoryWriter::Impl::check_shapes(const TimeRecord& r) const {
   const Eigen::Index nodes = n_nodes >= 0 ? n_nodes : r.positions.rows();
   const bool ok = r.tip_deflection.rows() == blades && r.tip_deflection.cols() == 3 &&
                   r.root_loads.rows() == blades && r.root_loads.cols() == 6 &&
-                  r.positions.rows() == nodes && r.positions.cols() == 3;
+                  r.positions.rows() == nodes && r.positions.cols() == 3 &&
+                  (n_coords < 0 || r.coordinates.size() == n_coords);
   if (ok && n_blades >= 0) return;  // every record but the first: no string built, no allocation
   const std::string where = "time-history file '" + path + "', record " +
                             std::to_string(written + buffered) + " (t = " + std::to_string(r.time) +
@@ -338,6 +342,8 @@ void HistoryWriter::append(const TimeRecord& r) {
     m.tip.resize(n * blades * 3);
     m.loads.resize(n * blades * 6);
     m.positions.resize(n * nodes * 3);
+    m.n_coords = r.coordinates.size();
+    m.coords.resize(n * static_cast<std::size_t>(m.n_coords));
   }
   const auto k = static_cast<std::size_t>(m.buffered);
   m.time[k] = r.time;
@@ -360,6 +366,8 @@ void HistoryWriter::append(const TimeRecord& r) {
   for (Eigen::Index i = 0; i < m.n_nodes; ++i) {
     for (Eigen::Index j = 0; j < 3; ++j) *pos++ = r.positions(i, j);
   }
+  double* q = m.coords.data() + k * static_cast<std::size_t>(m.n_coords);
+  for (Eigen::Index i = 0; i < m.n_coords; ++i) *q++ = r.coordinates[i];
   ++m.buffered;
   if (m.buffered == m.flush_every) flush();
 }
@@ -373,6 +381,13 @@ void HistoryWriter::Impl::write_buffered() {
     d_tip = create_records(history, "tip_deflection", dbl, {blades, 3}, "m");
     d_loads = create_records(history, "root_loads", dbl, {blades, 6}, "N, N m");
     d_positions = create_records(history, "positions", dbl, {nodes, 3}, "m");
+    if (n_coords > 0) {
+      d_coords = create_records(history, "coordinates", dbl, {static_cast<hsize_t>(n_coords)},
+                                "rad, m or m/s (see labels)");
+      std::string labels;
+      for (const std::string& l : coord_labels) labels += (labels.empty() ? "" : " ") + l;
+      write_attr(d_coords, "labels", labels);
+    }
     have_3d = true;
   }
   const auto row0 = static_cast<hsize_t>(written);
@@ -389,6 +404,7 @@ void HistoryWriter::Impl::write_buffered() {
   write_records(d_tip, dbl, row0, rows, tip.data());
   write_records(d_loads, dbl, row0, rows, loads.data());
   write_records(d_positions, dbl, row0, rows, positions.data());
+  if (n_coords > 0) write_records(d_coords, dbl, row0, rows, coords.data());
   file.flush(H5F_SCOPE_GLOBAL);
   // The commit: /history@records changes only once the records are on disk, in a second flush
   // that rewrites one small object header in place. A run killed during the first flush may

@@ -29,7 +29,8 @@ class HistoryWriter {
   // index (before creating any file), and std::runtime_error naming the path and the reason
   // when the HDF5 file or the sidecar cannot be created.
   HistoryWriter(const std::string& path, const std::string& case_path, const std::string& case_text,
-                const std::vector<std::vector<int>>& blade_nodes, int flush_every);
+                const std::vector<std::vector<int>>& blade_nodes, int flush_every,
+                const std::vector<std::string>& coordinate_labels = {});
   ~HistoryWriter();  // calls close(), never throws
   HistoryWriter(HistoryWriter&&) noexcept;
   HistoryWriter& operator=(HistoryWriter&&) noexcept;
@@ -40,7 +41,9 @@ class HistoryWriter {
   // n_blades (rows of tip_deflection, which must equal blade_nodes.size()) and n_nodes (rows of
   // positions, which must exceed every index in blade_nodes). Throws std::invalid_argument,
   // before buffering anything, when `r` does not have the shapes n_blades x 3, n_blades x 6 and
-  // n_nodes x 3; std::logic_error after close(); std::runtime_error as flush().
+  // n_nodes x 3 (and coordinates of one size); std::logic_error after close();
+  // std::runtime_error as flush(). Coordinates go to /history/coordinates (records x
+  // n_coordinates, attribute labels: coordinate_labels joined by spaces) when there are any.
   void append(const TimeRecord& r);
 
   // Writes the buffered records to the datasets (creating the three-dimensional ones at the

@@ -318,17 +318,19 @@ void ResultsWriter::write_boundaries(const std::vector<StabilityBoundary>& bound
   try {
     H5::Group g = impl_->file.createGroup("/stability");
     const hsize_t n = boundaries.size();
-    std::vector<double> omega(n), unstable(n), tolerance(n);
+    std::vector<double> omega(n), unstable(n), tolerance(n), parameter(n);
     std::string labels;
     for (hsize_t i = 0; i < n; ++i) {
       omega[i] = boundaries[i].omega;
       unstable[i] = boundaries[i].becomes_unstable ? 1.0 : 0.0;
       tolerance[i] = boundaries[i].tolerance;
-      labels += (i ? " " : "") + boundaries[i].label;
+      parameter[i] = boundaries[i].parameter;
+      labels += (i ? ";" : "") + boundaries[i].label;
     }
     write_doubles(g, "omega", {n}, omega.data());
     write_doubles(g, "becomes_unstable", {n}, unstable.data());
     write_doubles(g, "tolerance", {n}, tolerance.data());
+    write_doubles(g, "parameter", {n}, parameter.data());
     write_attr(g, "modes", labels);
     impl_->file.flush(H5F_SCOPE_GLOBAL);
   } catch (const H5::Exception& e) {

@@ -32,7 +32,7 @@ class ResultsWriter {
   void write_point(const SweepPoint& point);
 
   // Writes /stability (datasets omega [rad/s], becomes_unstable (1/0), tolerance [rad/s]
-  // and the attribute modes, the labels joined by ' ') for the boundaries of a fan plot, then
+  // and the attribute modes, the labels joined by ';') for the boundaries of a fan plot, then
   // flushes. Throws std::logic_error after close(), std::runtime_error on an HDF5 failure.
   void write_boundaries(const std::vector<StabilityBoundary>& boundaries);
 

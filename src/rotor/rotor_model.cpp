@@ -301,6 +301,9 @@ std::unique_ptr<RotorModel> build_rigid_rotor(const CaseSpec& spec) {
   p.first_moment = rb.first_moment;
   p.second_moment = rb.second_moment;
   p.hinge_offset = rb.hinge_offset;
+  p.piecewise = rb.damper_law == "piecewise_linear";
+  p.knee_rate = rb.damper_knee_rate;
+  p.post_knee = rb.damper_post_knee;
   const int nb = spec.rotor.blades;
   for (int k = 0; k < nb; ++k) {
     p.spring = rb.spring;
@@ -322,6 +325,10 @@ std::unique_ptr<RotorModel> build_rigid_rotor(const CaseSpec& spec) {
     BladeNodes bn;
     bn.root_frame = exp_so3(2.0 * M_PI * k / nb * Vec3::UnitZ());
     bn.coordinate = q;
+    bn.r_hat = bn.root_frame.col(0);
+    bn.hinge_axis = rb.hinge == "flap" ? Vec3(bn.r_hat.cross(Vec3::UnitZ())) : Vec3::UnitZ();
+    bn.hinge_offset = rb.hinge_offset;
+    bn.length = rb.length > 0.0 ? rb.length : 1.5 * rb.second_moment / rb.first_moment;
     rotor->blades.push_back(std::move(bn));
   }
   if (spec.rotor.hub.enabled) {

@@ -24,6 +24,10 @@ struct BladeNodes {
   std::vector<int> nodes;              // root to tip
   std::vector<double> span;            // reference arc length of each node [m]
   int coordinate = -1;                 // rigid blade: model scalar of its hinge angle
+  // Rigid blade geometry (H): hinge at hinge_offset r_hat, axis hinge_axis; the blade drawn
+  // as a stick of `length` from the hinge (the uniform rod's, or 3 I / (2 S)).
+  Vec3 r_hat = Vec3::UnitX(), hinge_axis = Vec3::UnitZ();
+  double hinge_offset = 0.0, length = 0.0;
 };
 
 struct RotorModel {

@@ -16,6 +16,16 @@ RigidBladeProperties RigidBladeProperties::uniform_rod(double mu, double L, doub
   return p;
 }
 
+double RigidBladeProperties::damper_moment(double v, double& slope) const {
+  if (!piecewise || std::abs(v) <= knee_rate) {
+    slope = damper;
+    return damper * v;
+  }
+  slope = post_knee;
+  const double s = v > 0.0 ? 1.0 : -1.0;
+  return s * (damper * knee_rate + post_knee * (std::abs(v) - knee_rate));
+}
+
 namespace {
 
 // Hub displacement (H components, z = 0) and its H-frame rates from coordinates x, y.
@@ -82,7 +92,9 @@ void HingedRigidBlade::add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
   const HubMotion hub = hub_motion_of(state, hub_x_, hub_y_);
   const HubAcceleration ha = hub_acceleration(f, hub, hub_frame_);
   const Vec3 a_o = f.acceleration + ha.a;
-  r[0] += I * q.a + p_.damper * q.v + p_.spring * q.q + S * du.dot(a_o) +
+  double damper_slope = 0.0;
+  const double damper_moment = p_.damper_moment(q.v, damper_slope);
+  r[0] += I * q.a + damper_moment + p_.spring * q.q + S * du.dot(a_o) +
           f.omega_dot.dot(m1.cross(du)) + f.omega.dot(du) * f.omega.dot(m1) -
           W2 * S * e * du.dot(r_hat_);
   const bool hub_on = hub_x_ >= 0;
@@ -102,7 +114,7 @@ void HingedRigidBlade::add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
   const double dr_q = p_.spring - S * u.dot(a_o) + f.omega_dot.dot(I * du.cross(du) - m1.cross(u)) -
                       f.omega.dot(u) * f.omega.dot(m1) + f.omega.dot(du) * I * f.omega.dot(du) +
                       W2 * S * e * u.dot(r_hat_);
-  (*J)(0, 0) += c.stiffness * dr_q + c.damping * p_.damper + c.mass * I;
+  (*J)(0, 0) += c.stiffness * dr_q + c.damping * damper_slope + c.mass * I;
   if (!hub_on) return;
   // Hinge row against the hub coordinates: S u' . (A_q dr + A_v dr' + P dr'').
   for (int k = 0; k < 2; ++k) {
@@ -140,8 +152,10 @@ void HubSupport::add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
   if (frame_ == HubFrame::fixed) {
     const double M[2] = {p_.mass_x, p_.mass_y}, C[2] = {p_.damping_x, p_.damping_y},
                  K[2] = {p_.stiffness_x, p_.stiffness_y};
+    // The hub frame's own origin acceleration, in F.
+    const Vec3 a_frame = exp_so3(f.azimuth * Vec3::UnitZ()) * f.acceleration;
     for (int i = 0; i < 2; ++i) {
-      r[i] += M[i] * hub.rdd[i] + C[i] * hub.rd[i] + K[i] * hub.r[i];
+      r[i] += M[i] * (hub.rdd[i] + a_frame[i]) + C[i] * hub.rd[i] + K[i] * hub.r[i];
       if (J) (*J)(i, i) += c.stiffness * K[i] + c.damping * C[i] + c.mass * M[i];
     }
     return;

@@ -47,6 +47,14 @@ struct RigidBladeProperties {
   double hinge_offset = 0.0;   // e [m]
   double spring = 0.0;         // K [N m/rad]
   double damper = 0.0;         // C [N m s/rad]
+  // Damper law: linear (moment C beta'), or piecewise linear in the rate: C beta' up to the
+  // knee rate |beta'| = knee_rate [rad/s], then slope post_knee [N m s/rad] beyond (a
+  // hydraulic damper's relief valve: post_knee << C; a saturating damper: post_knee = 0).
+  bool piecewise = false;
+  double knee_rate = 0.0;
+  double post_knee = 0.0;
+  // The damper moment at rate v and its slope dM/dv.
+  double damper_moment(double v, double& slope) const;
 
   // A uniform rod of mass per length mu [kg/m] and length L [m] from the hinge.
   static RigidBladeProperties uniform_rod(double mu, double L, double e);
