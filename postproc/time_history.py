@@ -48,7 +48,12 @@ def read_history(path):
         tip = np.asarray(h["tip_deflection"][:n], dtype=float)
         loads = np.asarray(h["root_loads"][:n], dtype=float)
         thrust = np.asarray(h["thrust"][:n], dtype=float) if "thrust" in h else None
-    return time, azimuth, tip, loads, thrust
+        coords, labels = None, []
+        if "coordinates" in h:  # generalized coordinates (rigid blades, hub, inflow)
+            coords = np.asarray(h["coordinates"][:n], dtype=float)
+            raw = h["coordinates"].attrs.get("labels", "")
+            labels = (raw.decode() if isinstance(raw, bytes) else str(raw)).split()
+    return time, azimuth, tip, loads, thrust, coords, labels
 
 
 def main(argv=None):
@@ -64,7 +69,9 @@ def main(argv=None):
     parser.add_argument("--title", help="figure title (default: file name and blade)")
     args = parser.parse_args(argv)
 
-    time, azimuth, tip, loads, thrust = read_history(args.history)
+    time, azimuth, tip, loads, thrust, coords, labels = read_history(args.history)
+    # Rigid blades have no root loads (NaN): their hinge angles and the hub instead.
+    rigid = coords is not None and np.all(np.isnan(loads))
     aero = thrust is not None and np.any(thrust != 0.0)
     n_blades = tip.shape[1]
     if not 0 <= args.blade < n_blades:
@@ -86,7 +93,16 @@ def main(argv=None):
     ax.legend(loc="best", fontsize="small")
 
     colours = ("tab:gray", "tab:red", "tab:blue")
-    for ax, offset, name, unit in ((axes[1], 0, "F", "N"), (axes[2], 3, "M", "N m")):
+    if rigid:
+        for j, label in enumerate(labels):
+            ax = axes[1] if label.startswith("hub") else axes[2]
+            ax.plot(x, coords[:, j], label=label)
+        axes[1].set_ylabel("hub displacement [m]")
+        axes[2].set_ylabel("hinge angles [rad]")
+        for ax in axes[1:3]:
+            if ax.get_legend_handles_labels()[0]:
+                ax.legend(loc="best", fontsize="small")
+    for ax, offset, name, unit in (() if rigid else ((axes[1], 0, "F", "N"), (axes[2], 3, "M", "N m"))):
         for j, axis in enumerate("xyz"):
             ax.plot(x, loads[:, k, offset + j], color=colours[j], label=f"${name}_{axis}$")
         ax.set_ylabel(f"root {'force' if name == 'F' else 'moment'} [{unit}]")

@@ -259,6 +259,13 @@ std::string march_summary_table(const CaseSpec& spec, const MarchSummary& s) {
     for (int k = 0; k < 6; ++k) os << "  " << std::setw(11) << s.last.root_loads(b, k);
     os << "\n";
   }
+  if (s.last.root_loads.size() > 0 && s.last.root_loads.array().isNaN().all()) {
+    os << "  (rigid blades: root loads are not computed; the generalized coordinates are)\n";
+    os << std::defaultfloat << std::setprecision(6);
+    for (Eigen::Index i = 0; i < s.last.coordinates.size(); ++i)
+      os << "  " << s.coordinate_labels[static_cast<size_t>(i)] << " = " << s.last.coordinates[i]
+         << "\n";
+  }
   return os.str();
 }
 
