@@ -217,3 +217,34 @@ TEST(GroundResonance, CaseFileLocatesTheBandEdges) {
 }
 
 }  // namespace
+
+namespace {
+
+// Hub damping 5000 N s/m and lag dampers 3000 N m s/rad: stable at every rotor speed
+// (the issue's third damping level), on a fine scan through both routes and through the
+// case file's fan plot with those dampers.
+TEST(GroundResonance, StrongDampersStableAtEverySpeed) {
+  gr::Params p = issue_rotor(true);
+  p.cx = p.cy = 5000.0;
+  p.lag_damper = 3000.0;
+  const GroundResonanceRotor colibri(p);
+  double least = -1e300;
+  for (double omega = 0.1; omega <= 40.0 + 1e-9; omega += 0.1) {  // at rest the free hinges have a zero root
+    least = std::max(least, colibri.max_real_part(omega));
+    EXPECT_LT(colibri.max_real_part(omega), 0.0) << "Omega " << omega;
+    EXPECT_LT(gr::max_real_part(p, omega), 0.0) << "reference, Omega " << omega;
+  }
+  std::printf("hub 5000 N s/m, lag 3000 N m s/rad: largest real part over 0.1..40 rad/s %.4f 1/s\n",
+              least);
+  CaseSpec spec = read_case("cases/ground_resonance_isotropic.yaml");
+  spec.rotor.hub.damping_x = spec.rotor.hub.damping_y = 5000.0;
+  spec.rotor.rigid_blade.damper = 3000.0;
+  const Results r = run_case(spec, nullptr);
+  EXPECT_TRUE(r.boundaries.empty());
+  for (const SweepPoint& point : r.points)
+    if (point.omega > 0.0) {
+      EXPECT_FALSE(unstable(point.modes)) << "Omega " << point.omega;
+    }
+}
+
+}  // namespace
