@@ -20,6 +20,7 @@
 
 #include "analysis/eigen_analysis.hpp"
 #include "analysis/run_case.hpp"
+#include "analysis/time_march.hpp"
 #include "hover_cases.hpp"
 #include "io/case_reader.hpp"
 #include "io/reference_table.hpp"
@@ -153,6 +154,62 @@ TEST(RigidBladeAero, HoverThrustMatchesBladeElementMomentum) {
               eq.thrust, T, 2.0 * kRho * M_PI * kR * kR * v0 * v0, beta * 180.0 / M_PI);
   EXPECT_NEAR(eq.thrust / T, 1.0, 1e-6);
   EXPECT_NEAR(eq.thrust / (2.0 * kRho * M_PI * kR * kR * v0 * v0), 1.0, 1e-8);
+}
+
+}  // namespace
+
+namespace {
+
+// Swashplate cyclic pitch on articulated rigid blades in hover (e = 0, nu = 1, no inflow,
+// linear drag-free airfoil): theta = theta_1c cos psi + theta_1s sin psi makes the flapping
+// beta = beta_1c cos psi + beta_1s sin psi with beta_1c = -theta_1s, beta_1s = theta_1c
+// (the 90 deg lag of a rotor flapping at resonance), whatever the Lock number. A time march
+// through the case reader; harmonics of blade 1 (at psi = Omega t) over the last revolution.
+TEST(RigidBladeAero, CyclicPitchTiltsTheDiscNinetyDegreesLater) {
+  const double theta_1c = 1.0, theta_1s = 0.5;  // deg
+  const double I = kMass * kR * kR / 3.0, gamma = 8.0;
+  const double chord = gamma * I / (kRho * lift_slope() * std::pow(kR, 4));
+  const int per_rev = 360, revs = 10;
+  const double period = 2.0 * M_PI / kOmega;
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "colibri_cyclic_march.yaml").string();
+  {
+    std::ofstream out(path);
+    out.precision(17);
+    out << "analysis: march\nspeed: {profile: constant, omega: " << kOmega << "}\n"
+        << "march: {t_end: " << revs * period << ", dt: " << period / per_rev
+        << ", rho_inf: 1.0, start: rest}\n"
+        << "rotor:\n  blades: 3\n  cyclic_cos_deg: " << theta_1c << "\n  cyclic_sin_deg: "
+        << theta_1s << "\n"
+        << "  rigid_blade: {hinge: flap, hinge_offset: 0.0, length: " << kR << ", mass: " << kMass
+        << "}\n"
+        << "aerodynamics:\n  inflow: none\n  stations: 6\n"
+        << "  air: {density: " << kRho << ", speed_of_sound: 340.0}\n"
+        << "  sections:\n    - {r: 0.0, chord: " << chord << ", airfoil: " << test::airfoil_file(0.0)
+        << "}\n";
+  }
+  std::vector<double> t, beta;
+  const MarchSummary m = run_march(read_case(path), nullptr, [&](const TimeRecord& r, int, int) {
+    t.push_back(r.time);
+    beta.push_back(r.coordinates[0]);  // blade 1's flap angle
+  });
+  ASSERT_TRUE(m.completed) << m.message;
+  // Trapezoidal harmonics over the last revolution (the transient decays as
+  // exp(-gamma/16 psi): 1e-14 after 9 revolutions).
+  double c = 0.0, s = 0.0;
+  const size_t last = beta.size() - 1, first = last - per_rev;
+  for (size_t i = first; i < last; ++i) {
+    const double psi = kOmega * t[i];
+    c += beta[i] * std::cos(psi);
+    s += beta[i] * std::sin(psi);
+  }
+  const double deg = 180.0 / M_PI;
+  const double b1c = 2.0 * c / per_rev * deg, b1s = 2.0 * s / per_rev * deg;
+  std::printf("cyclic theta_1c %.3f, theta_1s %.3f deg: flap beta_1c %.5f (closed form %.3f), "
+              "beta_1s %.5f (%.3f) deg\n",
+              theta_1c, theta_1s, b1c, -theta_1s, b1s, theta_1c);
+  EXPECT_NEAR(b1c, -theta_1s, 2e-3 * theta_1c);
+  EXPECT_NEAR(b1s, theta_1c, 2e-3 * theta_1c);
 }
 
 }  // namespace

@@ -19,6 +19,7 @@ struct StationForce {
 
 RigidBladeAerodynamics::RigidBladeAerodynamics(std::string label, int coordinate, double azimuth,
                                                Hinge hinge, double hinge_offset, double collective,
+                                               double cyclic_cos, double cyclic_sin,
                                                std::vector<RigidBladeStation> stations,
                                                std::shared_ptr<const RotorAeroEnvironment> environment,
                                                int inflow_state)
@@ -26,13 +27,20 @@ RigidBladeAerodynamics::RigidBladeAerodynamics(std::string label, int coordinate
       coordinate_(coordinate),
       inflow_state_(inflow_state),
       hinge_(hinge),
+      azimuth_(azimuth),
       e_(hinge_offset),
-      cos_theta_(std::cos(collective)),
-      sin_theta_(std::sin(collective)),
+      theta0_(collective),
+      theta1c_(cyclic_cos),
+      theta1s_(cyclic_sin),
       stations_(std::move(stations)),
       env_(std::move(environment)) {
   r_hat_ = Vec3(std::cos(azimuth), std::sin(azimuth), 0.0);
   axis_ = hinge == Hinge::lag ? Vec3::UnitZ() : Vec3(r_hat_.cross(Vec3::UnitZ()));
+}
+
+double RigidBladeAerodynamics::pitch(const State& state) const {
+  const double psi = state.frame.azimuth + azimuth_;
+  return theta0_ + theta1c_ * std::cos(psi) + theta1s_ * std::sin(psi);
 }
 
 void RigidBladeAerodynamics::add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
@@ -57,8 +65,9 @@ void RigidBladeAerodynamics::add(const State& state, Eigen::Ref<Eigen::VectorXd>
     n = z;
     dn.setZero();
   }
-  const Vec3 ch = cos_theta_ * t + sin_theta_ * n, dch = cos_theta_ * dt + sin_theta_ * dn;
-  const Vec3 m = -sin_theta_ * t + cos_theta_ * n, dm = -sin_theta_ * dt + cos_theta_ * dn;
+  const double theta = pitch(state), ct = std::cos(theta), st_ = std::sin(theta);
+  const Vec3 ch = ct * t + st_ * n, dch = ct * dt + st_ * dn;
+  const Vec3 m = -st_ * t + ct * n, dm = -st_ * dt + ct * dn;
   const double rho = env_->density, a_sound = env_->speed_of_sound;
 
   double Q = 0.0, dQ_beta = 0.0, dQ_rate = 0.0, dQ_inflow = 0.0;
@@ -128,7 +137,8 @@ void RigidBladeAerodynamics::loads(const State& state, double& thrust, double& t
   const Vec3 du = axis_.cross(u);
   const Vec3 t = hinge_ == Hinge::flap ? Vec3(z.cross(r_hat_)) : du;
   const Vec3 n = hinge_ == Hinge::flap ? Vec3(u.cross(t)) : z;
-  const Vec3 ch = cos_theta_ * t + sin_theta_ * n, m = -sin_theta_ * t + cos_theta_ * n;
+  const double theta = pitch(state), ct = std::cos(theta), st_ = std::sin(theta);
+  const Vec3 ch = ct * t + st_ * n, m = -st_ * t + ct * n;
   thrust = torque = 0.0;
   for (const RigidBladeStation& st : stations_) {
     const Vec3 p = e_ * r_hat_ + st.s * u;

@@ -6,7 +6,9 @@
 // A station at distance s from the hinge (Gauss points over the aerodynamic span) is at
 // p = e r_hat + s u, u = exp(beta a) r_hat, moving with V = Omega x p + s beta' u' (u' = a x u)
 // in the hub frame H. Its section frame: span u, lead t and normal n (flap hinge: t = z x
-// r_hat fixed, n = u x t; lag hinge: t = u', n = z), turned by the collective theta about u:
+// r_hat fixed, n = u x t; lag hinge: t = u', n = z), turned by the pitch theta about u,
+// theta = theta_0 + theta_1c cos(psi_b) + theta_1s sin(psi_b) (swashplate controls; psi_b
+// the blade's azimuth from downstream, frame azimuth plus its place in H):
 // chord c = cos(theta) t + sin(theta) n, normal m = -sin(theta) t + cos(theta) n. The air
 // relative to the section, w = A + i - V (freestream A, induced i = -v_0 z), gives
 // u2 = c . w, u3 = m . w, U = |(u2, u3)|, alpha = atan2(u3, -u2), Mach U / a, and the force
@@ -37,7 +39,8 @@ class RigidBladeAerodynamics final : public Element {
   enum class Hinge { flap, lag };
   // coordinate: model scalar of the hinge angle; inflow_state: v_0 (uniform inflow) or -1.
   RigidBladeAerodynamics(std::string label, int coordinate, double azimuth, Hinge hinge,
-                         double hinge_offset, double collective,
+                         double hinge_offset, double collective, double cyclic_cos,
+                         double cyclic_sin,
                          std::vector<RigidBladeStation> stations,
                          std::shared_ptr<const RotorAeroEnvironment> environment,
                          int inflow_state);
@@ -58,7 +61,9 @@ class RigidBladeAerodynamics final : public Element {
   int coordinate_, inflow_state_;
   Vec3 r_hat_, axis_;
   Hinge hinge_;
-  double e_, cos_theta_, sin_theta_;
+  double azimuth_, e_, theta0_, theta1c_, theta1s_;
+  // The blade's pitch at the frame azimuth of `state`.
+  double pitch(const State& state) const;
   std::vector<RigidBladeStation> stations_;
   std::shared_ptr<const RotorAeroEnvironment> env_;
 };

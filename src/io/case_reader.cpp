@@ -55,7 +55,7 @@ const std::vector<std::string> kRangeKeys = {"from", "to", "points"};
 const std::vector<std::string> kParameterSweepKeys = {"parameter", "values", "range"};
 const std::vector<std::string> kRotorKeys = {
     "blades", "hub_radius",  "precone_deg", "collective_deg",
-    "blade",  "rigid_blade", "hub",         "blade_changes"};
+    "blade",  "rigid_blade", "hub",         "blade_changes", "cyclic_cos_deg", "cyclic_sin_deg"};
 const std::vector<std::string> kRigidBladeKeys = {
     "hinge",  "hinge_offset", "length",           "mass",
     "first_moment", "second_moment", "spring", "damper",
@@ -519,6 +519,8 @@ RotorSpec read_rotor(const Value& value, const std::filesystem::path& case_direc
   rotor.hub_radius = m.number("hub_radius", 0.0, non_negative(), "m");
   rotor.precone = m.number("precone_deg", 0.0, closed(-30.0, 30.0), "deg") * kDegree;
   rotor.collective = m.number("collective_deg", 0.0, closed(-90.0, 90.0), "deg") * kDegree;
+  rotor.cyclic_cos = m.number("cyclic_cos_deg", 0.0, closed(-30.0, 30.0), "deg") * kDegree;
+  rotor.cyclic_sin = m.number("cyclic_sin_deg", 0.0, closed(-30.0, 30.0), "deg") * kDegree;
   if (m.has("hub")) {
     const MapReader h(m.at("hub"), kHubKeys);
     rotor.hub.enabled = true;
@@ -1032,6 +1034,19 @@ CaseSpec read_case(const std::string& path) {
   }
   c.rotor = read_rotor(m.get("rotor", map_with_keys(kRotorKeys)),
                        std::filesystem::path(path).parent_path());
+  {
+    const MapReader r(m.at("rotor"), kRotorKeys);
+    for (const char* key : {"cyclic_cos_deg", "cyclic_sin_deg"}) {
+      if (!r.has(key)) continue;
+      if (!c.rotor.rigid_blade.enabled || !m.has("aerodynamics"))
+        r.at(key).fail("cyclic pitch acts on the aerodynamic sections of rigid blades (so far); "
+                       "expected it with a rigid_blade and an aerodynamics section");
+      if (c.analysis != "march")
+        r.at(key).fail("cyclic pitch makes the rotor periodic in every frame (no equilibrium "
+                       "or eigen analysis is right for it: trim and Floquet analysis are not "
+                       "there yet); expected analysis march");
+    }
+  }
   if (c.rotor.rigid_blade.enabled) {
     if (m.has("loads"))
       m.at("loads").fail(

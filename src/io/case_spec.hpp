@@ -84,6 +84,9 @@ struct RotorSpec {
   double hub_radius = 0.0;  // root offset from the shaft axis [m]
   double precone = 0.0;     // [rad], positive tip up
   double collective = 0.0;  // blade root pitch about the span axis [rad], nose up
+  // Swashplate cyclic pitch theta_1c, theta_1s [rad]: theta = theta_0 + theta_1c cos psi
+  // + theta_1s sin psi, psi the blade's azimuth from downstream (rigid blades, marches).
+  double cyclic_cos = 0.0, cyclic_sin = 0.0;
   BladeSpec blade;
   RigidBladeSpec rigid_blade;  // used instead of `blade` when enabled
   HubSpec hub;

@@ -49,6 +49,8 @@ analysis: fan_plot   # required: equilibrium | eigen | fan_plot | collective_swe
 #   flush_every: 100 # integer >= 1, default 100: records between HDF5 flushes
 #   tolerance: 1.0e-8   # dimensionless, in (0, 0.01], default 1e-8: Newton tolerance on
 #                    # the position error relative to the model size
+#   initial:         # optional, rigid rotors: disturbances of generalized coordinates
+#     - {coordinate: hub.x, value: 0.01}  # label (blade<k>.lag|flap, hub.x, hub.y); rad or m
 
 # omega: 0.0         # rad/s, >= 0, default 0: rotor speed (equilibrium and eigen only;
                      # a fan_plot takes its speeds from sweep)
@@ -66,8 +68,11 @@ rotor:               # required
   collective_deg: 0.0  # deg, -90..90, default 0: blade root pitch about the span axis,
                      # nose up (rotates the whole blade, structure included; rigid blades:
                      # the pitch of their aerodynamic sections)
+  # cyclic_cos_deg: 0.0  # deg, -30..30, default 0: swashplate theta_1c (rigid blades with
+  #                  # aerodynamics, analysis march only): pitch theta_0 + theta_1c cos psi
+  # cyclic_sin_deg: 0.0  # deg, -30..30, default 0: theta_1s (+ theta_1s sin psi)
   # rigid_blade:      # instead of `blade`: a rigid blade on a hinge (no hub_radius,
-  #                  # precone_deg, loads or march with it)
+  #                  # precone_deg or loads with it)
   #   hinge: lag     # lag | flap, required
   #   hinge_offset: 0.3  # m, >= 0, default 0: hinge distance from the shaft
   #   length: 5.0    # m, > 0: hinge to tip, a uniform rod (required with aerodynamics);
@@ -76,7 +81,10 @@ rotor:               # required
   #   second_moment: 416.7  # kg m^2, >= first_moment^2 / mass: I = int s^2 dm
   #   mass: 50.0     # kg, > 0, required: the blade's mass
   #   spring: 0.0    # N m/rad, >= 0, default 0: hinge spring
-  #   damper: 0.0    # N m s/rad, >= 0, default 0: hinge (lag) damper
+  #   damper: 0.0    # N m s/rad, >= 0, default 0: hinge (lag) damper (slope below the knee)
+  #   damper_law: linear   # linear | piecewise_linear, default linear
+  #   damper_knee_rate: 0.02  # rad/s, > 0, required with piecewise_linear: knee of the law
+  #   damper_post_knee: 300.0 # N m s/rad, >= 0, required with piecewise_linear: slope beyond
   # blade_changes:   # with rigid_blade only, optional: blades made different (damper
   #                  # failure studies); refused where it makes the rotor periodic
   #   - {blade: 2, damper: 0.0, spring: 0.0}  # blade 1..blades; damper, spring as above

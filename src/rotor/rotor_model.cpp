@@ -271,7 +271,8 @@ void add_rigid_blade_aerodynamics(const CaseSpec& spec, RotorModel& rotor) {
         "blade" + std::to_string(k + 1) + ".aero", rotor.blades[static_cast<size_t>(k)].coordinate,
         2.0 * M_PI * k / nb,
         rb.hinge == "flap" ? RigidBladeAerodynamics::Hinge::flap : RigidBladeAerodynamics::Hinge::lag,
-        rb.hinge_offset, spec.rotor.collective, stations, env, rotor.inflow_state);
+        rb.hinge_offset, spec.rotor.collective, spec.rotor.cyclic_cos, spec.rotor.cyclic_sin,
+        stations, env, rotor.inflow_state);
     rotor.rigid_strips.push_back(element.get());
     rotor.model.add_element(std::move(element));
   }
