@@ -1,6 +1,8 @@
 // Shared helpers for the tests: seeded random states, finite differences through retract.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <random>
 
 #include "math/rotation.hpp"
@@ -90,6 +92,25 @@ inline Eigen::MatrixXd fd_jacobian(const Element& e, const State& s, int block, 
     }
   }
   return J;
+}
+
+// Every element of `model`: the stiffness, damping and mass blocks of its Jacobian against
+// central differences (step h) at `s`, within tol of the block's size (at least 1).
+template <class ModelT>
+inline void expect_jacobians_match(const ModelT& model, const State& s, double h = 1e-6,
+                                   double tol = 1e-6) {
+  for (const auto& e : model.elements()) {
+    for (int block = 0; block < 3; ++block) {
+      const JacobianCoefficients c{block == 0 ? 1.0 : 0.0, block == 1 ? 1.0 : 0.0,
+                                   block == 2 ? 1.0 : 0.0};
+      const Eigen::MatrixXd J = local_jacobian(*e, s, c);
+      const Eigen::MatrixXd J_fd = fd_jacobian(*e, s, block, h);
+      EXPECT_LT((J - J_fd).cwiseAbs().maxCoeff(), tol * std::max(1.0, J_fd.cwiseAbs().maxCoeff()))
+          << e->label() << " block " << block << "\n"
+          << J << "\n"
+          << J_fd;
+    }
+  }
 }
 
 }  // namespace colibri::test

@@ -244,18 +244,7 @@ TEST(Multiblade, FixedFrameHubJacobiansMatchFiniteDifferences) {
   s.frame = hub_motion(*rotor, 17.0, 0.9);
   s.frame.omega_dot = Vec3(0.0, 0.0, 0.8);
   s.frame.acceleration = Vec3(0.3, -0.2, 0.0);
-  for (const auto& e : rotor->model.elements()) {
-    for (int block = 0; block < 3; ++block) {
-      const JacobianCoefficients c{block == 0 ? 1.0 : 0.0, block == 1 ? 1.0 : 0.0,
-                                   block == 2 ? 1.0 : 0.0};
-      const Eigen::MatrixXd J = test::local_jacobian(*e, s, c);
-      const Eigen::MatrixXd J_fd = test::fd_jacobian(*e, s, block, 1e-6);
-      EXPECT_LT((J - J_fd).cwiseAbs().maxCoeff(), 1e-6 * std::max(1.0, J_fd.cwiseAbs().maxCoeff()))
-          << e->label() << " block " << block << "\n"
-          << J << "\n"
-          << J_fd;
-    }
-  }
+  test::expect_jacobians_match(rotor->model, s);
 }
 
 }  // namespace

@@ -285,16 +285,21 @@ std::vector<EigenPair> eigen_pairs(const LinearizedSystem& sys, const EigenSpec&
   return pairs;
 }
 
+Mode mode_of(const EigenPair& pair) {
+  Mode mode;
+  mode.real = pair.s.real();
+  mode.imag = pair.s.imag();
+  mode.frequency = std::abs(pair.s);
+  mode.damping_ratio = mode.frequency > 0.0 ? -pair.s.real() / mode.frequency : 0.0;
+  mode.vector = pair.q.normalized();
+  return mode;
+}
+
 std::vector<Mode> eigen_modes(const RotorModel& rotor, const State& state,
                               const LinearizedSystem& sys, const EigenSpec& options) {
   std::vector<Mode> modes;
   for (const EigenPair& pair : eigen_pairs(sys, options)) {
-    Mode mode;
-    mode.real = pair.s.real();
-    mode.imag = pair.s.imag();
-    mode.frequency = std::abs(pair.s);
-    mode.damping_ratio = mode.frequency > 0.0 ? -pair.s.real() / mode.frequency : 0.0;
-    mode.vector = pair.q.normalized();
+    Mode mode = mode_of(pair);
     classify(rotor, state, sys.M, pair.q, mode);
     modes.push_back(std::move(mode));
   }

@@ -33,6 +33,10 @@ struct EigenPair {
 // eigen solver fails.
 std::vector<EigenPair> eigen_pairs(const LinearizedSystem& system, const EigenSpec& options);
 
+// A mode's root, frequency, damping ratio and unit eigenvector from an eigenpair (its
+// label and shares are the classifier's).
+Mode mode_of(const EigenPair& pair);
+
 // The same, as modes of the rotor classified by their content (flap, lag, torsion, axial,
 // inflow, hub).
 std::vector<Mode> eigen_modes(const RotorModel& rotor, const State& state,

@@ -209,12 +209,7 @@ std::vector<Mode> multiblade_modes(const RotorModel& rotor, Assembler& assembler
   }
   std::vector<Mode> modes;
   for (const EigenPair& pair : eigen_pairs(z, options)) {
-    Mode mode;
-    mode.real = pair.s.real();
-    mode.imag = pair.s.imag();
-    mode.frequency = std::abs(pair.s);
-    mode.damping_ratio = mode.frequency > 0.0 ? -pair.s.real() / mode.frequency : 0.0;
-    mode.vector = pair.q.normalized();
+    Mode mode = mode_of(pair);
     classify(rotor, mbc, z, omega, pair.q, mode);
     modes.push_back(std::move(mode));
   }
