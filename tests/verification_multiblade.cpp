@@ -14,10 +14,14 @@
 
 #include <cmath>
 #include <complex>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "analysis/eigen_analysis.hpp"
 #include "analysis/multiblade.hpp"
 #include "analysis/run_case.hpp"
+#include "analysis/time_march.hpp"
 #include "ground_resonance_reference.hpp"
 #include "io/case_reader.hpp"
 #include "io/input_error.hpp"
@@ -181,6 +185,27 @@ TEST(Multiblade, DissimilarBladesAreRefused) {
     FAIL() << "expected an InputError";
   } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("Floquet"), std::string::npos) << e.what();
+  }
+  // A time march of that rotor is a time-domain damper-failure study: accepted, and it runs
+  // (the hub in the fixed frame, periodic coefficients integrated as they are).
+  {
+    const std::string path =
+        (std::filesystem::temp_directory_path() / "colibri_hammond_failed_damper_march.yaml")
+            .string();
+    std::ifstream in("tests/data/bad/hammond_damper_inoperative.yaml");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string yaml = text.str();
+    const std::string sweep = "analysis: fan_plot\nsweep:\n  omega_range: {from: 0.0, to: 40.0, points: 41}\n";
+    ASSERT_NE(yaml.find(sweep), std::string::npos);
+    yaml.replace(yaml.find(sweep), sweep.size(),
+                 "analysis: march\nspeed: {profile: constant, omega: 20.0}\n"
+                 "march: {t_end: 0.5, dt: 0.005, initial: [{coordinate: hub.x, value: 0.001}]}\n");
+    std::ofstream(path) << yaml;
+    const CaseSpec march = read_case(path);
+    const MarchSummary m = run_march(march, nullptr, nullptr);
+    EXPECT_TRUE(m.completed) << m.message;
+    EXPECT_EQ(m.last.coordinates.size(), 6);
   }
   // Through the analysis itself: the transformed matrices depend on the azimuth.
   CaseSpec spec = read_case("cases/hammond1974_ground_resonance.yaml");

@@ -834,6 +834,13 @@ void resolve_stability_frame(const MapReader& m, CaseSpec& c) {
     if (eigen_reader->has("frame")) eigen = eigen_reader.get();
   }
   const MapReader rotor_map(m.at("rotor"), kRotorKeys);
+  // A time march (or a static equilibrium) integrates periodic equations as they are: a
+  // damper failure on an anisotropic hub is a time-domain study. Only the modes need a
+  // time-invariant frame.
+  if (c.analysis == "march" || c.analysis == "equilibrium") {
+    if (c.eigen.frame == "auto") c.eigen.frame = anisotropic ? "multiblade" : "rotating";
+    return;
+  }
   const std::string floquet =
       ": its equations are periodic in every frame, so no eigen analysis is right for it; "
       "it needs Floquet analysis, which colibri does not have yet";

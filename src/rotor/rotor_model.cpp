@@ -293,10 +293,11 @@ std::unique_ptr<RotorModel> build_rigid_rotor(const CaseSpec& spec) {
     hub.label = "hub.y";
     hy = rotor->model.add_scalar(hub);
   }
-  // The hub's coordinates in the fixed frame for the multiblade route (any hub), in the
-  // rotating frame otherwise (isotropic hubs: time-invariant there).
-  const HubFrame hub_frame =
-      spec.eigen.frame == "multiblade" ? HubFrame::fixed : HubFrame::rotating;
+  // The hub's coordinates in the fixed frame for the multiblade route and for anisotropic
+  // hubs, in the rotating frame otherwise (isotropic hubs: time-invariant there).
+  const HubFrame hub_frame = spec.eigen.frame == "multiblade" || !spec.rotor.hub.isotropic()
+                                ? HubFrame::fixed
+                                : HubFrame::rotating;
   RigidBladeProperties p;
   p.mass = rb.mass;
   p.first_moment = rb.first_moment;
