@@ -1113,6 +1113,18 @@ CaseSpec read_case(const std::string& path) {
         rigid ? c.rotor.rigid_blade.hinge_offset + c.rotor.rigid_blade.length
               : c.rotor.hub_radius + c.rotor.blade.length * std::cos(c.rotor.precone);
     const MapReader a(m.at("aerodynamics"), kAeroKeys);
+    // In edgewise flight the freestream turns with the blades: the linearized rotor is
+    // periodic in every frame, and modes at a frozen azimuth would be wrong numbers.
+    const bool modes = c.analysis == "eigen" || c.analysis == "fan_plot" ||
+                       c.analysis == "collective_sweep" || c.analysis == "parameter_sweep";
+    if (modes && c.aero.forward_velocity * std::cos(c.aero.shaft_tilt) > 1e-9)
+      MapReader(a.at("flight"), kFlightKeys)
+          .at("forward_velocity")
+          .fail("found forward flight with analysis " + c.analysis +
+                ": the rotor's equations are periodic in edgewise flight (the freestream turns "
+                "with the blades), so modes at a frozen azimuth would be wrong; Floquet analysis "
+                "is not there yet; expected analysis march or equilibrium, or no edgewise "
+                "freestream");
     if (a.has("root_cutout") && !(c.aero.root_cutout < tip))
       a.at("root_cutout")
           .wrong("a radius below the blade tip (" + format(tip) +
