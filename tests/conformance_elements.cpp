@@ -4,6 +4,7 @@
 // motion; no heap allocation in the residual and Jacobian.
 #include <gtest/gtest.h>
 
+#include <iostream>
 #include <atomic>
 #include <cstdlib>
 #include <new>
@@ -123,6 +124,36 @@ TEST(FiniteVolumeBeam, ObjectiveUnderRigidMotion) {
   const Eigen::VectorXd rt = test::local_residual(*f.beam, t);
   for (int i = 0; i < 6; ++i)
     EXPECT_LT((Q * rs.segment<3>(3 * i) - rt.segment<3>(3 * i)).norm(), 1e-12 * rs.norm());
+}
+
+TEST(FiniteVolumeBeam, StiffnessFactorOfAnUnstressedBeamIsItsStiffness) {
+  // K = P^T Q at rest and unstressed for the curved, twisted, coupled element; P and Q
+  // vanish on a rigid motion; refused for a stressed or moving element.
+  for (unsigned seed = 20; seed < 23; ++seed) {
+    BeamFixture f(seed);
+    const State s = f.model.reference_state();
+    Eigen::MatrixXd P(f.beam->stiffness_factor_rows(), f.beam->local_dofs()), Q = P;
+    ASSERT_TRUE(f.beam->stiffness_factor(s, P, Q));
+    const Eigen::MatrixXd K = test::local_jacobian(*f.beam, s, {1.0, 0.0, 0.0});
+    EXPECT_LT(relative_error(P.transpose() * Q, K), 1e-12);
+    Eigen::VectorXd rigid(18);
+    const Vec3 t(0.3, -0.1, 0.7), theta(-0.2, 0.5, 0.4);
+    for (int i = 0; i < 3; ++i) {
+      rigid.segment<3>(6 * i) = t + theta.cross(s.nodes[static_cast<size_t>(i)].x);
+      rigid.segment<3>(6 * i + 3) = theta;
+    }
+    EXPECT_LT((P * rigid).norm(), 1e-13 * P.norm());
+    EXPECT_LT((Q * rigid).norm(), 1e-13 * Q.norm());
+    State stressed = s;
+    stressed.nodes[2].x += Vec3(1e-3, 0.0, 0.0);
+    EXPECT_FALSE(f.beam->stiffness_factor(stressed, P, Q));
+    State spinning = s;
+    spinning.frame.omega = Vec3(0.0, 0.0, 1.0);
+    EXPECT_FALSE(f.beam->stiffness_factor(spinning, P, Q));
+    State moving = s;
+    moving.nodes[1].w = Vec3(0.1, 0.0, 0.0);
+    EXPECT_FALSE(f.beam->stiffness_factor(moving, P, Q));
+  }
 }
 
 TEST(RigidInertia, JacobianBlocksMatchFiniteDifferences) {

@@ -4,7 +4,7 @@
 //   4, 8, 16 elements (measured: 4.0; tip error 2.2e-7 L at 16), at most 10 steps;
 // - path independence: 3, 30 and 300 continuation steps give the same configuration;
 // - first torsion frequency of the non-rotating cantilever, pi/(2L) sqrt(GJ/I_p), 0.01 %;
-// - free-free beam: six rigid-body modes (a near-zero cluster of rank 6, each below 1e-4
+// - free-free beam: six rigid-body modes (a near-zero cluster of rank 6, each below 1e-6
 //   of the first elastic frequency) and the elastic frequencies (beta L)^2 sqrt(EI/(m L^4)),
 //   beta L = 4.73004, 7.85320, within 0.05 %.
 #include <gtest/gtest.h>
@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "analysis/zero_roots.hpp"
 #include "beam_cases.hpp"
 
 using namespace colibri;
@@ -120,6 +121,20 @@ TEST(FreeFree, SixRigidBodyModesAndElasticFrequencies) {
   // the rank of the near-zero cluster's shapes, and bound their size.
   std::vector<const Mode*> rigid, elastic;
   for (const Mode& m : s.modes) (m.frequency < 1e-3 * flap1 ? rigid : elastic).push_back(&m);
+  // The refinement was taken, and its energy form agreed with the assembled K.
+  {
+    NewtonSolver newton(s.rotor->model);
+    const LinearizedSystem sys = linearize(newton.assembler(), s.state);
+    EigenSpec e;
+    e.modes = 16;
+    e.target = 1.0;
+    std::vector<EigenPair> pairs = eigen_pairs(sys, e);
+    const ZeroRootRefinement z = refine_zero_roots(s.rotor->model, s.state, sys, pairs);
+    EXPECT_TRUE(z.applied);
+    EXPECT_EQ(z.rank, 6);
+    std::printf("zero-root cluster: %d roots, rank %d, K forms agree to %.1e max|K_ii|\n",
+                z.cluster, z.rank, z.mismatch);
+  }
   ASSERT_GE(rigid.size(), 6u);
   ASSERT_GE(elastic.size(), 3u);
   Eigen::MatrixXd shapes(s.modes[0].shape_real.size(), 2 * static_cast<Eigen::Index>(rigid.size()));
@@ -127,11 +142,21 @@ TEST(FreeFree, SixRigidBodyModesAndElasticFrequencies) {
     shapes.col(static_cast<Eigen::Index>(2 * i)) = rigid[i]->shape_real.reshaped();
     shapes.col(static_cast<Eigen::Index>(2 * i + 1)) = rigid[i]->shape_imag.reshaped();
   }
+  for (Eigen::Index j = 0; j < shapes.cols(); ++j) {
+    const double norm = shapes.col(j).norm();
+    if (norm > 0.0) shapes.col(j) /= norm;
+  }
   const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(shapes).singularValues();
   int rank = 0;
   for (Eigen::Index i = 0; i < sv.size(); ++i) rank += sv[i] > 1e-6 * sv[0] ? 1 : 0;
   EXPECT_EQ(rank, 6);
-  for (const Mode* m : rigid) EXPECT_LT(m->frequency, 1e-4 * flap1);
+  // Refined from the strain energy (analysis/zero_roots.hpp): measured 1e-13..7e-10;
+  // from the assembled K alone they would be 2e-6..3e-5 (sqrt(eps) w_max).
+  ASSERT_EQ(rigid.size(), 6u);
+  for (const Mode* m : rigid) {
+    std::printf("rigid-body mode: %.3e of flap 1 (%s)\n", m->frequency / flap1, m->label.c_str());
+    EXPECT_LT(m->frequency, 1e-6 * flap1);
+  }
   EXPECT_NEAR(elastic[0]->frequency / flap1 - 1.0, 0.0, 5e-4);
   EXPECT_EQ(elastic[0]->label, "flap");
   EXPECT_NEAR(elastic[1]->frequency / (2.0 * flap1) - 1.0, 0.0, 5e-4);  // lag: sqrt(4) x

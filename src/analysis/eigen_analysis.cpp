@@ -1,5 +1,7 @@
 #include "analysis/eigen_analysis.hpp"
 
+#include "analysis/zero_roots.hpp"
+
 #include <slepceps.h>
 
 #include <Eigen/LU>
@@ -83,7 +85,7 @@ void classify(const RotorModel& rotor, const State& state, const SparseMatrix& M
   const Eigen::Index nn = static_cast<Eigen::Index>(model.nodes().size());
   mode.shape_real = Eigen::MatrixXd::Zero(nn, 6);
   mode.shape_imag = Eigen::MatrixXd::Zero(nn, 6);
-  double max_disp = 0.0;
+  double max_disp = 0.0, max_rot = 0.0;
   for (Eigen::Index i = 0; i < nn; ++i) {
     const int k = model.first_dof(static_cast<int>(i));
     if (k < 0) continue;
@@ -92,6 +94,7 @@ void classify(const RotorModel& rotor, const State& state, const SparseMatrix& M
       mode.shape_imag(i, j) = q[k + j].imag();
     }
     max_disp = std::max(max_disp, q.segment<3>(k).norm());
+    max_rot = std::max(max_rot, q.segment<3>(k + 3).norm());
     const Mat3 Rt = state.nodes[static_cast<size_t>(i)].R.transpose();
     const Eigen::Vector3cd dx = Rt * q.segment<3>(k);
     const Eigen::Vector3cd dphi = Rt * q.segment<3>(k + 3);
@@ -142,9 +145,12 @@ void classify(const RotorModel& rotor, const State& state, const SparseMatrix& M
       }
     }
   }
-  if (max_disp > 0.0) {
-    mode.shape_real /= max_disp;
-    mode.shape_imag /= max_disp;
+  // Unit largest displacement; a mode of rotations only (torsion, a free body's roll about
+  // its axis) has unit largest rotation instead.
+  const double scale = max_disp > 1e-9 * max_rot * model.length_scale() ? max_disp : max_rot;
+  if (scale > 0.0) {
+    mode.shape_real /= scale;
+    mode.shape_imag /= scale;
   }
 }
 
@@ -297,8 +303,12 @@ Mode mode_of(const EigenPair& pair) {
 
 std::vector<Mode> eigen_modes(const RotorModel& rotor, const State& state,
                               const LinearizedSystem& sys, const EigenSpec& options) {
+  std::vector<EigenPair> pairs = eigen_pairs(sys, options);
+  // A free structure's rigid-body roots, from the strain energy instead of the rounding
+  // of the assembled K; their repeated zeros get the purest basis again.
+  if (refine_zero_roots(rotor.model, state, sys, pairs).applied) purify_degenerate(pairs);
   std::vector<Mode> modes;
-  for (const EigenPair& pair : eigen_pairs(sys, options)) {
+  for (const EigenPair& pair : pairs) {
     Mode mode = mode_of(pair);
     classify(rotor, state, sys.M, pair.q, mode);
     modes.push_back(std::move(mode));

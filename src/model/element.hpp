@@ -60,6 +60,21 @@ class Element {
   // Adds the element's kinetic and strain energy and momenta. Elements that store no
   // energy (applied loads) add nothing.
   virtual void add_energy(const State& state, EnergyBalance& balance) const {}
+
+  // The stiffness in factored form dr/dq = P^T Q, with P and Q of stiffness_factor_rows()
+  // x local_dofs(), for an element whose stiffness is exactly that at `state` (an
+  // unstressed structure at rest in a frame at rest: Q maps a motion to its strain
+  // increments times the section stiffness, P to the virtual strains its loads work on).
+  // The eigen analysis refines the near-zero roots of a free structure with it
+  // (analysis/zero_roots.hpp): for a rigid motion P u and Q u are rounding-level strains,
+  // and their product loses nothing, where u^T K u is a difference of large entries.
+  // Returns false where that does not hold (the default: an element whose stiffness is not
+  // a strain stiffness, or a stressed or moving state).
+  virtual int stiffness_factor_rows() const { return 0; }
+  virtual bool stiffness_factor(const State& /*state*/, Eigen::Ref<Eigen::MatrixXd> /*P*/,
+                                Eigen::Ref<Eigen::MatrixXd> /*Q*/) const {
+    return false;
+  }
 };
 
 }  // namespace colibri

@@ -80,6 +80,55 @@ void FiniteVolumeBeam::add_energy(const State& state, EnergyBalance& balance) co
                      balance);
 }
 
+bool FiniteVolumeBeam::stiffness_factor(const State& state, Eigen::Ref<Eigen::MatrixXd> P,
+                                        Eigen::Ref<Eigen::MatrixXd> Q) const {
+  // At rest in a frame at rest the inertia adds no stiffness; unstressed, the internal
+  // loads add no geometric stiffness (the terms of add() proportional to F and M vanish).
+  const HubFrameMotion& f = state.frame;
+  if (!f.omega.isZero(0.0) || !f.omega_dot.isZero(0.0) || !f.acceleration.isZero(0.0))
+    return false;
+  std::array<const NodeState*, 3> n;
+  for (size_t i = 0; i < 3; ++i) {
+    n[i] = &state.nodes[static_cast<size_t>(nodes_[i])];
+    if (!n[i]->v.isZero(0.0) || !n[i]->w.isZero(0.0) || !n[i]->a.isZero(0.0) ||
+        !n[i]->wd.isZero(0.0))
+      return false;
+  }
+  constexpr double kUnstressed = 1e-12;  // strain (curvature times ds/dxi) at rounding level
+  P.setZero();
+  for (int g = 0; g < 2; ++g) {
+    const size_t gi = static_cast<size_t>(g);
+    BeamPointKinematics k;
+    interpolate_beam(n, g == 0 ? -xi_eval : xi_eval, jacobian_[gi], true, k);
+    const Vec3 nu = k.R.transpose() * k.dp_ds - strain0_[gi].head<3>();
+    const Vec3 kappa = k.R.transpose() * k.k - strain0_[gi].tail<3>();
+    if (nu.norm() + jacobian_[gi] * kappa.norm() > kUnstressed) return false;
+    Eigen::Matrix<double, 6, 18> B;
+    B.topRows<3>() = k.d_nu;
+    B.bottomRows<3>() = k.d_kappa;
+    Q.middleRows<6>(6 * g) = stiffness_[gi] * B;
+    // Nodal residual of section loads (F_S, M_S) at the cut (as in add()): the left node
+    // gets -(F, M + arm_l x F), the right one +(F, M + arm_r x F), F = R F_S, M = R M_S.
+    const int left = g, right = g + 1;
+    const Vec3 arm_left = k.p - n[static_cast<size_t>(left)]->x;
+    const Vec3 arm_right = k.p - n[static_cast<size_t>(right)]->x;
+    Eigen::Matrix<double, 18, 6> A = Eigen::Matrix<double, 18, 6>::Zero();
+    A.block<3, 3>(6 * left, 0) = -k.R;
+    A.block<3, 3>(6 * left + 3, 0) = -skew(arm_left) * k.R;
+    A.block<3, 3>(6 * left + 3, 3) = -k.R;
+    A.block<3, 3>(6 * right, 0) = k.R;
+    A.block<3, 3>(6 * right + 3, 0) = skew(arm_right) * k.R;
+    A.block<3, 3>(6 * right + 3, 3) = k.R;
+    P.middleRows<6>(6 * g) = A.transpose();
+  }
+  // Checked against the element's own stiffness, not assumed.
+  Eigen::VectorXd r = Eigen::VectorXd::Zero(18);
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(18, 18);
+  Eigen::Ref<Eigen::MatrixXd> Kref(K);
+  add(state, r, &Kref, JacobianCoefficients{1.0, 0.0, 0.0});
+  return (P.transpose() * Q - K).norm() <= 1e-12 * K.norm();
+}
+
 void FiniteVolumeBeam::add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
                            Eigen::Ref<Eigen::MatrixXd>* J, const JacobianCoefficients& c) const {
   const std::array<const NodeState*, 3> n = {&state.nodes[static_cast<size_t>(nodes_[0])],

@@ -41,6 +41,12 @@ class FiniteVolumeBeam final : public Element {
   // Kinetic energy of the three node volumes; strain energy of the quadratic form whose
   // gradient the finite-volume equations are for a straight linear element (see .cpp).
   void add_energy(const State& state, EnergyBalance& balance) const override;
+  // Unstressed and at rest: K = sum over the two cuts of A_g R_g D_g B_g (A_g: cut loads to
+  // nodal loads with the arms, R_g: section to hub frame, B_g: strain increments), so
+  // Q = [D_a B_a; D_b B_b], P = [(A_a R_a)^T; (A_b R_b)^T]. False when stressed or moving.
+  int stiffness_factor_rows() const override { return 12; }
+  bool stiffness_factor(const State& state, Eigen::Ref<Eigen::MatrixXd> P,
+                        Eigen::Ref<Eigen::MatrixXd> Q) const override;
 
   // Strains (nu, kappa) and internal loads (F, M in H) at evaluation point g (0 or 1).
   struct PointLoads {
