@@ -12,6 +12,7 @@
 #include "allocation_counter.hpp"
 #include "model/assembly.hpp"
 #include "structure/finite_volume_beam.hpp"
+#include "structure/joint.hpp"
 #include "structure/point_load.hpp"
 #include "test_support.hpp"
 
@@ -153,6 +154,95 @@ TEST(FiniteVolumeBeam, StiffnessFactorOfAnUnstressedBeamIsItsStiffness) {
     State moving = s;
     moving.nodes[1].w = Vec3(0.1, 0.0, 0.0);
     EXPECT_FALSE(f.beam->stiffness_factor(moving, P, Q));
+  }
+}
+
+// Two free nodes joined at a point off both, with its multipliers (algebraic scalars).
+struct JointFixture {
+  Model model;
+  const Joint* joint = nullptr;
+  JointFixture(JointKind kind, unsigned seed) {
+    std::mt19937 g(seed);
+    const Vec3 xa = test::random_vec(g, 1.0), xb = test::random_vec(g, 1.0);
+    const Mat3 Ra = exp_so3(test::random_vec(g, 1.0)), Rb = exp_so3(test::random_vec(g, 1.0));
+    Node a, b;
+    a.x0 = xa;
+    a.R0 = Ra;
+    b.x0 = xb;
+    b.R0 = Rb;
+    const int na = model.add_node(a), nb = model.add_node(b);
+    std::array<int, 6> lambda{};
+    for (int i = 0; i < Joint::equations(kind); ++i) {
+      Scalar sc;
+      sc.label = "lambda" + std::to_string(i);
+      sc.algebraic = true;
+      lambda[static_cast<size_t>(i)] = model.add_scalar(sc);
+    }
+    JointProperties p;
+    p.kind = kind;
+    p.point = test::random_vec(g, 1.0);
+    p.axis = test::random_vec(g, 1.0).normalized();
+    p.length = 0.7;
+    if (kind == JointKind::revolute) {
+      p.spring = 3.0;
+      p.damper = 0.8;
+    }
+    p.command_cos = 0.2;
+    p.command_sin = -0.1;
+    p.command_azimuth = 0.5;
+    auto e = std::make_unique<Joint>("joint", na, nb, xa, Ra, xb, Rb, p, lambda);
+    joint = e.get();
+    model.add_element(std::move(e));
+    model.finalize();
+  }
+  State random_state(unsigned seed) const {
+    std::mt19937 g(seed);
+    State s = model.reference_state();
+    for (auto& n : s.nodes) {
+      n.x += test::random_vec(g, 0.1);
+      n.R = retract(n.R, test::random_vec(g, 0.3));
+      n.v = test::random_vec(g, 1.0);
+      n.w = test::random_vec(g, 1.0);
+      n.a = test::random_vec(g, 1.0);
+      n.wd = test::random_vec(g, 1.0);
+    }
+    for (auto& sc : s.scalars) sc.q = test::random_vec(g, 5.0).x();
+    s.frame.azimuth = 1.3;
+    s.frame.omega = Vec3(0.0, 0.0, 2.0);
+    return s;
+  }
+};
+
+TEST(Joint, JacobianBlocksMatchFiniteDifferences) {
+  for (JointKind kind : {JointKind::spherical, JointKind::revolute, JointKind::prescribed}) {
+    for (unsigned seed = 30; seed < 33; ++seed) {
+      JointFixture f(kind, seed);
+      SCOPED_TRACE("kind " + std::to_string(static_cast<int>(kind)) + " seed " +
+                   std::to_string(seed));
+      test::expect_jacobians_match(f.model, f.random_state(seed), 1e-6, 1e-7);
+    }
+  }
+}
+
+TEST(Joint, ReferenceStateSatisfiesTheConstraintsAndConstraintRowsScale) {
+  for (JointKind kind : {JointKind::spherical, JointKind::revolute, JointKind::prescribed}) {
+    JointFixture f(kind, 40);
+    State s = f.model.reference_state();
+    EXPECT_NEAR(f.joint->angle(s), 0.0, 1e-14);
+    s.frame.azimuth = -0.5;  // command theta_c = 0.2 at psi + psi_k = 0
+    const Eigen::VectorXd r = test::local_residual(*f.joint, s);
+    const int m = Joint::equations(kind);
+    // Position-level rows vanish except the prescribed angle row, l (0 - theta_c).
+    for (int i = 0; i < m; ++i)
+      EXPECT_NEAR(r[12 + i], i == 5 ? -0.7 * 0.2 : 0.0, 1e-14) << "row " << i;
+    // constraint_scale multiplies the constraint rows (residual and Jacobian) only.
+    const State t = f.random_state(41);
+    JacobianCoefficients c{1.0, 0.0, 0.0}, c7 = c;
+    c7.constraint_scale = 7.0;
+    const Eigen::MatrixXd J = test::local_jacobian(*f.joint, t, c);
+    const Eigen::MatrixXd J7 = test::local_jacobian(*f.joint, t, c7);
+    EXPECT_LT(relative_error(J7.topRows(12), J.topRows(12)), 1e-15);
+    EXPECT_LT(relative_error(J7.bottomRows(m), 7.0 * J.bottomRows(m)), 1e-15);
   }
 }
 

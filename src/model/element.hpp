@@ -30,6 +30,12 @@ struct JacobianCoefficients {
   double mass = 0.0;
   double scalar_q = -1.0;  // coefficient of dr/dq on scalar columns; < 0: as stiffness
   double scalar_v = -1.0;  // coefficient of dr/dqdot on scalar columns; < 0: as damping
+  // Constraint equations (joints: structure/joint.hpp) are multiplied by constraint_scale:
+  // the time integrator sets 1 / (h^2 beta'), so that its iteration matrix stays well
+  // conditioned as the step shrinks. With acceleration_constraints they are imposed on the
+  // accelerations instead (consistent initial accelerations).
+  double constraint_scale = 1.0;
+  bool acceleration_constraints = false;
   double scalar_value() const { return scalar_q < 0.0 ? stiffness : scalar_q; }
   double scalar_rate() const { return scalar_v < 0.0 ? damping : scalar_v; }
 };

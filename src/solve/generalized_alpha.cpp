@@ -60,6 +60,7 @@ bool GeneralizedAlpha::initialize(State& state, const TimeData& data) {
   JacobianCoefficients c0{0.0, 0.0, 1.0};
   c0.scalar_q = 0.0;
   c0.scalar_v = 1.0;
+  c0.acceleration_constraints = true;  // joints: G vdot = 0, their multipliers solved for
   assembler_.assemble(state, c0, r_, &J_);
   bool algebraic = false;
   if (!lu_.factorize(J_)) {
@@ -162,6 +163,9 @@ bool GeneralizedAlpha::attempt(State& state, double h, const TimeData& data, Ste
   JacobianCoefficients c{h * h * beta_ * scale, h * gamma_ * scale, 1.0};
   c.scalar_q = 1.0;  // trapezoidal rule: d qdot / d q = 2 / h
   c.scalar_v = 2.0 / h;
+  // Joint constraints divided by h^2 beta': the iteration matrix becomes
+  // [M + h^2 beta' K, G^T; G, 0], whose conditioning does not degrade as h shrinks.
+  c.constraint_scale = 1.0 / c.stiffness;
   const double dq_per_dvdot = h * h * beta_ * scale;  // position change per unit dvdot
   double previous = std::numeric_limits<double>::infinity();
   int factored_at = -1;  // iteration of this attempt whose state the matrix was built at

@@ -1,0 +1,234 @@
+#include "structure/joint.hpp"
+
+#include <unsupported/Eigen/AutoDiff>
+#include <cmath>
+
+namespace colibri {
+
+namespace {
+
+constexpr int kDerivatives = 18;  // x_A, phi_A, x_B, phi_B, up to 6 multipliers
+using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, kDerivatives, 1>>;
+template <class T>
+using V3 = Eigen::Matrix<T, 3, 1>;
+
+// R v0 turned by the left perturbation phi (first order: exact for the derivative at 0).
+template <class T>
+V3<T> turn(const Mat3& R, const V3<T>& phi, const Vec3& v0) {
+  const V3<T> v = (R * v0).cast<T>();
+  return v + phi.cross(v);
+}
+
+Vec3 normal_to(const Vec3& e) {
+  const Vec3 trial = std::abs(e.x()) < 0.6 ? Vec3::UnitX() : Vec3::UnitY();
+  return (trial - trial.dot(e) * e).normalized();
+}
+
+// The residual's configuration-dependent part (local layout x_A, phi_A, x_B, phi_B, then
+// the constraint rows), in T = double or AD.
+template <class T>
+struct Configuration {
+  V3<T> xA, phiA, xB, phiB;
+  std::array<T, 6> lambda;
+};
+
+template <class T>
+struct Evaluated {
+  Eigen::Matrix<T, 12, 1> node_rows;  // G^T lambda + spring/damper moments
+  std::array<T, 6> constraint;        // c (position level)
+  T theta;
+};
+
+template <class T>
+Evaluated<T> evaluate_joint(const Joint::Frames& f, const JointProperties& p, const NodeState& A,
+                            const NodeState& B, const Configuration<T>& q, double theta_c) {
+  Evaluated<T> out;
+  out.node_rows.setZero();
+  const int m = Joint::equations(p.kind);
+  const V3<T> ra = turn(A.R, q.phiA, f.a), rb = turn(B.R, q.phiB, f.b);
+  const V3<T> pA = q.xA + ra, pB = q.xB + rb;
+  const V3<T> c1 = pB - pA;
+  const V3<T> l1(q.lambda[0], q.lambda[1], q.lambda[2]);
+  for (int i = 0; i < 3; ++i) out.constraint[static_cast<size_t>(i)] = c1[i];
+  out.node_rows.template segment<3>(0) -= l1;
+  out.node_rows.template segment<3>(3) -= ra.cross(l1);
+  out.node_rows.template segment<3>(6) += l1;
+  out.node_rows.template segment<3>(9) += rb.cross(l1);
+  out.theta = T(0.0);
+  if (m == 3) return out;
+
+  // Second point along the axis: the two components normal to it.
+  const double l = p.length;
+  const V3<T> ra2 = turn(A.R, q.phiA, Vec3(f.a + l * f.eA));
+  const V3<T> rb2 = turn(B.R, q.phiB, Vec3(f.b + l * f.eB));
+  const V3<T> d2 = (q.xB + rb2) - (q.xA + ra2);
+  const std::array<V3<T>, 2> n = {turn(A.R, q.phiA, f.t1A), turn(A.R, q.phiA, f.t2A)};
+  for (int i = 0; i < 2; ++i) {
+    const V3<T>& ni = n[static_cast<size_t>(i)];
+    const T li = q.lambda[static_cast<size_t>(3 + i)];
+    out.constraint[static_cast<size_t>(3 + i)] = ni.dot(d2);
+    out.node_rows.template segment<3>(0) -= li * ni;
+    out.node_rows.template segment<3>(3) += li * (ni.cross(d2) - ra2.cross(ni));
+    out.node_rows.template segment<3>(6) += li * ni;
+    out.node_rows.template segment<3>(9) += li * rb2.cross(ni);
+  }
+
+  // Hinge angle and its gradients with respect to phi_A, phi_B.
+  const V3<T> uA = turn(A.R, q.phiA, f.t1A), uB = turn(B.R, q.phiB, f.t1B);
+  const V3<T> eH = turn(A.R, q.phiA, f.eA);
+  const V3<T> axb = uA.cross(uB);
+  const T s = axb.dot(eH), c = uA.dot(uB);
+  using std::atan2;
+  out.theta = atan2(s, c);
+  const V3<T> sA = uA.cross(uB.cross(eH)) + eH.cross(axb);
+  const V3<T> sB = uB.cross(eH.cross(uA));
+  const T den = s * s + c * c;
+  const V3<T> thetaA = (c * sA - s * axb) / den;
+  const V3<T> thetaB = (c * sB + s * axb) / den;
+  if (m == 6) {
+    const T l6 = q.lambda[5];
+    out.constraint[5] = l * (out.theta - theta_c);
+    out.node_rows.template segment<3>(3) += (l6 * l) * thetaA;
+    out.node_rows.template segment<3>(9) += (l6 * l) * thetaB;
+  }
+  if (p.spring != 0.0 || p.damper != 0.0) {
+    const V3<T> dw = (B.w - A.w).cast<T>();
+    const T moment = p.spring * (out.theta - theta_c) + p.damper * eH.dot(dw);
+    out.node_rows.template segment<3>(3) += moment * thetaA;
+    out.node_rows.template segment<3>(9) += moment * thetaB;
+  }
+  return out;
+}
+
+}  // namespace
+
+Joint::Joint(std::string label, int node_a, int node_b, const Vec3& xa0, const Mat3& Ra0,
+             const Vec3& xb0, const Mat3& Rb0, const JointProperties& properties,
+             const std::array<int, 6>& multipliers)
+    : label_(std::move(label)),
+      node_a_(node_a),
+      node_b_(node_b),
+      props_(properties),
+      multipliers_(multipliers) {
+  f_.a = Ra0.transpose() * (props_.point - xa0);
+  f_.b = Rb0.transpose() * (props_.point - xb0);
+  const Vec3 e = props_.axis.normalized();
+  f_.eA = Ra0.transpose() * e;
+  f_.eB = Rb0.transpose() * e;
+  f_.t1A = normal_to(f_.eA);
+  f_.t2A = f_.eA.cross(f_.t1A);
+  f_.t1B = Rb0.transpose() * (Ra0 * f_.t1A);
+}
+
+double Joint::command(const State& state) const {
+  const double psi = state.frame.azimuth + props_.command_azimuth;
+  return props_.command_cos * std::cos(psi) + props_.command_sin * std::sin(psi);
+}
+
+double Joint::angle(const State& state) const {
+  Configuration<double> q;
+  q.xA = state.nodes[static_cast<size_t>(node_a_)].x;
+  q.xB = state.nodes[static_cast<size_t>(node_b_)].x;
+  q.phiA = q.phiB = Vec3::Zero();
+  q.lambda.fill(0.0);
+  return evaluate_joint(f_, props_, state.nodes[static_cast<size_t>(node_a_)],
+                        state.nodes[static_cast<size_t>(node_b_)], q, command(state))
+      .theta;
+}
+
+void Joint::add_energy(const State& state, EnergyBalance& balance) const {
+  if (props_.kind == JointKind::spherical || props_.spring == 0.0) return;
+  const double d = angle(state) - command(state);
+  balance.strain += 0.5 * props_.spring * d * d;
+}
+
+void Joint::add(const State& state, Eigen::Ref<Eigen::VectorXd> r, Eigen::Ref<Eigen::MatrixXd>* J,
+                const JacobianCoefficients& c) const {
+  const NodeState& A = state.nodes[static_cast<size_t>(node_a_)];
+  const NodeState& B = state.nodes[static_cast<size_t>(node_b_)];
+  const int m = equations(props_.kind);
+  const double theta_c = command(state);
+  const double scale = c.constraint_scale;
+  // The command's second time derivative (acceleration-level angle row).
+  const double psi = state.frame.azimuth + props_.command_azimuth;
+  const double Omega = state.frame.omega.z(), Omega_dot = state.frame.omega_dot.z();
+  const double slope = -props_.command_cos * std::sin(psi) + props_.command_sin * std::cos(psi);
+  const double theta_c_dd = -Omega * Omega * theta_c + Omega_dot * slope;
+
+  Eigen::Matrix<double, 12, 1> vdot;
+  vdot << A.a, A.wd, B.a, B.wd;
+
+  if (J == nullptr) {
+    Configuration<double> q;
+    q.xA = A.x;
+    q.xB = B.x;
+    q.phiA = q.phiB = Vec3::Zero();
+    for (int i = 0; i < 6; ++i)
+      q.lambda[static_cast<size_t>(i)] =
+          i < m ? state.scalars[static_cast<size_t>(multipliers_[static_cast<size_t>(i)])].q : 0.0;
+    const Evaluated<double> e = evaluate_joint(f_, props_, A, B, q, theta_c);
+    r.head<12>() += e.node_rows;
+    if (!c.acceleration_constraints) {
+      for (int i = 0; i < m; ++i) r[12 + i] += scale * e.constraint[static_cast<size_t>(i)];
+      return;
+    }
+    // G vdot needs G: take the derivative path below.
+  }
+
+  Configuration<AD> q;
+  for (int i = 0; i < 3; ++i) {
+    q.xA[i] = AD(A.x[i], kDerivatives, i);
+    q.phiA[i] = AD(0.0, kDerivatives, 3 + i);
+    q.xB[i] = AD(B.x[i], kDerivatives, 6 + i);
+    q.phiB[i] = AD(0.0, kDerivatives, 9 + i);
+  }
+  for (int i = 0; i < 6; ++i) {
+    const double value =
+        i < m ? state.scalars[static_cast<size_t>(multipliers_[static_cast<size_t>(i)])].q : 0.0;
+    q.lambda[static_cast<size_t>(i)] = AD(value, kDerivatives, 12 + i);
+  }
+  const Evaluated<AD> e = evaluate_joint(f_, props_, A, B, q, theta_c);
+  if (J == nullptr) {
+    for (int i = 0; i < m; ++i) {
+      const auto& d = e.constraint[static_cast<size_t>(i)].derivatives();
+      double row = d.head<12>().dot(vdot);
+      if (i == 5) row -= props_.length * theta_c_dd;
+      r[12 + i] += row;
+    }
+    return;
+  }
+  for (int i = 0; i < 12; ++i) r[i] += e.node_rows[i].value();
+  Eigen::Ref<Eigen::MatrixXd>& Jm = *J;
+  const double kq = c.stiffness, kl = c.scalar_value();
+  for (int i = 0; i < 12; ++i) {
+    const auto& d = e.node_rows[i].derivatives();
+    if (kq != 0.0) Jm.block(i, 0, 1, 12) += kq * d.head<12>().transpose();
+    if (kl != 0.0) Jm.block(i, 12, 1, m) += kl * d.segment(12, m).transpose();
+  }
+  for (int i = 0; i < m; ++i) {
+    const auto& d = e.constraint[static_cast<size_t>(i)].derivatives();
+    if (c.acceleration_constraints) {
+      double row = d.head<12>().dot(vdot);
+      if (i == 5) row -= props_.length * theta_c_dd;
+      r[12 + i] += row;
+      if (c.mass != 0.0) Jm.block(12 + i, 0, 1, 12) += c.mass * d.head<12>().transpose();
+    } else {
+      r[12 + i] += scale * e.constraint[static_cast<size_t>(i)].value();
+      if (kq != 0.0) Jm.block(12 + i, 0, 1, 12) += (kq * scale) * d.head<12>().transpose();
+    }
+  }
+  // Damping block: the damper moment c e_H . (w_B - w_A) on the angle's gradients.
+  if (c.damping != 0.0 && props_.damper != 0.0 && m >= 5) {
+    // d theta / d phi_A and d phi_B are the AD angle's derivatives.
+    const auto& dth = e.theta.derivatives();
+    const Vec3 thetaA = dth.segment<3>(3), thetaB = dth.segment<3>(9);
+    const Vec3 eH = A.R * f_.eA;
+    const double k = c.damping * props_.damper;
+    Jm.block<3, 3>(3, 9) += k * thetaA * eH.transpose();
+    Jm.block<3, 3>(3, 3) -= k * thetaA * eH.transpose();
+    Jm.block<3, 3>(9, 9) += k * thetaB * eH.transpose();
+    Jm.block<3, 3>(9, 3) -= k * thetaB * eH.transpose();
+  }
+}
+
+}  // namespace colibri
