@@ -1,5 +1,6 @@
 #include "analysis/eigen_analysis.hpp"
 
+#include "analysis/constraint_reduction.hpp"
 #include "analysis/zero_roots.hpp"
 
 #include <slepceps.h>
@@ -303,7 +304,16 @@ Mode mode_of(const EigenPair& pair) {
 
 std::vector<Mode> eigen_modes(const RotorModel& rotor, const State& state,
                               const LinearizedSystem& sys, const EigenSpec& options) {
-  std::vector<EigenPair> pairs = eigen_pairs(sys, options);
+  std::vector<EigenPair> pairs;
+  if (has_constraints(rotor.model)) {
+    // Joints: the roots of the constrained system, without the multipliers' infinite ones.
+    const SparseMatrix N = constraint_null_space(rotor.model, sys);
+    pairs = eigen_pairs(reduce(sys, N), options);
+    const Eigen::SparseMatrix<std::complex<double>> Nc = N.cast<std::complex<double>>();
+    for (EigenPair& p : pairs) p.q = Nc * p.q;
+  } else {
+    pairs = eigen_pairs(sys, options);
+  }
   // A free structure's rigid-body roots, from the strain energy instead of the rounding
   // of the assembled K; their repeated zeros get the purest basis again.
   if (refine_zero_roots(rotor.model, state, sys, pairs).applied) purify_degenerate(pairs);

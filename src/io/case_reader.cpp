@@ -62,8 +62,10 @@ const std::vector<std::string> kRigidBladeKeys = {
     "damper_law",   "damper_knee_rate", "damper_post_knee"};
 const std::vector<std::string> kBladeChangeKeys = {"blade", "damper", "spring"};
 const std::vector<std::string> kHubKeys = {"mass", "stiffness", "damping"};
-const std::vector<std::string> kBladeKeys = {"length",         "elements",      "root",
-                                             "curvature_flap", "curvature_lag", "sections"};
+const std::vector<std::string> kBladeKeys = {"length",        "elements", "root",
+                                             "curvature_flap", "curvature_lag", "sections",
+                                             "hinges"};
+const std::vector<std::string> kHingeKeys = {"type", "station", "spring", "damper", "control"};
 const std::vector<std::string> kEngineeringKeys = {
     "EA", "GA_lag", "GA_flap", "GJ", "EI_flap", "EI_lag", "elastic_axis", "shear_centre"};
 const std::vector<std::string> kSectionKeys = {
@@ -468,6 +470,45 @@ BladeSpec read_blade(const Value& value) {
   b.root = m.choice("root", "clamped", {"clamped", "free"});
   b.curvature_flap = m.number("curvature_flap", 0.0, finite(), "1/m");
   b.curvature_lag = m.number("curvature_lag", 0.0, finite(), "1/m");
+
+  if (m.has("hinges")) {
+    const double boundary = b.length / b.elements;  // element length: hinges sit between elements
+    for (const Value& entry :
+         m.at("hinges").list("a list of hinge maps (" + map_with_keys(kHingeKeys) + ")", 1)) {
+      const MapReader h(entry, kHingeKeys);
+      HingeSpec hinge;
+      hinge.type = h.choice("type", {"flap", "lag", "pitch"});
+      hinge.station = h.number("station", 0.0, Range{0.0, b.length, false, true}, "m");
+      const double k = std::round(hinge.station / boundary);
+      if (std::abs(hinge.station - k * boundary) > kStationTolerance * b.length)
+        h.at("station").wrong(
+            "a station at an element boundary, a multiple of length / elements = " +
+            format(boundary) + " m (nearest: " + format(std::floor(hinge.station / boundary) * boundary) +
+            " or " + format(std::ceil(hinge.station / boundary) * boundary) + " m)");
+      hinge.station = k * boundary;
+      if (!b.hinges.empty() && hinge.station < b.hinges.back().station)
+        h.at("station").wrong("a station >= " + format(b.hinges.back().station) +
+                              " m, the previous hinge's (hinges are listed root to tip)");
+      hinge.spring = h.number("spring", 0.0, non_negative(), "N m/rad");
+      hinge.damper = h.number("damper", 0.0, non_negative(), "N m s/rad");
+      if (hinge.type == "pitch") {
+        hinge.control = h.choice("control", "link", {"link", "prescribed"});
+        if (hinge.control == "link" && !(hinge.spring > 0.0))
+          h.self().fail("a pitch hinge with control 'link' needs its pitch-link (control "
+                        "system) stiffness: give spring > 0 [N m/rad], or control: prescribed");
+        if (hinge.control == "prescribed" && (h.has("spring") || h.has("damper")))
+          h.at(h.has("spring") ? "spring" : "damper")
+              .fail("a prescribed pitch hinge follows the controls rigidly; expected no "
+                    "spring or damper with control: prescribed");
+      } else if (h.has("control")) {
+        h.at("control").fail("control applies to pitch hinges only; expected it with type pitch");
+      }
+      hinge.line = entry.line;
+      b.hinges.push_back(hinge);
+    }
+    if (b.root != "clamped")
+      m.at("hinges").fail("hinges join the blade to its clamped root; expected root: clamped");
+  }
 
   const std::vector<Value> entries =
       m.get("sections", "a list of section maps").list("a list of at least one section map", 1);
@@ -1045,9 +1086,13 @@ CaseSpec read_case(const std::string& path) {
     const MapReader r(m.at("rotor"), kRotorKeys);
     for (const char* key : {"cyclic_cos_deg", "cyclic_sin_deg"}) {
       if (!r.has(key)) continue;
-      if (!c.rotor.rigid_blade.enabled || !m.has("aerodynamics"))
-        r.at(key).fail("cyclic pitch acts on the aerodynamic sections of rigid blades (so far); "
-                       "expected it with a rigid_blade and an aerodynamics section");
+      if (!c.rotor.rigid_blade.enabled && !c.rotor.blade.has_pitch_hinge())
+        r.at(key).fail("cyclic pitch acts through a pitch hinge of elastic blades, or on the "
+                       "aerodynamic sections of rigid blades; expected a blade hinge of type "
+                       "pitch, or a rigid_blade with an aerodynamics section");
+      if (c.rotor.rigid_blade.enabled && !m.has("aerodynamics"))
+        r.at(key).fail("cyclic pitch acts on the aerodynamic sections of rigid blades; "
+                       "expected an aerodynamics section");
       if (c.analysis != "march")
         r.at(key).fail("cyclic pitch makes the rotor periodic in every frame (no equilibrium "
                        "or eigen analysis is right for it: trim and Floquet analysis are not "

@@ -29,6 +29,18 @@ struct SectionSpec {
   int line = 0;        // line in the case file, for error messages
 };
 
+// A hinge of an elastic blade (articulated and pitch-bearing blades), at an element
+// boundary: the blade is split there and its two parts joined by a revolute joint.
+struct HingeSpec {
+  std::string type = "flap";  // flap | lag | pitch
+  double station = 0.0;       // span station from the blade root [m]
+  double spring = 0.0;        // about the hinge axis [N m/rad]; pitch: pitch-link stiffness
+  double damper = 0.0;        // about the hinge axis [N m s/rad]
+  // pitch: "link" (spring towards the swashplate command) or "prescribed" (rigid controls).
+  std::string control = "link";
+  int line = 0;
+};
+
 struct BladeSpec {
   double length = 0.0;                // reference-line length [m]
   int elements = 0;                   // number of three-node finite-volume beam elements
@@ -36,6 +48,12 @@ struct BladeSpec {
   double curvature_flap = 0.0;        // initial curvature of the reference line about axis 2 [1/m]
   double curvature_lag = 0.0;         // initial curvature about axis 3 [1/m]
   std::string root = "clamped";       // "clamped" or "free" (free-free beam)
+  std::vector<HingeSpec> hinges;      // root to tip (articulated blades); none: hingeless
+  bool has_pitch_hinge() const {
+    for (const HingeSpec& h : hinges)
+      if (h.type == "pitch") return true;
+    return false;
+  }
 };
 
 // A rigid blade on a hinge (instead of an elastic blade): a uniform rod from the hinge

@@ -11,6 +11,7 @@
 #include "math/rotation.hpp"
 #include "structure/finite_volume_beam.hpp"
 #include "structure/hinged_rigid_blade.hpp"
+#include "structure/joint.hpp"
 #include "structure/point_load.hpp"
 #include "structure/spanwise_sections.hpp"
 
@@ -351,6 +352,50 @@ std::unique_ptr<RotorModel> build_rigid_rotor(const CaseSpec& spec) {
   return rotor;
 }
 
+// Joins node `parent` to its coincident copy `child` by the revolute joint of a blade hinge
+// (multipliers: algebraic scalars in N) and returns the child. Axes in the blade's unpitched
+// line frame F_L at the station: flap about -y (flap up positive), lag about +z (lead
+// positive), pitch about the span axis x (nose up positive).
+int add_hinge(const CaseSpec& spec, const HingeSpec& hinge, int k, double azimuth,
+              const Mat3& F_L, const Vec3& x0, const Mat3& R0, int parent, int child,
+              RotorModel& rotor, BladeNodes& bn) {
+  JointProperties p;
+  p.kind = hinge.type == "pitch" && hinge.control == "prescribed" ? JointKind::prescribed
+                                                                  : JointKind::revolute;
+  p.point = x0;
+  p.axis = hinge.type == "flap"  ? Vec3(-F_L.col(1))
+           : hinge.type == "lag" ? Vec3(F_L.col(2))
+                                 : Vec3(F_L.col(0));
+  p.length = std::max(0.1 * spec.rotor.blade.length, 1e-3);
+  p.spring = hinge.spring;
+  p.damper = hinge.damper;
+  if (hinge.type == "pitch") {
+    // The collective is in the blade's reference geometry; the controls add the cyclic.
+    p.command_cos = spec.rotor.cyclic_cos;
+    p.command_sin = spec.rotor.cyclic_sin;
+    p.command_azimuth = azimuth;
+  }
+  // Reactions count in Newton's tests relative to a force that 1e-6 strain of the stiffest
+  // section carries (at least 1 N).
+  double ea = 0.0;
+  for (const SectionSpec& sec : spec.rotor.blade.sections) ea = std::max(ea, sec.stiffness(0, 0));
+  const std::string name = "blade" + std::to_string(k + 1) + "." + hinge.type + "_hinge";
+  std::array<int, 6> lambda{};
+  for (int i = 0; i < Joint::equations(p.kind); ++i) {
+    Scalar sc;
+    sc.label = name + ".reaction" + std::to_string(i + 1);
+    sc.scale = std::max(1.0, 1e-6 * ea);
+    sc.unit = "N";
+    sc.algebraic = true;
+    lambda[static_cast<size_t>(i)] = rotor.model.add_scalar(sc);
+  }
+  auto joint = std::make_unique<Joint>(name, parent, child, x0, R0, x0, R0, p, lambda);
+  bn.hinges.push_back(joint.get());
+  bn.hinge_types.push_back(hinge.type);
+  rotor.model.add_element(std::move(joint));
+  return child;
+}
+
 std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
   if (spec.rotor.rigid_blade.enabled) return build_rigid_rotor(spec);
   auto rotor = std::make_unique<RotorModel>();
@@ -379,6 +424,12 @@ std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
     const Mat3& RB = bn.root_frame;
     std::vector<Vec3> x_B;
     std::vector<Mat3> R_B;
+    // A hinge splits the blade at its station: the inboard part ends on node_in[i], then
+    // one coincident node per hinge, each joined to the previous one; the outboard part
+    // starts on node_out[i].
+    std::vector<int> node_in, node_out;
+    const Mat3 R_unpitched =
+        exp_so3(azimuth * Vec3::UnitZ()) * exp_so3(-spec.rotor.precone * Vec3::UnitY());
     for (int i = 0; i <= 2 * ne; ++i) {
       const double s = i * h;
       x_B.push_back(ref.position(s));
@@ -388,7 +439,19 @@ std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
       node.x0 = root + RB * x_B.back();
       node.R0 = RB * R_B.back();
       node.clamped = (i == 0 && blade.root == "clamped");
-      bn.nodes.push_back(rotor->model.add_node(node));
+      node_in.push_back(rotor->model.add_node(node));
+      int last = node_in.back();
+      for (const HingeSpec& hinge : blade.hinges) {
+        if (std::lround(hinge.station / h) != i) continue;
+        Node child = node;
+        child.label += "." + hinge.type;
+        child.clamped = false;
+        const int next = rotor->model.add_node(child);
+        last = add_hinge(spec, hinge, k, azimuth, R_unpitched * ref.line_frame(s), node.x0,
+                         node.R0, last, next, *rotor, bn);
+      }
+      node_out.push_back(last);
+      bn.nodes.push_back(last);
       bn.span.push_back(s);
     }
     for (int e = 0; e < ne; ++e) {
@@ -397,7 +460,7 @@ std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
       std::array<Vec3, 3> x0;
       std::array<Mat3, 3> R0;
       for (int j = 0; j < 3; ++j) {
-        nodes[j] = bn.nodes[i0 + j];
+        nodes[j] = j == 0 ? node_out[i0] : node_in[i0 + j];
         x0[j] = rotor->model.nodes()[nodes[j]].x0;
         R0[j] = rotor->model.nodes()[nodes[j]].R0;
       }

@@ -10,6 +10,7 @@
 
 #include <cmath>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include "aero/rigid_blade_aerodynamics.hpp"
@@ -18,6 +19,8 @@
 #include "model/model.hpp"
 
 namespace colibri {
+
+class Joint;
 
 struct BladeNodes {
   Mat3 root_frame = Mat3::Identity();  // R_B
@@ -28,6 +31,9 @@ struct BladeNodes {
   // as a stick of `length` from the hinge (the uniform rod's, or 3 I / (2 S)).
   Vec3 r_hat = Vec3::UnitX(), hinge_axis = Vec3::UnitZ();
   double hinge_offset = 0.0, length = 0.0;
+  // Elastic blade hinges (rotor.blade.hinges), root to tip, and their types.
+  std::vector<const Joint*> hinges;
+  std::vector<std::string> hinge_types;
 };
 
 struct RotorModel {
