@@ -1,0 +1,241 @@
+// Elastic blades on hinges (rotor.blade.hinges: revolute joints with Lagrange multipliers):
+// - an articulated stiff blade (flap and lag hinges at offset e) flaps and lags at the rigid
+//   blade's closed form, nu_beta^2 = 1 + 3e/(2(R - e)), nu_zeta^2 = 3e/(2(R - e)), within
+//   2e-5 for e/R = 0.01..0.3 (tests/data/rigid_blade_hinge_offset_closed_form.csv; measured
+//   4.7e-6, the blade's flexibility and the table's 6 decimals);
+// - a hinge spring adds K / I to nu^2, a lag damper gives Re s = -C / (2 I);
+// - a pitch bearing's pitch-link stiffness acts in series with the blade's torsion;
+// - prescribed pitch follows the swashplate (theta_1c, theta_1s) through a time march;
+// - the free flap vibration of the hinged blade in a time march has the eigen frequency;
+// - the iteration matrix of the time integrator stays conditioned as h shrinks (the
+//   constraint rows scaled by 1 / (h^2 beta')): measured 3e3 -> 2.7e2 for h = 1e-2 -> 1e-5,
+//   where unscaled it degrades as h^-2 (1.2e8 -> 6.4e12).
+#include <gtest/gtest.h>
+
+#include <Eigen/SVD>
+#include <cmath>
+#include <cstdio>
+
+#include "beam_cases.hpp"
+#include "io/reference_table.hpp"
+#include "model/assembly.hpp"
+#include "solve/generalized_alpha.hpp"
+#include "structure/joint.hpp"
+
+using namespace colibri;
+
+namespace {
+
+constexpr double kRadius = 10.0, kMass = 10.0, kOmega = 10.0;
+
+// A stiff uniform blade of radius kRadius with its root (and hinges) at e R.
+CaseSpec hinged_case(double e_over_R, const std::vector<HingeSpec>& hinges, int elements = 8) {
+  test::UniformBeam b;
+  b.length = kRadius * (1.0 - e_over_R);
+  b.mass = kMass;
+  b.EA = b.GA = 1e11;
+  b.EI_flap = b.EI_lag = 1e9;
+  b.GJ = 1e8;
+  b.inertia_polar = 1e-3;
+  b.elements = elements;
+  CaseSpec spec = test::uniform_case(b);
+  spec.rotor.hub_radius = e_over_R * kRadius;
+  spec.rotor.blade.hinges = hinges;
+  return spec;
+}
+
+HingeSpec hinge(const std::string& type, double spring = 0.0, double damper = 0.0) {
+  HingeSpec h;
+  h.type = type;
+  h.spring = spring;
+  h.damper = damper;
+  return h;
+}
+
+const Mode* first(const std::vector<Mode>& modes, const std::string& label) {
+  for (const Mode& m : modes)
+    if (m.label == label) return &m;
+  return nullptr;
+}
+
+}  // namespace
+
+TEST(ArticulatedBlade, FlapAndLagFrequenciesMatchTheRigidBladeClosedForm) {
+  const auto table = read_reference_table("tests/data/rigid_blade_hinge_offset_closed_form.csv");
+  ASSERT_GE(table.size(), 10u);
+  double worst = 0.0;
+  for (const std::vector<double>& row : table) {
+    const double e = row[0];
+    if (e == 0.0 || e > 0.3) continue;
+    const test::Solved s =
+        test::solve(hinged_case(e, {hinge("flap"), hinge("lag")}), kOmega, 4, 1.0);
+    ASSERT_TRUE(s.status.converged) << s.status.message;
+    const Mode* flap = first(s.modes, "flap");
+    const Mode* lag = first(s.modes, "lag");
+    ASSERT_NE(flap, nullptr);
+    ASSERT_NE(lag, nullptr);
+    const double nu_f = flap->frequency / kOmega, nu_l = lag->frequency / kOmega;
+    EXPECT_NEAR(nu_f / std::sqrt(1.0 + 1.5 * e / (1.0 - e)), 1.0, 2e-5) << "e/R = " << e;
+    EXPECT_NEAR(nu_l / std::sqrt(1.5 * e / (1.0 - e)), 1.0, 2e-5) << "e/R = " << e;
+    EXPECT_NEAR(nu_f, row[1], 2e-5 * row[1]) << "e/R = " << e;
+    EXPECT_NEAR(nu_l, row[3], 2e-5 * row[3]) << "e/R = " << e;
+    EXPECT_LT(std::abs(flap->damping_ratio), 1e-8);
+    worst = std::max({worst, std::abs(nu_f / row[1] - 1.0), std::abs(nu_l / row[3] - 1.0)});
+  }
+  std::printf("articulated stiff blade vs rigid closed form: largest relative error %.2e\n",
+              worst);
+}
+
+TEST(ArticulatedBlade, HingeSpringAndLagDamper) {
+  const double e = 0.05, L = kRadius * (1.0 - e);
+  const double I = kMass * L * L * L / 3.0, S = kMass * L * L / 2.0;
+  const double K = 0.3 * I * kOmega * kOmega, C = 0.1 * I * kOmega;
+  const test::Solved s =
+      test::solve(hinged_case(e, {hinge("flap", K), hinge("lag", 0.0, C)}), kOmega, 4, 1.0);
+  ASSERT_TRUE(s.status.converged) << s.status.message;
+  const Mode* flap = first(s.modes, "flap");
+  const Mode* lag = first(s.modes, "lag");
+  ASSERT_NE(flap, nullptr);
+  ASSERT_NE(lag, nullptr);
+  const double nu_f2 = 1.0 + e * kRadius * S / I + K / (I * kOmega * kOmega);
+  EXPECT_NEAR(flap->frequency / (kOmega * std::sqrt(nu_f2)), 1.0, 2e-4);
+  // Lag: I s^2 + C s + e R S Omega^2 = 0.
+  const double w2 = e * kRadius * S * kOmega * kOmega / I;
+  EXPECT_NEAR(lag->real / (-C / (2.0 * I)), 1.0, 2e-4);
+  EXPECT_NEAR(lag->imag / std::sqrt(w2 - C * C / (4.0 * I * I)), 1.0, 2e-4);
+}
+
+TEST(PitchBearing, PitchLinkStiffnessActsInSeriesWithTorsion) {
+  // Non-rotating, a tip moment M about the span: tip twist M / k + M L / GJ.
+  const double k = 2e5, M = 50.0;
+  CaseSpec spec = hinged_case(0.1, {hinge("pitch", k)});
+  LoadSpec load;
+  load.r = spec.rotor.blade.length;
+  load.moment = Vec3(M, 0.0, 0.0);
+  spec.loads.push_back(load);
+  const test::Solved s = test::solve(spec, 0.0, 0);
+  ASSERT_TRUE(s.status.converged) << s.status.message;
+  const BladeNodes& blade = s.rotor->blades[0];
+  const Mat3 R = s.state.nodes[static_cast<size_t>(blade.nodes.back())].R *
+                 s.rotor->model.nodes()[static_cast<size_t>(blade.nodes.back())].R0.transpose();
+  const double twist = std::atan2(R(2, 1), R(1, 1));
+  const double expected = M / k + M * spec.rotor.blade.length / 1e8;
+  EXPECT_NEAR(twist / expected, 1.0, 1e-6);
+  ASSERT_EQ(blade.hinges.size(), 1u);
+  EXPECT_NEAR(blade.hinges[0]->angle(s.state) / (M / k), 1.0, 1e-6);
+}
+
+TEST(PitchBearing, PrescribedPitchFollowsTheSwashplateInAMarch) {
+  HingeSpec pitch = hinge("pitch");
+  pitch.control = "prescribed";
+  CaseSpec spec = hinged_case(0.1, {hinge("flap"), pitch}, 4);
+  spec.rotor.cyclic_cos = 2.0 * M_PI / 180.0;
+  spec.rotor.cyclic_sin = 1.0 * M_PI / 180.0;
+  test::Solved s = test::solve(spec, kOmega, 0);
+  ASSERT_TRUE(s.status.converged) << s.status.message;
+  GeneralizedAlphaOptions opt;
+  GeneralizedAlpha integrator(s.rotor->model, opt);
+  TimeData data;
+  const RotorModel& rotor = *s.rotor;
+  data.frame = [&rotor](double t) { return hub_motion(rotor, kOmega, kOmega * t); };
+  data.load_factor = [](double) { return 1.0; };
+  State state = s.state;
+  ASSERT_TRUE(integrator.initialize(state, data));
+  const Joint& bearing = *rotor.blades[0].hinges[1];
+  double worst = 0.0;
+  for (int n = 0; n < 200; ++n) {
+    const StepStatus st = integrator.step(state, 2.0 * M_PI / kOmega / 100.0, data);
+    ASSERT_TRUE(st.converged) << st.message;
+    const double psi = state.frame.azimuth;
+    const double theta = spec.rotor.cyclic_cos * std::cos(psi) + spec.rotor.cyclic_sin * std::sin(psi);
+    worst = std::max(worst, std::abs(bearing.angle(state) - theta));
+  }
+  EXPECT_LT(worst, 1e-9) << "largest pitch error over two revolutions [rad]";
+}
+
+TEST(ArticulatedBlade, FreeFlapVibrationInAMarchHasTheEigenFrequency) {
+  const test::Solved s = test::solve(hinged_case(0.05, {hinge("flap")}, 4), kOmega, 3, 1.0);
+  ASSERT_TRUE(s.status.converged) << s.status.message;
+  const Mode* flap = first(s.modes, "flap");
+  ASSERT_NE(flap, nullptr);
+  const Model& model = s.rotor->model;
+  const int tip = s.rotor->blades[0].nodes.back();
+  // Start on the mode (real, phase-aligned), 1 mm at the tip.
+  const std::complex<double> phase(flap->shape_real(tip, 2), flap->shape_imag(tip, 2));
+  Eigen::VectorXd dq = Eigen::VectorXd::Zero(model.dof_count());
+  for (size_t i = 0; i < model.nodes().size(); ++i) {
+    const int k = model.first_dof(static_cast<int>(i));
+    if (k < 0) continue;
+    for (int j = 0; j < 6; ++j)
+      dq[k + j] = 1e-3 * (std::complex<double>(flap->shape_real(static_cast<Eigen::Index>(i), j),
+                                               flap->shape_imag(static_cast<Eigen::Index>(i), j)) /
+                          phase)
+                             .real();
+  }
+  State state = s.state;
+  const double z0 = state.nodes[static_cast<size_t>(tip)].x.z();
+  model.retract(state, dq);
+  GeneralizedAlphaOptions opt;
+  opt.rho_inf = 1.0;
+  GeneralizedAlpha integrator(model, opt);
+  TimeData data;
+  const RotorModel& rotor = *s.rotor;
+  data.frame = [&rotor](double) { return hub_motion(rotor, kOmega); };
+  data.load_factor = [](double) { return 0.0; };
+  ASSERT_TRUE(integrator.initialize(state, data));
+  const double h = 2.0 * M_PI / flap->frequency / 400.0;
+  std::vector<double> crossings;
+  double prev = state.nodes[static_cast<size_t>(tip)].x.z() - z0, t_prev = 0.0;
+  for (int n = 0; n < 2400; ++n) {
+    const StepStatus st = integrator.step(state, h, data);
+    ASSERT_TRUE(st.converged) << st.message;
+    const double w = state.nodes[static_cast<size_t>(tip)].x.z() - z0;
+    if ((prev < 0.0) != (w < 0.0)) crossings.push_back(t_prev + h * prev / (prev - w));
+    prev = w;
+    t_prev = state.time;
+  }
+  ASSERT_GE(crossings.size(), 8u);
+  const double measured = M_PI * (crossings.size() - 1) / (crossings.back() - crossings.front());
+  EXPECT_NEAR(measured / flap->frequency - 1.0, 0.0, 1e-4)
+      << "eigen " << flap->frequency << " rad/s, time response " << measured << " rad/s";
+}
+
+TEST(GeneralizedAlpha, ConstraintScalingKeepsTheIterationMatrixConditioned) {
+  // A soft blade on one flap hinge: every node has mass, nothing else stiffens the matrix.
+  test::UniformBeam b;
+  b.length = 5.0;
+  b.mass = 10.0;
+  b.EA = b.GA = 1e6;
+  b.EI_flap = b.EI_lag = b.GJ = 1e4;
+  b.inertia_polar = b.inertia_flap = b.inertia_lag = 0.1;
+  b.elements = 2;
+  CaseSpec spec = test::uniform_case(b);
+  spec.rotor.hub_radius = 0.5;
+  spec.rotor.blade.hinges = {hinge("flap")};
+  const test::Solved s = test::solve(spec, kOmega, 0);
+  ASSERT_TRUE(s.status.converged) << s.status.message;
+  Assembler assembler(s.rotor->model);
+  SparseMatrix J = assembler.pattern();
+  Eigen::VectorXd r(J.rows());
+  State state = s.state;
+  state.frame = hub_motion(*s.rotor, kOmega);
+  std::vector<double> scaled, unscaled;
+  for (double h : {1e-2, 1e-3, 1e-4, 1e-5}) {
+    for (bool scale : {true, false}) {
+      // The integrator's coefficients at rho_inf = 1 (beta' = 1/4, gamma' = 1/2).
+      JacobianCoefficients c{0.25 * h * h, 0.5 * h, 1.0};
+      c.scalar_q = 1.0;
+      c.scalar_v = 2.0 / h;
+      c.constraint_scale = scale ? 1.0 / c.stiffness : 1.0;
+      assembler.assemble(state, c, r, &J);
+      const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(Eigen::MatrixXd(J)).singularValues();
+      (scale ? scaled : unscaled).push_back(sv[0] / sv[sv.size() - 1]);
+    }
+  }
+  std::printf("iteration matrix condition, h = 1e-2..1e-5: scaled %.2e %.2e %.2e %.2e, "
+              "unscaled %.2e %.2e %.2e %.2e\n",
+              scaled[0], scaled[1], scaled[2], scaled[3], unscaled[0], unscaled[1], unscaled[2],
+              unscaled[3]);
+  EXPECT_LT(scaled[3] / scaled[0], 10.0);
+  EXPECT_GT(unscaled[3] / unscaled[0], 1e4);
+}
