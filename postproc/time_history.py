@@ -83,7 +83,10 @@ def main(argv=None):
     else:
         x, xlabel = time, "time [s]"
 
-    rows = 4 if aero else 3
+    # Elastic blades on hinges: the blade's hinge angles (labels bladeK.<type>_hinge.angle).
+    hinge_cols = [] if rigid else [j for j, label in enumerate(labels)
+                                   if label.startswith(f"blade{k + 1}.") and label.endswith(".angle")]
+    rows = 3 + (1 if aero else 0) + (1 if hinge_cols else 0)
     fig, axes = plt.subplots(rows, 1, sharex=True, figsize=(8, 3 * rows), constrained_layout=True)
     ax = axes[0]
     ax.plot(x, tip[:, k, 1], color="tab:red", label="lead-lag $u_y$")
@@ -110,6 +113,12 @@ def main(argv=None):
     if aero:  # rotor thrust (aerodynamics)
         axes[3].plot(x, thrust / 1e3, color="tab:green")
         axes[3].set_ylabel("rotor thrust [kN]")
+    if hinge_cols:
+        ax = axes[-1]
+        for j in hinge_cols:
+            ax.plot(x, np.degrees(coords[:, j]), label=labels[j].split(".")[1].replace("_", " "))
+        ax.set_ylabel("hinge angles [deg]")
+        ax.legend(loc="best", fontsize="small")
     axes[-1].set_xlabel(xlabel)
     for ax in axes:
         ax.grid(True, alpha=0.3)

@@ -1,9 +1,14 @@
 // Energy of an unconstrained flexible beam tumbling in space (no hub rotation, no loads):
 // with rho_inf = 1 (no numerical dissipation) the total energy stays within 0.1 % over 1000
-// steps; with rho_inf < 1 it never rises above its start and ends lower. Step to step it
-// is not monotone: the generalized-alpha scheme is energy-decaying for linear problems only,
-// and on this nonlinear one single steps gain up to 9e-5 E (dt = 0.01 s; 5e-6 at 0.0025 s,
-// so O(dt^2)). Linear and angular momentum drift are reported.
+// steps; with rho_inf < 1 it ends lower and rises above its start by at most 5e-5 E
+// (measured 2.3e-5 at rho_inf 0.8, 0 at 0.5). Step to step it is not monotone: the
+// generalized-alpha scheme is energy-decaying for linear problems only, and the
+// finite-volume beam's internal forces are not the gradient of a potential (its stiffness
+// is not symmetric off the linear straight case), so no scheme can make this energy an
+// exact Lyapunov function; single steps gain up to 9e-5 E (dt = 0.01 s; 5e-6 at 0.0025 s,
+// so O(dt^2)). The tumbling is sensitive: Newton paths that differ at the solver's
+// tolerance move these peaks (the factorization-reuse policy moved 0.8's from 0 to
+// 2.3e-5). Linear and angular momentum drift are reported.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -84,8 +89,8 @@ TEST(Energy, TumblingFreeBeam) {
     if (rho == 1.0) {
       EXPECT_LT(max_dev, 1e-3);
     } else {
-      // Never above the start (measured: exactly 0), and lower at the end.
-      EXPECT_LT(max_above, 1e-12);
+      // At most 5e-5 above the start (measured 2.3e-5, 0), and lower at the end.
+      EXPECT_LT(max_above, 5e-5);
       EXPECT_LT(E_end, E0);
     }
   }

@@ -118,14 +118,16 @@ void RigidBladeAerodynamics::add(const State& state, Eigen::Ref<Eigen::VectorXd>
     dT_rate += st.weight * z.dot(sf.d_rate);
     dT_inflow += st.weight * z.dot(sf.d_inflow);
   }
-  r[0] -= Q;
-  if (inflow_state_ >= 0) r[1] -= T;
+  // Aerodynamic loads are applied loads: they scale with the load factor (continuation).
+  const double lf = state.load_factor;
+  r[0] -= lf * Q;
+  if (inflow_state_ >= 0) r[1] -= lf * T;
   if (!J) return;
-  (*J)(0, 0) -= c.stiffness * dQ_beta + c.damping * dQ_rate;
+  (*J)(0, 0) -= lf * (c.stiffness * dQ_beta + c.damping * dQ_rate);
   if (inflow_state_ < 0) return;
-  (*J)(0, 1) -= c.scalar_value() * dQ_inflow;
-  (*J)(1, 0) -= c.stiffness * dT_beta + c.damping * dT_rate;
-  (*J)(1, 1) -= c.scalar_value() * dT_inflow;
+  (*J)(0, 1) -= lf * c.scalar_value() * dQ_inflow;
+  (*J)(1, 0) -= lf * (c.stiffness * dT_beta + c.damping * dT_rate);
+  (*J)(1, 1) -= lf * c.scalar_value() * dT_inflow;
 }
 
 void RigidBladeAerodynamics::loads(const State& state, double& thrust, double& torque) const {

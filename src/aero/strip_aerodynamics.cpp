@@ -281,6 +281,8 @@ void StripAerodynamics::add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
   const bool lin = J != nullptr;
   const InflowField f = inflow_field(env, state, inflow_states_);
   const int m = f.count;
+  // Aerodynamic loads are applied loads: they scale with the load factor (continuation).
+  const double lf = state.load_factor;
   StationEval e;
   for (const AeroStation& st : stations_) {
     double dg_dv = 1.0;
@@ -312,9 +314,9 @@ void StripAerodynamics::add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
     const int j = st.owner;
     const Vec3 arm = e.p - n[static_cast<size_t>(j)]->x;
     const double thrust = nz.dot(e.force);
-    r.segment<3>(6 * j) -= e.force;
-    r.segment<3>(6 * j + 3) -= e.moment + arm.cross(e.force);
-    for (int s = 0; s < m; ++s) r[18 + s] -= thrust * w[static_cast<size_t>(s)];
+    r.segment<3>(6 * j) -= lf * e.force;
+    r.segment<3>(6 * j + 3) -= lf * (e.moment + arm.cross(e.force));
+    for (int s = 0; s < m; ++s) r[18 + s] -= lf * thrust * w[static_cast<size_t>(s)];
     if (!lin) continue;
 
     // Loads' dependence on the inflow, v_i: d(F, M)/d v_i = d_u (-n).
@@ -341,7 +343,7 @@ void StripAerodynamics::add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
     Bv.topRows<3>() = Lv.topRows<3>();
     Bv.bottomRows<3>() = Lv.bottomRows<3>();
     Bv.bottomRows<3>().noalias() += armx * Lv.topRows<3>();
-    J->block<6, 18>(6 * j, 0) -= c.stiffness * Bq + c.damping * Bv;
+    J->block<6, 18>(6 * j, 0) -= (lf * c.stiffness) * Bq + (lf * c.damping) * Bv;
     if (m == 0) continue;
     Vec6 Bs;
     Bs.head<3>() = d_vi.head<3>();
@@ -352,13 +354,14 @@ void StripAerodynamics::add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
     for (int s = 0; s < m; ++s) {
       const size_t ss = static_cast<size_t>(s);
       // Columns of the inflow states: v_i = sum q_k phi_k.
-      J->block<6, 1>(6 * j, 18 + s) -= c.scalar_value() * phi[ss] * Bs;
+      J->block<6, 1>(6 * j, 18 + s) -= (lf * c.scalar_value() * phi[ss]) * Bs;
       // Rows: -(n . F) w_s(p).
       Row18 row_q = w[ss] * dT_q;
       row_q.noalias() += thrust * (f.d[ss].transpose() * d_p);
-      J->block<1, 18>(18 + s, 0) -= c.stiffness * row_q + c.damping * w[ss] * dT_v;
+      J->block<1, 18>(18 + s, 0) -= (lf * c.stiffness) * row_q + (lf * c.damping * w[ss]) * dT_v;
       for (int k = 0; k < m; ++k)
-        (*J)(18 + s, 18 + k) -= c.scalar_value() * w[ss] * dT_vi * phi[static_cast<size_t>(k)];
+        (*J)(18 + s, 18 + k) -=
+            lf * c.scalar_value() * w[ss] * dT_vi * phi[static_cast<size_t>(k)];
     }
   }
 }

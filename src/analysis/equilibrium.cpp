@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "aero/rotor_performance.hpp"
+#include "analysis/constraint_reduction.hpp"
 
 namespace colibri {
 
@@ -12,6 +13,20 @@ ContinuationStatus continue_equilibrium(const RotorModel& rotor, NewtonSolver& n
                                         double omega_from, double omega_to, double load_from,
                                         double load_to, const EquilibriumSpec& options) {
   const Model& model = rotor.model;
+  // Blades on hinges: the speed first, then the loads. A hinged blade's only stiffness in
+  // flap and lag is its centrifugal tension, absent from the unloaded reference state, where
+  // a first Newton step under aerodynamic loads would swing it far off (to the unstable
+  // branch at 90 deg coning).
+  if (has_constraints(model) && omega_from != omega_to && load_from != load_to) {
+    ContinuationStatus spin = continue_equilibrium(rotor, newton, state, omega_from, omega_to,
+                                                   load_from, load_from, options);
+    if (!spin.converged) return spin;
+    ContinuationStatus load =
+        continue_equilibrium(rotor, newton, state, omega_to, omega_to, load_from, load_to, options);
+    load.steps += spin.steps;
+    load.iterations += spin.iterations;
+    return load;
+  }
   ContinuationStatus status;
   // Force scale: the residual of the reference configuration under the target loads.
   double force_scale = 0.0;

@@ -14,14 +14,15 @@
 #include "math/rotation.hpp"
 #include "rotor/rotor_model.hpp"
 #include "solve/generalized_alpha.hpp"
+#include "structure/joint.hpp"
 
 namespace colibri {
 
 namespace {
 
 // Root loads: the residual at a blade's (clamped) root node is the load its support exerts
-// on the blade (r = inertia - internal - applied = support load). Elements on the root node
-// are found once.
+// on the blade (r = inertia - internal - applied = support load; on hinges, the root hinge's
+// reaction). Elements on the root node are found once.
 class RootLoads {
  public:
   explicit RootLoads(const RotorModel& rotor) : rotor_(rotor) {
@@ -34,7 +35,7 @@ class RootLoads {
       const auto& elements = rotor.model.elements();
       for (size_t e = 0; e < elements.size(); ++e)
         for (int a = 0; a < elements[e]->node_count(); ++a)
-          if (elements[e]->node(a) == b.nodes.front()) list.emplace_back(static_cast<int>(e), a);
+          if (elements[e]->node(a) == b.root_node) list.emplace_back(static_cast<int>(e), a);
       touching_.push_back(list);
     }
     r_.resize(rotor.model.max_element_dofs());
@@ -94,9 +95,14 @@ void fill_record(const RotorModel& rotor, const State& state, const RotorSpeed& 
   rec.azimuth = speed.azimuth(state.time);
   rec.tip_deflection.resize(static_cast<Eigen::Index>(nb), 3);
   rec.root_loads.resize(static_cast<Eigen::Index>(nb), 6);
-  rec.coordinates.resize(static_cast<Eigen::Index>(state.scalars.size()));
-  for (size_t i = 0; i < state.scalars.size(); ++i)
-    rec.coordinates[static_cast<Eigen::Index>(i)] = state.scalars[i].q;
+  // The model's scalars, then the hinge angles of elastic blades (labels: run_march).
+  Eigen::Index hinges = 0;
+  for (const BladeNodes& bn : rotor.blades) hinges += static_cast<Eigen::Index>(bn.hinges.size());
+  rec.coordinates.resize(static_cast<Eigen::Index>(state.scalars.size()) + hinges);
+  Eigen::Index c = 0;
+  for (size_t i = 0; i < state.scalars.size(); ++i) rec.coordinates[c++] = state.scalars[i].q;
+  for (const BladeNodes& bn : rotor.blades)
+    for (const Joint* j : bn.hinges) rec.coordinates[c++] = j->angle(state);
   if (!rotor.blades.empty() && rotor.blades[0].nodes.empty()) {
     fill_rigid_record(rotor, state, rec);
     return;
@@ -135,6 +141,8 @@ MarchSummary run_march(const CaseSpec& spec, const MarchStart& on_start,
             ? std::vector<int>{static_cast<int>(2 * b), static_cast<int>(2 * b + 1)}  // sticks
             : rotor->blades[b].nodes);
   for (const Scalar& s : rotor->model.scalars()) summary.coordinate_labels.push_back(s.label);
+  for (const BladeNodes& bn : rotor->blades)
+    for (const Joint* j : bn.hinges) summary.coordinate_labels.push_back(j->label() + ".angle");
   if (on_start) on_start(summary.blade_nodes, summary.coordinate_labels);
   const RotorSpeed speed(spec.speed);
   const Vec3 axis = rotor->shaft_axis;

@@ -440,6 +440,7 @@ std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
       node.R0 = RB * R_B.back();
       node.clamped = (i == 0 && blade.root == "clamped");
       node_in.push_back(rotor->model.add_node(node));
+      if (i == 0) bn.root_node = node_in.back();
       int last = node_in.back();
       for (const HingeSpec& hinge : blade.hinges) {
         if (std::lround(hinge.station / h) != i) continue;

@@ -24,7 +24,8 @@ class Joint;
 
 struct BladeNodes {
   Mat3 root_frame = Mat3::Identity();  // R_B
-  std::vector<int> nodes;              // root to tip
+  std::vector<int> nodes;              // root to tip (at a hinge: its outboard node)
+  int root_node = -1;                  // the node clamped to the hub (elastic blades)
   std::vector<double> span;            // reference arc length of each node [m]
   int coordinate = -1;                 // rigid blade: model scalar of its hinge angle
   // Rigid blade geometry (H): hinge at hinge_offset r_hat, axis hinge_axis; the blade drawn

@@ -11,6 +11,8 @@ namespace colibri {
 
 namespace {
 
+constexpr int kReuseIterations = 4;  // a step that needed more: rebuild the matrix for the next
+
 void gather(const Model& model, const State& s, Eigen::VectorXd& v, Eigen::VectorXd& vdot) {
   for (size_t i = 0; i < model.nodes().size(); ++i) {
     const int k = model.first_dof(static_cast<int>(i));
@@ -169,6 +171,10 @@ bool GeneralizedAlpha::attempt(State& state, double h, const TimeData& data, Ste
   const double dq_per_dvdot = h * h * beta_ * scale;  // position change per unit dvdot
   double previous = std::numeric_limits<double>::infinity();
   int factored_at = -1;  // iteration of this attempt whose state the matrix was built at
+  // A matrix from earlier steps that made the last step take many iterations (the
+  // Jacobian moves fast: flapping blades under cyclic pitch) is rebuilt at once, not after
+  // another slow start.
+  if (last_iterations_ > kReuseIterations) factor_valid_ = false;
   for (int it = 0; it < opt_.max_iterations; ++it) {
     const bool need_factor = !factor_valid_ || factor_h_ != h;
     assembler_.assemble(state, c, r_, need_factor ? &J_ : nullptr);
@@ -202,10 +208,12 @@ bool GeneralizedAlpha::attempt(State& state, double h, const TimeData& data, Ste
     const double tol = opt_.tolerance * length_scale_;
     // A correction at the rounding level of the positions always ends it (theta is noise there).
     const double rounding = 64.0 * std::numeric_limits<double>::epsilon() * length_scale_;
-    if (change <= rounding) return true;
-    if (it == 0 ? change <= 1e-2 * tol
-                : (theta < 1.0 && change * std::min(1.0, theta / (1.0 - theta)) <= tol))
+    if (change <= rounding ||
+        (it == 0 ? change <= 1e-2 * tol
+                 : (theta < 1.0 && change * std::min(1.0, theta / (1.0 - theta)) <= tol))) {
+      last_iterations_ = it + 1;
       return true;
+    }
     // Slow (theta > 0.5): rebuild the matrix at the current iterate. Diverging although the
     // matrix was built at this very iterate: give up, the caller cuts the step.
     if (theta > 0.5) {

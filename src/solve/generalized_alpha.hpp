@@ -70,6 +70,7 @@ class GeneralizedAlpha {
   SparseLU lu_;
   bool factor_valid_ = false;
   double factor_h_ = 0.0;
+  int last_iterations_ = 0;  // Newton iterations of the last converged attempt
   State base_;                  // state at t_n
   State start_;                 // state at the start of step(), for step cutting
   Eigen::VectorXd a_, a_base_;  // algorithmic accelerations at t_{n+1}, t_n

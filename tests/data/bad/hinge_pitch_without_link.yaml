@@ -1,0 +1,21 @@
+# Bad case: a pitch hinge with neither a pitch-link stiffness nor prescribed controls.
+# expect-line: 11
+# expect-key: rotor.blade.hinges[0]
+analysis: eigen
+omega: 10.0
+rotor:
+  blade:
+    length: 10.0
+    elements: 8
+    hinges:
+      - {type: pitch, station: 0.0}   # <- error: no pitch-link stiffness
+    sections:
+      - EA: 1.0e9
+        GA_lag: 3.0e8
+        GA_flap: 3.0e8
+        GJ: 2.0e5
+        EI_flap: 1.0e5
+        EI_lag: 2.0e6
+        mass: 10.0
+        inertia_flap: 0.01
+        inertia_lag: 0.2
