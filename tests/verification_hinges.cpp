@@ -6,6 +6,9 @@
 // - a hinge spring adds K / I to nu^2, a lag damper gives Re s = -C / (2 I);
 // - a pitch bearing's pitch-link stiffness acts in series with the blade's torsion;
 // - prescribed pitch follows the swashplate (theta_1c, theta_1s) through a time march;
+// - cyclic pitch through the pitch bearings of elastic blades hinged on the shaft tilts the
+//   disc 90 deg later, beta_1c = -theta_1s, beta_1s = theta_1c, as for rigid blades (linear
+//   theory; measured within 2e-3 of theta_1c with a stiff blade and a linear airfoil);
 // - the free flap vibration of the hinged blade in a time march has the eigen frequency;
 // - the iteration matrix of the time integrator stays conditioned as h shrinks (the
 //   constraint rows scaled by 1 / (h^2 beta')): measured 3e3 -> 2.7e2 for h = 1e-2 -> 1e-5,
@@ -15,8 +18,13 @@
 #include <Eigen/SVD>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 
+#include "analysis/time_march.hpp"
 #include "beam_cases.hpp"
+#include "hover_cases.hpp"
+#include "io/case_reader.hpp"
 #include "io/reference_table.hpp"
 #include "model/assembly.hpp"
 #include "solve/generalized_alpha.hpp"
@@ -238,4 +246,64 @@ TEST(GeneralizedAlpha, ConstraintScalingKeepsTheIterationMatrixConditioned) {
               unscaled[3]);
   EXPECT_LT(scaled[3] / scaled[0], 10.0);
   EXPECT_GT(unscaled[3] / unscaled[0], 1e4);
+}
+
+TEST(PitchBearing, CyclicThroughThePitchLinksTiltsTheDiscNinetyDegreesLater) {
+  // The rotor of verification_rigid_blade_aero's cyclic test (3 blades of 5 m and 60 kg on
+  // flap hinges on the shaft, Lock number 8, linear drag-free airfoil, no inflow) made of
+  // stiff elastic blades with a pitch bearing and a stiff pitch link, through a case file.
+  const double R = 5.0, mass = 60.0, Omega = 30.0, rho = 1.225, gamma = 8.0;
+  const double theta_1c = 1.0, theta_1s = 0.5;  // deg
+  const double I = mass * R * R / 3.0;
+  const double chord = gamma * I / (rho * test::kLiftSlope * std::pow(R, 4));
+  const int per_rev = 200, revs = 10;
+  const double period = 2.0 * M_PI / Omega;
+  const std::string path =
+      (std::filesystem::temp_directory_path() / "colibri_elastic_cyclic_march.yaml").string();
+  {
+    std::ofstream out(path);
+    out.precision(17);
+    out << "analysis: march\nspeed: {profile: constant, omega: " << Omega << "}\n"
+        << "march: {t_end: " << revs * period << ", dt: " << period / per_rev
+        << ", rho_inf: 0.9, start: rest}\n"
+        << "rotor:\n  blades: 3\n  cyclic_cos_deg: " << theta_1c << "\n  cyclic_sin_deg: "
+        << theta_1s << "\n"
+        << "  blade:\n    length: " << R << "\n    elements: 6\n"
+        << "    hinges:\n      - {type: flap, station: 0.0}\n"
+        << "      - {type: pitch, station: 0.0, spring: 1.0e7}\n"
+        << "    sections:\n      - {EA: 1.0e10, GA_lag: 1.0e10, GA_flap: 1.0e10, GJ: 1.0e7, "
+        << "EI_flap: 1.0e8, EI_lag: 1.0e8, mass: " << mass / R << ", inertia_polar: 0.01}\n"
+        << "aerodynamics:\n  inflow: none\n  stations: 2\n"
+        << "  air: {density: " << rho << ", speed_of_sound: 340.0}\n"
+        << "  sections:\n    - {r: 0.0, chord: " << chord << ", airfoil: "
+        << test::airfoil_file(0.0) << "}\n";
+  }
+  std::vector<double> t, beta;
+  int angle = -1;
+  const MarchSummary m = run_march(
+      read_case(path),
+      [&](const std::vector<std::vector<int>>&, const std::vector<std::string>& labels) {
+        for (size_t i = 0; i < labels.size(); ++i)
+          if (labels[i] == "blade1.flap_hinge.angle") angle = static_cast<int>(i);
+      },
+      [&](const TimeRecord& r, int, int) {
+        t.push_back(r.time);
+        beta.push_back(r.coordinates[angle]);
+      });
+  ASSERT_TRUE(m.completed) << m.message;
+  ASSERT_GE(angle, 0);
+  double c = 0.0, s = 0.0;
+  const size_t last = beta.size() - 1, first = last - per_rev;
+  for (size_t i = first; i < last; ++i) {
+    const double psi = Omega * t[i];
+    c += beta[i] * std::cos(psi);
+    s += beta[i] * std::sin(psi);
+  }
+  const double deg = 180.0 / M_PI;
+  const double b1c = 2.0 * c / per_rev * deg, b1s = 2.0 * s / per_rev * deg;
+  std::printf("elastic blades, cyclic theta_1c %.3f, theta_1s %.3f deg through the pitch links: "
+              "beta_1c %.5f (rigid theory %.3f), beta_1s %.5f (%.3f) deg\n",
+              theta_1c, theta_1s, b1c, -theta_1s, b1s, theta_1c);
+  EXPECT_NEAR(b1c, -theta_1s, 2e-3 * theta_1c);
+  EXPECT_NEAR(b1s, theta_1c, 2e-3 * theta_1c);
 }
