@@ -307,3 +307,24 @@ TEST(PitchBearing, CyclicThroughThePitchLinksTiltsTheDiscNinetyDegreesLater) {
   EXPECT_NEAR(b1c, -theta_1s, 2e-3 * theta_1c);
   EXPECT_NEAR(b1s, theta_1c, 2e-3 * theta_1c);
 }
+
+TEST(EigenAnalysis, IdenticalBladesInVacuumGiveTheSingleBladeRootsRepeated) {
+  // Four uncoupled identical articulated blades: every single-blade root four times (the
+  // blades are solved apart; together, Krylov-Schur's Schur reordering failed on the
+  // exactly repeated roots).
+  CaseSpec one = hinged_case(0.05, {hinge("flap"), hinge("lag", 0.0, 2e3)}, 6);
+  CaseSpec four = one;
+  four.rotor.blades = 4;
+  const test::Solved a = test::solve(one, kOmega, 3, 1.0);
+  const test::Solved b = test::solve(four, kOmega, 12, 1.0);
+  ASSERT_TRUE(a.status.converged && b.status.converged);
+  ASSERT_EQ(a.modes.size(), 3u);
+  ASSERT_EQ(b.modes.size(), 12u);
+  for (size_t i = 0; i < 12; ++i) {
+    const Mode& m = b.modes[i];
+    const Mode& ref = a.modes[i / 4];
+    EXPECT_NEAR(m.real, ref.real, 1e-6 * ref.frequency) << "mode " << i;  // equilibria to Newton tolerance
+    EXPECT_NEAR(m.imag, ref.imag, 1e-6 * ref.frequency) << "mode " << i;
+    EXPECT_EQ(m.label, ref.label) << "mode " << i;
+  }
+}

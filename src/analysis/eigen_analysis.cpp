@@ -19,7 +19,9 @@ namespace colibri {
 namespace {
 
 constexpr Eigen::Index kDenseEigenLimit = 200;  // first-order pencil size solved densely
-constexpr double kInfiniteRoot = 1e6;           // |s| beyond this times w_ref: infinite
+constexpr Eigen::Index kDenseFallbackLimit = 4000;  // dense when Krylov-Schur fails
+constexpr double kInfiniteRoot = 1e6;
+constexpr double kZeroPair = 1e-7;  // of w_ref: a real pair +-sigma below it is a zero pair           // |s| beyond this times w_ref: infinite
 
 using RowSparse = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
@@ -169,7 +171,110 @@ LinearizedSystem linearize(Assembler& assembler, const State& state) {
   return sys;
 }
 
-std::vector<EigenPair> eigen_pairs(const LinearizedSystem& sys, const EigenSpec& options) {
+namespace {
+
+// Solves A z = s B z (the first-order pencil of size 2n) into `pairs`: densely (every root)
+// or by Krylov-Schur about the target. False when the solve itself fails.
+bool solve_pencil(Mat pa, Mat pb, Eigen::Index n, bool dense, const EigenSpec& options,
+                  double w_ref, std::vector<EigenPair>& pairs) {
+  pairs.clear();
+  EPS eps;
+  ST st;
+  KSP ksp;
+  PC pc;
+  check(EPSCreate(PETSC_COMM_SELF, &eps), "EPSCreate");
+  check(EPSSetOperators(eps, pa, pb), "EPSSetOperators");
+  check(EPSSetProblemType(eps, EPS_GNHEP), "EPSSetProblemType");
+  // Small pencils (rigid-blade rotors, multiblade systems): every root, densely (LAPACK on
+  // the shift-inverted operator); a Krylov method there cannot hold nev + extra vectors and
+  // drops roots. Large ones: Krylov-Schur for the roots nearest the target.
+  if (dense) check(EPSSetType(eps, EPSLAPACK), "EPSSetType");
+  const int nev = dense ? static_cast<int>(2 * n)
+                        : std::min<int>(2 * options.modes + 2, static_cast<int>(2 * n));
+  check(EPSSetDimensions(eps, nev, PETSC_DEFAULT, PETSC_DEFAULT), "EPSSetDimensions");
+  const double shift = -(options.target > 0.0 ? options.target : 1e-3);
+  check(EPSSetTarget(eps, shift), "EPSSetTarget");
+  check(EPSSetWhichEigenpairs(eps, EPS_TARGET_MAGNITUDE), "EPSSetWhichEigenpairs");
+  check(EPSSetTolerances(eps, 1e-12, 500), "EPSSetTolerances");
+  check(EPSGetST(eps, &st), "EPSGetST");
+  check(STSetType(st, STSINVERT), "STSetType");
+  check(STGetKSP(st, &ksp), "STGetKSP");
+  check(KSPSetType(ksp, KSPPREONLY), "KSPSetType");
+  check(KSPGetPC(ksp, &pc), "KSPGetPC");
+  check(PCSetType(pc, PCLU), "PCSetType");
+  check(PCFactorSetMatSolverType(pc, MATSOLVERUMFPACK), "PCFactorSetMatSolverType");
+  check(EPSSetFromOptions(eps), "EPSSetFromOptions");
+  // The solve's own failures (LAPACK refusing to reorder nearly equal blocks of repeated
+  // real roots in Krylov-Schur) are the caller's to handle, silently.
+  PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);
+  const PetscErrorCode solved = EPSSolve(eps);
+  PetscPopErrorHandler();
+  if (solved) {
+    EPSDestroy(&eps);
+    return false;
+  }
+  PetscInt nconv = 0;
+  check(EPSGetConverged(eps, &nconv), "EPSGetConverged");
+
+  Vec xr, xi;
+  check(MatCreateVecs(pa, &xr, nullptr), "MatCreateVecs");
+  check(VecDuplicate(xr, &xi), "VecDuplicate");
+  // The size of the spectrum found: a real pair +-sigma far below it is a zero pair split
+  // by rounding (sigma ~ sqrt(machine epsilon) times the size), not a divergence.
+  // An algebraic state (quasi-steady inflow: no mass, no damping) gives the pencil an
+  // infinite root; the dense solver returns it as inf or a huge finite one. Not a mode, and
+  // not part of the spectrum's size.
+  auto infinite = [&](const std::complex<double>& s) {
+    return !std::isfinite(std::abs(s)) || (dense && std::abs(s) > kInfiniteRoot * w_ref);
+  };
+  double spectrum = 0.0;
+  for (PetscInt j = 0; j < nconv; ++j) {
+    PetscScalar pr, pi;
+    check(EPSGetEigenvalue(eps, j, &pr, &pi), "EPSGetEigenvalue");
+    const std::complex<double> s(pr, pi);
+    if (!infinite(s)) spectrum = std::max(spectrum, std::abs(s));
+  }
+  for (PetscInt j = 0; j < nconv; ++j) {
+    PetscScalar kr, ki;
+    check(EPSGetEigenpair(eps, j, &kr, &ki, xr, xi), "EPSGetEigenpair");
+    const std::complex<double> s(kr, ki);
+    if (s.imag() < 0.0) continue;  // one of each conjugate pair
+    if (infinite(s)) continue;
+    // A real pair +-sigma (a rigid-body mode's defective zero pair split by rounding, or a
+    // divergence of a conservative system) is one mode: keep its non-negative member.
+    // A real root below kZeroPair w_ref (a few sqrt(eps) w_ref) is a member of a defective
+    // zero pair split by rounding (free hinges or a free body at Omega = 0; its two members
+    // need not come out symmetric, nor of opposite signs): zero.
+    const bool rounding_zero = s.imag() == 0.0 && std::abs(s.real()) < kZeroPair * w_ref;
+    bool paired = false;
+    if (s.imag() == 0.0 && s.real() != 0.0 && !rounding_zero) {
+      for (PetscInt k = 0; k < nconv && !paired; ++k) {
+        PetscScalar pr, pi;
+        check(EPSGetEigenvalue(eps, k, &pr, &pi), "EPSGetEigenvalue");
+        paired = k != j && pi == 0.0 && !infinite(std::complex<double>(pr, pi)) &&
+                 std::abs(pr + s.real()) <= 1e-3 * std::abs(s.real());
+      }
+      if (paired && s.real() < 0.0) continue;
+    }
+    EigenPair pair;
+    pair.s = s;
+    if (rounding_zero || (paired && std::abs(s.real()) < 1e-6 * spectrum)) pair.s = 0.0;
+    const PetscScalar *ar, *ai;
+    check(VecGetArrayRead(xr, &ar), "VecGetArrayRead");
+    check(VecGetArrayRead(xi, &ai), "VecGetArrayRead");
+    pair.q.resize(n);
+    for (Eigen::Index i = 0; i < n; ++i) pair.q[i] = std::complex<double>(ar[i], ai[i]);
+    check(VecRestoreArrayRead(xr, &ar), "VecRestoreArrayRead");
+    check(VecRestoreArrayRead(xi, &ai), "VecRestoreArrayRead");
+    pairs.push_back(std::move(pair));
+  }
+  VecDestroy(&xr);
+  VecDestroy(&xi);
+  EPSDestroy(&eps);
+  return true;
+}
+
+std::vector<EigenPair> eigen_pairs_connected(const LinearizedSystem& sys, const EigenSpec& options) {
   const Eigen::Index n = sys.K.rows();
   // Block balance: w_ref^2 ~ |K| / |M| on the diagonals.
   double kmax = 0.0, mmax = 0.0;
@@ -199,97 +304,102 @@ std::vector<EigenPair> eigen_pairs(const LinearizedSystem& sys, const EigenSpec&
   B.setFromTriplets(tb.begin(), tb.end());
   Mat pa = to_petsc(A), pb = to_petsc(B);
 
-  EPS eps;
-  ST st;
-  KSP ksp;
-  PC pc;
-  check(EPSCreate(PETSC_COMM_SELF, &eps), "EPSCreate");
-  check(EPSSetOperators(eps, pa, pb), "EPSSetOperators");
-  check(EPSSetProblemType(eps, EPS_GNHEP), "EPSSetProblemType");
   // Small pencils (rigid-blade rotors, multiblade systems): every root, densely (LAPACK on
   // the shift-inverted operator); a Krylov method there cannot hold nev + extra vectors and
-  // drops roots. Large ones: Krylov-Schur for the roots nearest the target.
+  // drops roots. Large ones: Krylov-Schur for the roots nearest the target, and densely
+  // when Krylov-Schur fails (repeated real roots of identical blades with lag dampers).
   const bool dense = 2 * n <= kDenseEigenLimit;
-  if (dense) check(EPSSetType(eps, EPSLAPACK), "EPSSetType");
-  const int nev = dense ? static_cast<int>(2 * n)
-                        : std::min<int>(2 * options.modes + 2, static_cast<int>(2 * n));
-  check(EPSSetDimensions(eps, nev, PETSC_DEFAULT, PETSC_DEFAULT), "EPSSetDimensions");
-  const double shift = -(options.target > 0.0 ? options.target : 1e-3);
-  check(EPSSetTarget(eps, shift), "EPSSetTarget");
-  check(EPSSetWhichEigenpairs(eps, EPS_TARGET_MAGNITUDE), "EPSSetWhichEigenpairs");
-  check(EPSSetTolerances(eps, 1e-12, 500), "EPSSetTolerances");
-  check(EPSGetST(eps, &st), "EPSGetST");
-  check(STSetType(st, STSINVERT), "STSetType");
-  check(STGetKSP(st, &ksp), "STGetKSP");
-  check(KSPSetType(ksp, KSPPREONLY), "KSPSetType");
-  check(KSPGetPC(ksp, &pc), "KSPGetPC");
-  check(PCSetType(pc, PCLU), "PCSetType");
-  check(PCFactorSetMatSolverType(pc, MATSOLVERUMFPACK), "PCFactorSetMatSolverType");
-  check(EPSSetFromOptions(eps), "EPSSetFromOptions");
-  check(EPSSolve(eps), "EPSSolve (is the linearized system singular at the shift?)");
-  PetscInt nconv = 0;
-  check(EPSGetConverged(eps, &nconv), "EPSGetConverged");
-
-  Vec xr, xi;
-  check(MatCreateVecs(pa, &xr, nullptr), "MatCreateVecs");
-  check(VecDuplicate(xr, &xi), "VecDuplicate");
-  // The size of the spectrum found: a real pair +-sigma far below it is a zero pair split
-  // by rounding (sigma ~ sqrt(machine epsilon) times the size), not a divergence.
-  // An algebraic state (quasi-steady inflow: no mass, no damping) gives the pencil an
-  // infinite root; the dense solver returns it as inf or a huge finite one. Not a mode, and
-  // not part of the spectrum's size.
-  auto infinite = [&](const std::complex<double>& s) {
-    return !std::isfinite(std::abs(s)) || (dense && std::abs(s) > kInfiniteRoot * w_ref);
-  };
-  double spectrum = 0.0;
-  for (PetscInt j = 0; j < nconv; ++j) {
-    PetscScalar pr, pi;
-    check(EPSGetEigenvalue(eps, j, &pr, &pi), "EPSGetEigenvalue");
-    const std::complex<double> s(pr, pi);
-    if (!infinite(s)) spectrum = std::max(spectrum, std::abs(s));
-  }
   std::vector<EigenPair> pairs;
-  for (PetscInt j = 0; j < nconv; ++j) {
-    PetscScalar kr, ki;
-    check(EPSGetEigenpair(eps, j, &kr, &ki, xr, xi), "EPSGetEigenpair");
-    const std::complex<double> s(kr, ki);
-    if (s.imag() < 0.0) continue;  // one of each conjugate pair
-    if (infinite(s)) continue;
-    // A real pair +-sigma (a rigid-body mode's defective zero pair split by rounding, or a
-    // divergence of a conservative system) is one mode: keep its non-negative member.
-    bool paired = false;
-    if (s.imag() == 0.0 && s.real() != 0.0) {
-      for (PetscInt k = 0; k < nconv && !paired; ++k) {
-        PetscScalar pr, pi;
-        check(EPSGetEigenvalue(eps, k, &pr, &pi), "EPSGetEigenvalue");
-        paired = k != j && pi == 0.0 && !infinite(std::complex<double>(pr, pi)) &&
-                 std::abs(pr + s.real()) <= 1e-3 * std::abs(s.real());
-      }
-      if (paired && s.real() < 0.0) continue;
-    }
-    EigenPair pair;
-    pair.s = s;
-    if (paired && std::abs(s.real()) < 1e-6 * spectrum) pair.s = 0.0;
-    const PetscScalar *ar, *ai;
-    check(VecGetArrayRead(xr, &ar), "VecGetArrayRead");
-    check(VecGetArrayRead(xi, &ai), "VecGetArrayRead");
-    pair.q.resize(n);
-    for (Eigen::Index i = 0; i < n; ++i) pair.q[i] = std::complex<double>(ar[i], ai[i]);
-    check(VecRestoreArrayRead(xr, &ar), "VecRestoreArrayRead");
-    check(VecRestoreArrayRead(xi, &ai), "VecRestoreArrayRead");
-    pairs.push_back(std::move(pair));
-  }
-  VecDestroy(&xr);
-  VecDestroy(&xi);
-  EPSDestroy(&eps);
+  bool solved = solve_pencil(pa, pb, n, dense, options, w_ref, pairs);
+  if (!solved && !dense && 2 * n <= kDenseFallbackLimit)
+    solved = solve_pencil(pa, pb, n, true, options, w_ref, pairs);
   MatDestroy(&pa);
   MatDestroy(&pb);
+  if (!solved)
+    throw std::runtime_error(
+        "eigen analysis: the eigen solver (SLEPc Krylov-Schur) failed on a pencil of size " +
+        std::to_string(2 * n) + ", too large for the dense fallback (" +
+        std::to_string(kDenseFallbackLimit) + "); change eigen.modes or eigen.target");
   std::sort(pairs.begin(), pairs.end(),
             [](const EigenPair& a, const EigenPair& b) { return std::abs(a.s) < std::abs(b.s); });
   purify_degenerate(pairs);
   if (static_cast<int>(pairs.size()) > options.modes)
     pairs.resize(static_cast<size_t>(options.modes));
   return pairs;
+}
+
+// Connected components of the coupling graph of K, G and M (dofs that share an entry).
+std::vector<std::vector<int>> components(const LinearizedSystem& sys) {
+  const int n = static_cast<int>(sys.K.rows());
+  std::vector<int> parent(static_cast<size_t>(n));
+  for (int i = 0; i < n; ++i) parent[static_cast<size_t>(i)] = i;
+  auto find = [&parent](int i) {
+    while (parent[static_cast<size_t>(i)] != i)
+      i = parent[static_cast<size_t>(i)] = parent[static_cast<size_t>(parent[static_cast<size_t>(i)])];
+    return i;
+  };
+  for (const SparseMatrix* A : {&sys.K, &sys.G, &sys.M})
+    for (int c = 0; c < A->outerSize(); ++c)
+      for (SparseMatrix::InnerIterator it(*A, c); it; ++it)
+        if (it.value() != 0.0) parent[static_cast<size_t>(find(static_cast<int>(it.row())))] = find(c);
+  std::vector<int> index(static_cast<size_t>(n), -1);
+  std::vector<std::vector<int>> out;
+  for (int i = 0; i < n; ++i) {
+    const int r = find(i);
+    if (index[static_cast<size_t>(r)] < 0) {
+      index[static_cast<size_t>(r)] = static_cast<int>(out.size());
+      out.emplace_back();
+    }
+    out[static_cast<size_t>(index[static_cast<size_t>(r)])].push_back(i);
+  }
+  return out;
+}
+
+SparseMatrix restrict_to(const SparseMatrix& A, const std::vector<int>& dofs,
+                         const std::vector<int>& local) {
+  std::vector<Eigen::Triplet<double, int>> t;
+  for (const int c : dofs)
+    for (SparseMatrix::InnerIterator it(A, c); it; ++it)
+      if (local[static_cast<size_t>(it.row())] >= 0)
+        t.emplace_back(local[static_cast<size_t>(it.row())], local[static_cast<size_t>(c)],
+                       it.value());
+  const int m = static_cast<int>(dofs.size());
+  SparseMatrix B(m, m);
+  B.setFromTriplets(t.begin(), t.end());
+  return B;
+}
+
+}  // namespace
+
+std::vector<EigenPair> eigen_pairs(const LinearizedSystem& sys, const EigenSpec& options) {
+  // Uncoupled parts (the blades of a rotor in vacuum) are solved apart: smaller pencils,
+  // and no exactly repeated roots across identical parts, on which Krylov-Schur's Schur
+  // reordering fails (LAPACK trexc).
+  const std::vector<std::vector<int>> parts = components(sys);
+  if (parts.size() <= 1) return eigen_pairs_connected(sys, options);
+  std::vector<EigenPair> all;
+  std::vector<int> local(static_cast<size_t>(sys.K.rows()), -1);
+  for (const std::vector<int>& dofs : parts) {
+    for (size_t i = 0; i < dofs.size(); ++i) local[static_cast<size_t>(dofs[i])] = static_cast<int>(i);
+    LinearizedSystem sub{restrict_to(sys.M, dofs, local), restrict_to(sys.G, dofs, local),
+                         restrict_to(sys.K, dofs, local)};
+    bool empty = true;  // a part with no stiffness, damping or mass (an unused dof): no roots
+    for (const SparseMatrix* A : {&sub.K, &sub.G, &sub.M}) empty = empty && A->nonZeros() == 0;
+    if (!empty)
+      for (EigenPair& p : eigen_pairs_connected(sub, options)) {
+        EigenPair q;
+        q.s = p.s;
+        q.q = Eigen::VectorXcd::Zero(sys.K.rows());
+        for (size_t i = 0; i < dofs.size(); ++i) q.q[dofs[i]] = p.q[static_cast<Eigen::Index>(i)];
+        all.push_back(std::move(q));
+      }
+    for (const int d : dofs) local[static_cast<size_t>(d)] = -1;
+  }
+  std::stable_sort(all.begin(), all.end(),
+                   [](const EigenPair& a, const EigenPair& b) { return std::abs(a.s) < std::abs(b.s); });
+  purify_degenerate(all);
+  if (static_cast<int>(all.size()) > options.modes) all.resize(static_cast<size_t>(options.modes));
+  return all;
 }
 
 Mode mode_of(const EigenPair& pair) {
