@@ -214,7 +214,8 @@ struct JointFixture {
 };
 
 TEST(Joint, JacobianBlocksMatchFiniteDifferences) {
-  for (JointKind kind : {JointKind::spherical, JointKind::revolute, JointKind::prescribed}) {
+  for (JointKind kind : {JointKind::spherical, JointKind::revolute, JointKind::prescribed,
+                        JointKind::in_plane}) {
     for (unsigned seed = 30; seed < 33; ++seed) {
       JointFixture f(kind, seed);
       SCOPED_TRACE("kind " + std::to_string(static_cast<int>(kind)) + " seed " +
@@ -224,8 +225,24 @@ TEST(Joint, JacobianBlocksMatchFiniteDifferences) {
   }
 }
 
+TEST(Joint, InPlaneJointLetsTheNodeSlideButNotLiftOrTurn) {
+  JointFixture f(JointKind::in_plane, 42);
+  State s = f.model.reference_state();
+  s.frame.azimuth = std::atan(2.0) - 0.5;  // command 0.2 cos - 0.1 sin = 0
+  const Vec3 e = f.joint->axis_in_hub(s);
+  const Vec3 slide = e.cross(Vec3(0.3, -0.8, 0.5));  // normal to the axis
+  State a = s, b = s, c = s;
+  a.nodes[1].x += 0.2 * slide;
+  b.nodes[1].x += 1e-3 * e;
+  c.nodes[1].R = exp_so3(1e-3 * slide.normalized()) * c.nodes[1].R;
+  EXPECT_LT(test::local_residual(*f.joint, a).tail(4).norm(), 1e-14);
+  EXPECT_NEAR(test::local_residual(*f.joint, b)[12], 1e-3, 1e-15);
+  EXPECT_GT(test::local_residual(*f.joint, c).segment(13, 2).norm(), 1e-5);
+}
+
 TEST(Joint, ReferenceStateSatisfiesTheConstraintsAndConstraintRowsScale) {
-  for (JointKind kind : {JointKind::spherical, JointKind::revolute, JointKind::prescribed}) {
+  for (JointKind kind : {JointKind::spherical, JointKind::revolute, JointKind::prescribed,
+                        JointKind::in_plane}) {
     JointFixture f(kind, 40);
     State s = f.model.reference_state();
     EXPECT_NEAR(f.joint->angle(s), 0.0, 1e-14);
@@ -233,8 +250,9 @@ TEST(Joint, ReferenceStateSatisfiesTheConstraintsAndConstraintRowsScale) {
     const Eigen::VectorXd r = test::local_residual(*f.joint, s);
     const int m = Joint::equations(kind);
     // Position-level rows vanish except the prescribed angle row, l (0 - theta_c).
+    const bool angle_row = kind == JointKind::prescribed || kind == JointKind::in_plane;
     for (int i = 0; i < m; ++i)
-      EXPECT_NEAR(r[12 + i], i == 5 ? -0.7 * 0.2 : 0.0, 1e-14) << "row " << i;
+      EXPECT_NEAR(r[12 + i], angle_row && i == m - 1 ? -0.7 * 0.2 : 0.0, 1e-14) << "row " << i;
     // constraint_scale multiplies the constraint rows (residual and Jacobian) only.
     const State t = f.random_state(41);
     JacobianCoefficients c{1.0, 0.0, 0.0}, c7 = c;

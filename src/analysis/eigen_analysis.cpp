@@ -5,12 +5,14 @@
 
 #include <slepceps.h>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <Eigen/QR>
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -173,6 +175,68 @@ LinearizedSystem linearize(Assembler& assembler, const State& state) {
 
 namespace {
 
+// From the raw roots of the first-order pencil (with the displacement parts of their
+// vectors): one of each conjugate pair, no infinite roots (dense solves), real pairs and
+// rounding-level zeros as below.
+std::vector<EigenPair> filter_roots(const std::vector<EigenPair>& raw, bool dense, double w_ref) {
+  std::vector<EigenPair> pairs;
+  auto infinite = [&](const std::complex<double>& s) {
+    return !std::isfinite(std::abs(s)) || (dense && std::abs(s) > kInfiniteRoot * w_ref);
+  };
+  double spectrum = 0.0;
+  for (const EigenPair& r : raw)
+    if (!infinite(r.s)) spectrum = std::max(spectrum, std::abs(r.s));
+  for (size_t j = 0; j < raw.size(); ++j) {
+    const std::complex<double> s = raw[j].s;
+    if (s.imag() < 0.0) continue;  // one of each conjugate pair
+    if (infinite(s)) continue;
+    // A real pair +-sigma (a rigid-body mode's defective zero pair split by rounding, or a
+    // divergence of a conservative system) is one mode: keep its non-negative member.
+    // A real root below kZeroPair w_ref (a few sqrt(eps) w_ref) is a member of a defective
+    // zero pair split by rounding (free hinges or a free body at Omega = 0; its two members
+    // need not come out symmetric, nor of opposite signs): zero.
+    const bool rounding_zero = s.imag() == 0.0 && std::abs(s.real()) < kZeroPair * w_ref;
+    bool paired = false;
+    if (s.imag() == 0.0 && s.real() != 0.0 && !rounding_zero) {
+      for (size_t k = 0; k < raw.size() && !paired; ++k) {
+        const std::complex<double> o = raw[k].s;
+        paired = k != j && o.imag() == 0.0 && !infinite(o) &&
+                 std::abs(o.real() + s.real()) <= 1e-3 * std::abs(s.real());
+      }
+      if (paired && s.real() < 0.0) continue;
+    }
+    EigenPair pair;
+    pair.s = s;
+    if (rounding_zero || (paired && std::abs(s.real()) < 1e-6 * spectrum)) pair.s = 0.0;
+    pair.q = raw[j].q;
+    pairs.push_back(std::move(pair));
+  }
+  return pairs;
+}
+
+// The last resort when SLEPc fails (its Schur reordering, LAPACK trexc, refuses nearly equal
+// blocks: the repeated roots of identical blades on one hub): every root of the
+// shift-inverted pencil (A - sigma B)^-1 B from Eigen's dense solver, which reorders nothing.
+std::vector<EigenPair> solve_pencil_dense_eigen(const RowSparse& A, const RowSparse& B,
+                                                Eigen::Index n, double shift, double w_ref) {
+  const Eigen::MatrixXd Ad = Eigen::MatrixXd(A), Bd = Eigen::MatrixXd(B);
+  const Eigen::PartialPivLU<Eigen::MatrixXd> lu(Ad - shift * Bd);
+  const Eigen::MatrixXd C = lu.solve(Bd);
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(C);
+  if (es.info() != Eigen::Success)
+    throw std::runtime_error("eigen analysis: the dense eigen solver did not converge either");
+  std::vector<EigenPair> raw;
+  for (Eigen::Index j = 0; j < C.rows(); ++j) {
+    const std::complex<double> mu = es.eigenvalues()[j];
+    EigenPair r;
+    r.s = std::abs(mu) > 0.0 ? shift + 1.0 / mu
+                             : std::complex<double>(std::numeric_limits<double>::infinity(), 0.0);
+    r.q = es.eigenvectors().col(j).head(n);
+    raw.push_back(std::move(r));
+  }
+  return filter_roots(raw, true, w_ref);
+}
+
 // Solves A z = s B z (the first-order pencil of size 2n) into `pairs`: densely (every root)
 // or by Krylov-Schur about the target. False when the solve itself fails.
 bool solve_pencil(Mat pa, Mat pb, Eigen::Index n, bool dense, const EigenSpec& options,
@@ -224,50 +288,21 @@ bool solve_pencil(Mat pa, Mat pb, Eigen::Index n, bool dense, const EigenSpec& o
   // An algebraic state (quasi-steady inflow: no mass, no damping) gives the pencil an
   // infinite root; the dense solver returns it as inf or a huge finite one. Not a mode, and
   // not part of the spectrum's size.
-  auto infinite = [&](const std::complex<double>& s) {
-    return !std::isfinite(std::abs(s)) || (dense && std::abs(s) > kInfiniteRoot * w_ref);
-  };
-  double spectrum = 0.0;
-  for (PetscInt j = 0; j < nconv; ++j) {
-    PetscScalar pr, pi;
-    check(EPSGetEigenvalue(eps, j, &pr, &pi), "EPSGetEigenvalue");
-    const std::complex<double> s(pr, pi);
-    if (!infinite(s)) spectrum = std::max(spectrum, std::abs(s));
-  }
+  std::vector<EigenPair> raw(static_cast<size_t>(nconv));
   for (PetscInt j = 0; j < nconv; ++j) {
     PetscScalar kr, ki;
     check(EPSGetEigenpair(eps, j, &kr, &ki, xr, xi), "EPSGetEigenpair");
-    const std::complex<double> s(kr, ki);
-    if (s.imag() < 0.0) continue;  // one of each conjugate pair
-    if (infinite(s)) continue;
-    // A real pair +-sigma (a rigid-body mode's defective zero pair split by rounding, or a
-    // divergence of a conservative system) is one mode: keep its non-negative member.
-    // A real root below kZeroPair w_ref (a few sqrt(eps) w_ref) is a member of a defective
-    // zero pair split by rounding (free hinges or a free body at Omega = 0; its two members
-    // need not come out symmetric, nor of opposite signs): zero.
-    const bool rounding_zero = s.imag() == 0.0 && std::abs(s.real()) < kZeroPair * w_ref;
-    bool paired = false;
-    if (s.imag() == 0.0 && s.real() != 0.0 && !rounding_zero) {
-      for (PetscInt k = 0; k < nconv && !paired; ++k) {
-        PetscScalar pr, pi;
-        check(EPSGetEigenvalue(eps, k, &pr, &pi), "EPSGetEigenvalue");
-        paired = k != j && pi == 0.0 && !infinite(std::complex<double>(pr, pi)) &&
-                 std::abs(pr + s.real()) <= 1e-3 * std::abs(s.real());
-      }
-      if (paired && s.real() < 0.0) continue;
-    }
-    EigenPair pair;
-    pair.s = s;
-    if (rounding_zero || (paired && std::abs(s.real()) < 1e-6 * spectrum)) pair.s = 0.0;
+    EigenPair& r = raw[static_cast<size_t>(j)];
+    r.s = std::complex<double>(kr, ki);
     const PetscScalar *ar, *ai;
     check(VecGetArrayRead(xr, &ar), "VecGetArrayRead");
     check(VecGetArrayRead(xi, &ai), "VecGetArrayRead");
-    pair.q.resize(n);
-    for (Eigen::Index i = 0; i < n; ++i) pair.q[i] = std::complex<double>(ar[i], ai[i]);
+    r.q.resize(n);
+    for (Eigen::Index i = 0; i < n; ++i) r.q[i] = std::complex<double>(ar[i], ai[i]);
     check(VecRestoreArrayRead(xr, &ar), "VecRestoreArrayRead");
     check(VecRestoreArrayRead(xi, &ai), "VecRestoreArrayRead");
-    pairs.push_back(std::move(pair));
   }
+  pairs = filter_roots(raw, dense, w_ref);
   VecDestroy(&xr);
   VecDestroy(&xi);
   EPSDestroy(&eps);
@@ -315,10 +350,15 @@ std::vector<EigenPair> eigen_pairs_connected(const LinearizedSystem& sys, const 
     solved = solve_pencil(pa, pb, n, true, options, w_ref, pairs);
   MatDestroy(&pa);
   MatDestroy(&pb);
+  if (!solved && 2 * n <= kDenseFallbackLimit) {
+    pairs = solve_pencil_dense_eigen(A, B, n, -(options.target > 0.0 ? options.target : 1e-3),
+                                     w_ref);
+    solved = true;
+  }
   if (!solved)
     throw std::runtime_error(
         "eigen analysis: the eigen solver (SLEPc Krylov-Schur) failed on a pencil of size " +
-        std::to_string(2 * n) + ", too large for the dense fallback (" +
+        std::to_string(2 * n) + ", too large for the dense fallbacks (" +
         std::to_string(kDenseFallbackLimit) + "); change eigen.modes or eigen.target");
   std::sort(pairs.begin(), pairs.end(),
             [](const EigenPair& a, const EigenPair& b) { return std::abs(a.s) < std::abs(b.s); });

@@ -662,10 +662,11 @@ RotorSpec read_rotor(const Value& value, const std::filesystem::path& case_direc
   if (m.has("blade_changes"))
     m.at("blade_changes")
         .fail("blade_changes apply to rigid_blade rotors only (so far); expected a 'rigid_blade'");
-  if (m.has("hub"))
+  if (m.has("hub") && !rotor.hub.isotropic())
     m.at("hub").fail(
-        "hub degrees of freedom are modelled with rigid_blade rotors only (so "
-        "far); expected a 'rigid_blade' map instead of 'blade'");
+        "an anisotropic hub (different x and y values) with elastic blades: its equations are "
+        "periodic in the rotating frame, and the multiblade route is built for rigid_blade "
+        "rotors only (so far); expected one value each for mass, stiffness and damping");
   const Value& blade = m.get("blade", map_with_keys(kBladeKeys) + ", or the path of a blade file");
   if (!blade.node.IsScalar()) {
     rotor.blade = read_blade(blade);

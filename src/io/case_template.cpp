@@ -69,7 +69,8 @@ rotor:               # required
                      # nose up (rotates the whole blade, structure included; rigid blades:
                      # the pitch of their aerodynamic sections)
   # cyclic_cos_deg: 0.0  # deg, -30..30, default 0: swashplate theta_1c (rigid blades with
-  #                  # aerodynamics, analysis march only): pitch theta_0 + theta_1c cos psi
+  #                  # aerodynamics, or elastic blades with a pitch hinge; analysis march
+  #                  # only): pitch theta_0 + theta_1c cos psi
   # cyclic_sin_deg: 0.0  # deg, -30..30, default 0: theta_1s (+ theta_1s sin psi)
   # rigid_blade:      # instead of `blade`: a rigid blade on a hinge (no hub_radius,
   #                  # precone_deg or loads with it)
@@ -101,6 +102,14 @@ rotor:               # required
     root: clamped    # clamped | free, default clamped (free: a free-free beam)
     curvature_flap: 0.0  # 1/m, default 0: initial curvature of the reference line about axis 2
     curvature_lag: 0.0   # 1/m, default 0: initial curvature about axis 3
+    # hinges:        # optional, root to tip (none: hingeless); each splits the blade at an
+    #                # element boundary and joins the parts by a revolute joint
+    #   - type: flap   # flap | lag | pitch, required
+    #     station: 0.0 # m, 0 <= station < length, default 0: a multiple of length / elements
+    #     spring: 0.0  # N m/rad, >= 0, default 0 (pitch with control link: > 0, the
+    #                  # pitch-link stiffness towards the swashplate command)
+    #     damper: 0.0  # N m s/rad, >= 0, default 0 (a lag damper on a lag hinge)
+    #     control: link  # pitch only: link | prescribed, default link
     sections:        # required list of >= 1 sections, properties about the reference line.
                      # One entry: a uniform blade (its r is optional and must be 0).
                      # Several: r strictly increasing, the first at 0, the last at length

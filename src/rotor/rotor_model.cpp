@@ -11,6 +11,7 @@
 #include "math/rotation.hpp"
 #include "structure/finite_volume_beam.hpp"
 #include "structure/hinged_rigid_blade.hpp"
+#include "structure/hub_node.hpp"
 #include "structure/joint.hpp"
 #include "structure/point_load.hpp"
 #include "structure/spanwise_sections.hpp"
@@ -396,6 +397,32 @@ int add_hinge(const CaseSpec& spec, const HingeSpec& hinge, int k, double azimut
   return child;
 }
 
+// Welds blade k's root node to the hub node (a prescribed joint with no command: all six
+// relative motions fixed), at the root.
+void add_hub_weld(const CaseSpec& spec, int k, int hub, const Node& root, int root_node,
+                  RotorModel& rotor) {
+  JointProperties p;
+  p.kind = JointKind::prescribed;
+  p.point = root.x0;
+  p.axis = root.R0.col(0);
+  p.length = std::max(0.1 * spec.rotor.blade.length, 1e-3);
+  double ea = 0.0;
+  for (const SectionSpec& sec : spec.rotor.blade.sections) ea = std::max(ea, sec.stiffness(0, 0));
+  const std::string name = "blade" + std::to_string(k + 1) + ".root";
+  std::array<int, 6> lambda{};
+  for (int i = 0; i < Joint::equations(p.kind); ++i) {
+    Scalar sc;
+    sc.label = name + ".reaction" + std::to_string(i + 1);
+    sc.scale = std::max(1.0, 1e-6 * ea);
+    sc.unit = "N";
+    sc.algebraic = true;
+    lambda[static_cast<size_t>(i)] = rotor.model.add_scalar(sc);
+  }
+  rotor.model.add_element(std::make_unique<Joint>(name, hub, root_node, Vec3::Zero(),
+                                                  Mat3::Identity(), root.x0, root.R0, p,
+                                                  lambda));
+}
+
 std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
   if (spec.rotor.rigid_blade.enabled) return build_rigid_rotor(spec);
   auto rotor = std::make_unique<RotorModel>();
@@ -413,6 +440,39 @@ std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
   const int nb = spec.rotor.blades;
   std::unique_ptr<AeroBuilder> aero;
   if (spec.aero.enabled) aero = std::make_unique<AeroBuilder>(spec, ref, *rotor);
+
+  // A hub on in-plane springs (isotropic, in H): a node kept in the hub plane, unturned, by
+  // an in_plane joint to the ground point; the blade roots are welded to it.
+  int hub = -1;
+  if (spec.rotor.hub.enabled) {
+    const HubSpec& h = spec.rotor.hub;
+    Node ground;
+    ground.label = "ground";
+    ground.clamped = true;
+    const int g = rotor->model.add_node(ground);
+    Node node;
+    node.label = "hub";
+    hub = rotor->model.add_node(node);
+    JointProperties p;
+    p.kind = JointKind::in_plane;
+    p.axis = Vec3::UnitZ();
+    p.length = std::max(0.1 * blade.length, 1e-3);
+    std::array<int, 6> lambda{};
+    for (int i = 0; i < Joint::equations(p.kind); ++i) {
+      Scalar sc;
+      sc.label = "hub.plane.reaction" + std::to_string(i + 1);
+      sc.scale = std::max(1.0, h.mass_x * 9.81);
+      sc.unit = "N";
+      sc.algebraic = true;
+      lambda[static_cast<size_t>(i)] = rotor->model.add_scalar(sc);
+    }
+    rotor->model.add_element(std::make_unique<Joint>("hub.plane", g, hub, Vec3::Zero(),
+                                                     Mat3::Identity(), Vec3::Zero(),
+                                                     Mat3::Identity(), p, lambda));
+    rotor->model.add_element(std::make_unique<HubNode>("hub", hub, h.mass_x, h.stiffness_x,
+                                                       h.damping_x, Vec3::UnitZ()));
+    rotor->hub_node = hub;
+  }
 
   for (int k = 0; k < nb; ++k) {
     BladeNodes bn;
@@ -439,8 +499,10 @@ std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
       node.x0 = root + RB * x_B.back();
       node.R0 = RB * R_B.back();
       node.clamped = (i == 0 && blade.root == "clamped");
+      if (i == 0 && hub >= 0) node.clamped = false;  // welded to the hub below
       node_in.push_back(rotor->model.add_node(node));
       if (i == 0) bn.root_node = node_in.back();
+      if (i == 0 && hub >= 0) add_hub_weld(spec, k, hub, node, node_in.back(), *rotor);
       int last = node_in.back();
       for (const HingeSpec& hinge : blade.hinges) {
         if (std::lround(hinge.station / h) != i) continue;

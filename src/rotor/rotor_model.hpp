@@ -51,6 +51,8 @@ struct RotorModel {
   // Hub degrees of freedom (model scalars x, y; empty without a hub), written in the fixed
   // frame F (multiblade route) or in the rotating frame H.
   std::vector<int> hub_coordinates;
+  // Elastic blades on a hub: the hub's node (moving in H's plane), or -1.
+  int hub_node = -1;
   bool hub_frame_fixed = false;
   // Air velocity relative to the hub in the non-rotating shaft frame F (x downstream) [m/s].
   Vec3 air_velocity_F = Vec3::Zero();

@@ -39,23 +39,43 @@ struct Evaluated {
   T theta;
 };
 
+// Reaction of a row n . d (d = (x_B + r_B) - (x_A + r_A), n turning with A) on the nodes:
+// its gradient times the multiplier.
+template <class T>
+void add_row_reaction(const V3<T>& n, const V3<T>& d, const V3<T>& rA, const V3<T>& rB,
+                      const T& lambda, Eigen::Matrix<T, 12, 1>& rows) {
+  rows.template segment<3>(0) -= lambda * n;
+  rows.template segment<3>(3) += lambda * (n.cross(d) - rA.cross(n));
+  rows.template segment<3>(6) += lambda * n;
+  rows.template segment<3>(9) += lambda * rB.cross(n);
+}
+
 template <class T>
 Evaluated<T> evaluate_joint(const Joint::Frames& f, const JointProperties& p, const NodeState& A,
                             const NodeState& B, const Configuration<T>& q, double theta_c) {
   Evaluated<T> out;
   out.node_rows.setZero();
-  const int m = Joint::equations(p.kind);
+  const JointKind kind = p.kind;
   const V3<T> ra = turn(A.R, q.phiA, f.a), rb = turn(B.R, q.phiB, f.b);
-  const V3<T> pA = q.xA + ra, pB = q.xB + rb;
-  const V3<T> c1 = pB - pA;
-  const V3<T> l1(q.lambda[0], q.lambda[1], q.lambda[2]);
-  for (int i = 0; i < 3; ++i) out.constraint[static_cast<size_t>(i)] = c1[i];
-  out.node_rows.template segment<3>(0) -= l1;
-  out.node_rows.template segment<3>(3) -= ra.cross(l1);
-  out.node_rows.template segment<3>(6) += l1;
-  out.node_rows.template segment<3>(9) += rb.cross(l1);
+  const V3<T> c1 = (q.xB + rb) - (q.xA + ra);
+  const V3<T> eH = turn(A.R, q.phiA, f.eA);
+  int row = 0;  // next constraint row
+  if (kind == JointKind::in_plane) {
+    // Only the component along the axis (the plane's normal).
+    out.constraint[0] = eH.dot(c1);
+    add_row_reaction(eH, c1, ra, rb, q.lambda[0], out.node_rows);
+    row = 1;
+  } else {
+    const V3<T> l1(q.lambda[0], q.lambda[1], q.lambda[2]);
+    for (int i = 0; i < 3; ++i) out.constraint[static_cast<size_t>(i)] = c1[i];
+    out.node_rows.template segment<3>(0) -= l1;
+    out.node_rows.template segment<3>(3) -= ra.cross(l1);
+    out.node_rows.template segment<3>(6) += l1;
+    out.node_rows.template segment<3>(9) += rb.cross(l1);
+    row = 3;
+  }
   out.theta = T(0.0);
-  if (m == 3) return out;
+  if (kind == JointKind::spherical) return out;
 
   // Second point along the axis: the two components normal to it.
   const double l = p.length;
@@ -63,19 +83,20 @@ Evaluated<T> evaluate_joint(const Joint::Frames& f, const JointProperties& p, co
   const V3<T> rb2 = turn(B.R, q.phiB, Vec3(f.b + l * f.eB));
   const V3<T> d2 = (q.xB + rb2) - (q.xA + ra2);
   const std::array<V3<T>, 2> n = {turn(A.R, q.phiA, f.t1A), turn(A.R, q.phiA, f.t2A)};
-  for (int i = 0; i < 2; ++i) {
+  for (int i = 0; i < 2; ++i, ++row) {
     const V3<T>& ni = n[static_cast<size_t>(i)];
-    const T li = q.lambda[static_cast<size_t>(3 + i)];
-    out.constraint[static_cast<size_t>(3 + i)] = ni.dot(d2);
-    out.node_rows.template segment<3>(0) -= li * ni;
-    out.node_rows.template segment<3>(3) += li * (ni.cross(d2) - ra2.cross(ni));
-    out.node_rows.template segment<3>(6) += li * ni;
-    out.node_rows.template segment<3>(9) += li * rb2.cross(ni);
+    const T& li = q.lambda[static_cast<size_t>(row)];
+    out.constraint[static_cast<size_t>(row)] = ni.dot(d2);
+    add_row_reaction(ni, d2, ra2, rb2, li, out.node_rows);
+    if (kind == JointKind::in_plane) {
+      // Sliding in the plane is free: only the tilt, n . (d_2 - c_1) = l n . (e_B - e_A).
+      out.constraint[static_cast<size_t>(row)] -= ni.dot(c1);
+      add_row_reaction(ni, c1, ra, rb, T(-li), out.node_rows);
+    }
   }
 
   // Hinge angle and its gradients with respect to phi_A, phi_B.
   const V3<T> uA = turn(A.R, q.phiA, f.t1A), uB = turn(B.R, q.phiB, f.t1B);
-  const V3<T> eH = turn(A.R, q.phiA, f.eA);
   const V3<T> axb = uA.cross(uB);
   const T s = axb.dot(eH), c = uA.dot(uB);
   using std::atan2;
@@ -85,13 +106,13 @@ Evaluated<T> evaluate_joint(const Joint::Frames& f, const JointProperties& p, co
   const T den = s * s + c * c;
   const V3<T> thetaA = (c * sA - s * axb) / den;
   const V3<T> thetaB = (c * sB + s * axb) / den;
-  if (m == 6) {
-    const T l6 = q.lambda[5];
-    out.constraint[5] = l * (out.theta - theta_c);
-    out.node_rows.template segment<3>(3) += (l6 * l) * thetaA;
-    out.node_rows.template segment<3>(9) += (l6 * l) * thetaB;
+  if (kind == JointKind::prescribed || kind == JointKind::in_plane) {
+    const T lr = q.lambda[static_cast<size_t>(row)];
+    out.constraint[static_cast<size_t>(row)] = l * (out.theta - theta_c);
+    out.node_rows.template segment<3>(3) += (lr * l) * thetaA;
+    out.node_rows.template segment<3>(9) += (lr * l) * thetaB;
   }
-  if (p.spring != 0.0 || p.damper != 0.0) {
+  if (kind == JointKind::revolute && (p.spring != 0.0 || p.damper != 0.0)) {
     const V3<T> dw = (B.w - A.w).cast<T>();
     const T moment = p.spring * (out.theta - theta_c) + p.damper * eH.dot(dw);
     out.node_rows.template segment<3>(3) += moment * thetaA;
@@ -147,6 +168,9 @@ void Joint::add(const State& state, Eigen::Ref<Eigen::VectorXd> r, Eigen::Ref<Ei
   const NodeState& A = state.nodes[static_cast<size_t>(node_a_)];
   const NodeState& B = state.nodes[static_cast<size_t>(node_b_)];
   const int m = equations(props_.kind);
+  // The angle row (prescribed, in_plane): the last one.
+  const int angle_row =
+      props_.kind == JointKind::prescribed || props_.kind == JointKind::in_plane ? m - 1 : -1;
   const double theta_c = command(state);
   const double scale = c.constraint_scale;
   // The command's second time derivative (acceleration-level angle row).
@@ -192,7 +216,7 @@ void Joint::add(const State& state, Eigen::Ref<Eigen::VectorXd> r, Eigen::Ref<Ei
     for (int i = 0; i < m; ++i) {
       const auto& d = e.constraint[static_cast<size_t>(i)].derivatives();
       double row = d.head<12>().dot(vdot);
-      if (i == 5) row -= props_.length * theta_c_dd;
+      if (i == angle_row) row -= props_.length * theta_c_dd;
       r[12 + i] += row;
     }
     return;
@@ -209,7 +233,7 @@ void Joint::add(const State& state, Eigen::Ref<Eigen::VectorXd> r, Eigen::Ref<Ei
     const auto& d = e.constraint[static_cast<size_t>(i)].derivatives();
     if (c.acceleration_constraints) {
       double row = d.head<12>().dot(vdot);
-      if (i == 5) row -= props_.length * theta_c_dd;
+      if (i == angle_row) row -= props_.length * theta_c_dd;
       r[12 + i] += row;
       if (c.mass != 0.0) Jm.block(12 + i, 0, 1, 12) += c.mass * d.head<12>().transpose();
     } else {
@@ -218,7 +242,7 @@ void Joint::add(const State& state, Eigen::Ref<Eigen::VectorXd> r, Eigen::Ref<Ei
     }
   }
   // Damping block: the damper moment c e_H . (w_B - w_A) on the angle's gradients.
-  if (c.damping != 0.0 && props_.damper != 0.0 && m >= 5) {
+  if (c.damping != 0.0 && props_.damper != 0.0 && props_.kind == JointKind::revolute) {
     // d theta / d phi_A and d phi_B are the AD angle's derivatives.
     const auto& dth = e.theta.derivatives();
     const Vec3 thetaA = dth.segment<3>(3), thetaB = dth.segment<3>(9);

@@ -8,6 +8,8 @@
 //                n_i = R_A t_i (t_1, t_2 normal to e_A)                        (5 equations)
 //   prescribed:  revolute and l (theta - theta_c(t)) = 0: a pitch bearing driven rigidly by
 //                the controls                                                 (6 equations)
+//   in_plane:    e_H . c_1 = 0, the two normal rows c_2,i and l theta = 0: B slides in the
+//                plane normal to e without turning (a hub on in-plane springs)  (4 equations)
 // The hinge angle theta about e is atan2((u_A x u_B) . e_H, u_A . u_B), u_A = R_A t_1,
 // u_B = R_B t_1B, e_H = R_A e_A (zero in the reference state). A revolute joint carries a
 // spring and a damper about its axis, M = k (theta - theta_c) + c theta_dot with
@@ -36,7 +38,7 @@
 
 namespace colibri {
 
-enum class JointKind { spherical, revolute, prescribed };
+enum class JointKind { spherical, revolute, prescribed, in_plane };
 
 struct JointProperties {
   JointKind kind = JointKind::revolute;
@@ -59,7 +61,13 @@ class Joint final : public Element {
         const std::array<int, 6>& multipliers);
 
   static int equations(JointKind kind) {
-    return kind == JointKind::spherical ? 3 : kind == JointKind::revolute ? 5 : 6;
+    switch (kind) {
+      case JointKind::spherical: return 3;
+      case JointKind::revolute: return 5;
+      case JointKind::prescribed: return 6;
+      case JointKind::in_plane: return 4;
+    }
+    return 0;
   }
 
   const std::string& label() const override { return label_; }
@@ -74,6 +82,10 @@ class Joint final : public Element {
   // Hinge angle theta [rad] and the command theta_c at the state's azimuth.
   double angle(const State& state) const;
   double command(const State& state) const;
+  // The axis e_H = R_A e_A in H at the state.
+  Vec3 axis_in_hub(const State& state) const {
+    return state.nodes[static_cast<size_t>(node_a_)].R * f_.eA;
+  }
 
   // The templated residual (public for the implementation file's helpers only).
   struct Frames {
