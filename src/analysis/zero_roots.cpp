@@ -136,6 +136,11 @@ ZeroRootRefinement refine_zero_roots(const Model& model, const State& state,
   }
   std::sort(refined.begin(), refined.end(),
             [](const EigenPair& a, const EigenPair& b) { return std::abs(a.s) < std::abs(b.s); });
+  // The members of a split defective pair span a little of the elastic modes too (their
+  // vectors differ by it): a Ritz value that comes out of the cluster is one of those
+  // elastic modes, which the solver has found already. Only the cluster's own are kept.
+  while (!refined.empty() && std::abs(refined.back().s) >= kCluster * w_ref) refined.pop_back();
+  out.rank = static_cast<int>(refined.size());
   pairs.erase(pairs.begin(), pairs.begin() + static_cast<std::ptrdiff_t>(c));
   pairs.insert(pairs.begin(), refined.begin(), refined.end());
   out.applied = true;

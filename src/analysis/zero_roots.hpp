@@ -24,7 +24,7 @@ namespace colibri {
 struct ZeroRootRefinement {
   bool applied = false;
   int cluster = 0;          // roots in the near-zero cluster found by the eigen solver
-  int rank = 0;             // dimension of their subspace (6 for a free body)
+  int rank = 0;             // refined roots kept, those left in the cluster (6: a free body)
   double mismatch = 0.0;    // max |U^T K U - K_c| / max |K_ii|, the consistency check
 };
 

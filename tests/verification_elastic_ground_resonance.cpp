@@ -1,0 +1,55 @@
+// Isotropic ground resonance with elastic blades (rotor issue: hub and elastic blades):
+// the rotor of tests/verification_ground_resonance.cpp (4 blades of 50 kg, 5 m from lag
+// hinges at 0.3 m; hub 1800 kg on 3.2e5 N/m) with stiff elastic blades (4 finite-volume
+// elements, EI = 1e9 N m^2) on revolute lag hinges welded to a hub node that moves in the
+// hub plane (structure/hub_node.hpp, the in_plane joint), in the rotating frame, through
+// the case file cases/ground_resonance_elastic_blades.yaml. The unstable band's edges by
+// the fan plot's bisection against the independent multiblade model
+// (tests/ground_resonance_reference.hpp), without and with dampers (hub 2530 N s/m, lag
+// 1000 N m s/rad): within 1e-5 relative (measured 2e-7..5e-6; the rest is the blades'
+// flexibility); stable outside the band, unstable inside.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "analysis/run_case.hpp"
+#include "ground_resonance_reference.hpp"
+#include "io/case_reader.hpp"
+
+using namespace colibri;
+namespace gr = ground_resonance_reference;
+
+TEST(ElasticGroundResonance, BandEdgesMatchTheMultibladeModel) {
+  for (bool damped : {false, true}) {
+    CaseSpec spec = read_case("cases/ground_resonance_elastic_blades.yaml");
+    gr::Params p;
+    p.blades = 4;
+    p.blade_mass = 50.0;
+    p.blade_length = 5.0;
+    p.hinge_offset = 0.3;
+    p.hub_mass = 1800.0;
+    p.kx = p.ky = 3.2e5;
+    if (damped) {
+      p.cx = p.cy = 2530.0;
+      p.lag_damper = 1000.0;
+    } else {
+      spec.rotor.hub.damping_x = spec.rotor.hub.damping_y = 0.0;
+      spec.rotor.blade.hinges[0].damper = 0.0;
+    }
+    spec.output.clear();
+    const Results r = run_case(spec, nullptr);
+    const std::pair<double, double> ref = gr::unstable_band(p, 1.0, 40.0, 1e-10);
+    ASSERT_EQ(r.boundaries.size(), 2u) << (damped ? "damped" : "undamped");
+    EXPECT_TRUE(r.boundaries[0].becomes_unstable);
+    EXPECT_FALSE(r.boundaries[1].becomes_unstable);
+    std::printf("%s, elastic blades: band %.7f .. %.7f rad/s, multiblade model %.7f .. %.7f\n",
+                damped ? "damped" : "undamped", r.boundaries[0].omega, r.boundaries[1].omega,
+                ref.first, ref.second);
+    EXPECT_NEAR(r.boundaries[0].omega / ref.first, 1.0, 1e-5);
+    EXPECT_NEAR(r.boundaries[1].omega / ref.second, 1.0, 1e-5);
+    for (const SweepPoint& point : r.points) {
+      const bool inside = point.omega > ref.first && point.omega < ref.second;
+      EXPECT_EQ(unstable(point.modes), inside) << "Omega " << point.omega;
+    }
+  }
+}
