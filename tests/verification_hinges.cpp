@@ -10,6 +10,8 @@
 //   disc 90 deg later, beta_1c = -theta_1s, beta_1s = theta_1c, as for rigid blades (linear
 //   theory; measured within 2e-3 of theta_1c with a stiff blade and a linear airfoil);
 // - the free flap vibration of the hinged blade in a time march has the eigen frequency;
+// - a swept tip (a welded kink): a flap tip force twists the blade by the torque of its
+//   offset, -P l sin(sweep) s_k / GJ, within 1e-5 (measured 3e-7);
 // - the iteration matrix of the time integrator stays conditioned as h shrinks (the
 //   constraint rows scaled by 1 / (h^2 beta')): measured 3e3 -> 2.7e2 for h = 1e-2 -> 1e-5,
 //   where unscaled it degrades as h^-2 (1.2e8 -> 6.4e12).
@@ -327,4 +329,41 @@ TEST(EigenAnalysis, IdenticalBladesInVacuumGiveTheSingleBladeRootsRepeated) {
     EXPECT_NEAR(m.imag, ref.imag, 1e-6 * ref.frequency) << "mode " << i;
     EXPECT_EQ(m.label, ref.label) << "mode " << i;
   }
+}
+
+TEST(SweptTip, FlapLoadOnASweptTipTwistsTheBlade) {
+  // Tip swept 30 deg aft from 8 m on a 10 m blade (a welded kink): a flap tip force P acts
+  // at 2 sin 30 = 1 m behind the inboard line, a torque -P (1 m) on it: the kink twists by
+  // -P s_k / GJ (nose down), and the tip sits 1 m aft and 0.268 m short of the span.
+  test::UniformBeam b;
+  b.length = 10.0;
+  b.elements = 10;
+  b.EA = b.GA = 1e10;
+  b.EI_flap = b.EI_lag = 1e7;
+  b.GJ = 1e5;
+  CaseSpec spec = test::uniform_case(b);
+  spec.rotor.blade.kink_station = 8.0;
+  spec.rotor.blade.sweep = M_PI / 6.0;
+  const double P = 10.0;
+  LoadSpec load;
+  load.r = b.length;
+  load.force = Vec3(0.0, 0.0, P);
+  spec.loads.push_back(load);
+  const test::Solved s = test::solve(spec, 0.0, 0);
+  ASSERT_TRUE(s.status.converged) << s.status.message;
+  const Model& model = s.rotor->model;
+  const int tip = s.rotor->blades[0].nodes.back();
+  const Vec3 tip0 = model.nodes()[static_cast<size_t>(tip)].x0;
+  EXPECT_NEAR(tip0.x(), 8.0 + 2.0 * std::cos(M_PI / 6.0), 1e-12);
+  EXPECT_NEAR(tip0.y(), -1.0, 1e-12);
+  // The inboard node at the kink (the one before the weld).
+  int kink = -1;
+  for (size_t i = 0; i < model.nodes().size(); ++i)
+    if (model.nodes()[i].label == "blade1.node16") kink = static_cast<int>(i);
+  ASSERT_GE(kink, 0);
+  const Mat3 dR = s.state.nodes[static_cast<size_t>(kink)].R *
+                  model.nodes()[static_cast<size_t>(kink)].R0.transpose();
+  const double twist = std::atan2(dR(2, 1), dR(1, 1));
+  std::printf("swept tip: kink twist %.9e rad, linear theory %.9e\n", twist, -P * 8.0 / b.GJ);
+  EXPECT_NEAR(twist / (-P * 1.0 * 8.0 / b.GJ), 1.0, 1e-5);  // measured 3e-7
 }

@@ -64,7 +64,8 @@ const std::vector<std::string> kBladeChangeKeys = {"blade", "damper", "spring"};
 const std::vector<std::string> kHubKeys = {"mass", "stiffness", "damping"};
 const std::vector<std::string> kBladeKeys = {"length",        "elements", "root",
                                              "curvature_flap", "curvature_lag", "sections",
-                                             "hinges"};
+                                             "hinges",        "kink"};
+const std::vector<std::string> kKinkKeys = {"station", "sweep_deg", "droop_deg"};
 const std::vector<std::string> kHingeKeys = {"type", "station", "spring", "damper", "control"};
 const std::vector<std::string> kEngineeringKeys = {
     "EA", "GA_lag", "GA_flap", "GJ", "EI_flap", "EI_lag", "elastic_axis", "shear_centre"};
@@ -508,6 +509,22 @@ BladeSpec read_blade(const Value& value) {
     }
     if (b.root != "clamped")
       m.at("hinges").fail("hinges join the blade to its clamped root; expected root: clamped");
+  }
+
+  if (m.has("kink")) {
+    const MapReader k(m.at("kink"), kKinkKeys);
+    const double boundary = b.length / b.elements;
+    const double station =
+        k.number("station", Range{0.0, b.length, true, true}, "m");
+    const double n = std::round(station / boundary);
+    if (std::abs(station - n * boundary) > kStationTolerance * b.length)
+      k.at("station").wrong("a station at an element boundary, a multiple of length / elements = " +
+                            format(boundary) + " m (nearest: " +
+                            format(std::floor(station / boundary) * boundary) + " or " +
+                            format(std::ceil(station / boundary) * boundary) + " m)");
+    b.kink_station = n * boundary;
+    b.sweep = k.number("sweep_deg", 0.0, closed(-60.0, 60.0), "deg") * kDegree;
+    b.droop = k.number("droop_deg", 0.0, closed(-45.0, 45.0), "deg") * kDegree;
   }
 
   const std::vector<Value> entries =

@@ -49,6 +49,10 @@ struct BladeSpec {
   double curvature_lag = 0.0;         // initial curvature about axis 3 [1/m]
   std::string root = "clamped";       // "clamped" or "free" (free-free beam)
   std::vector<HingeSpec> hinges;      // root to tip (articulated blades); none: hingeless
+  // Sweep and droop of the blade outboard of a kink at an element boundary [m] (< 0: none):
+  // sweep aft (towards the trailing edge) about the blade's z, then droop down about its y.
+  double kink_station = -1.0;
+  double sweep = 0.0, droop = 0.0;  // [rad]
   bool has_pitch_hinge() const {
     for (const HingeSpec& h : hinges)
       if (h.type == "pitch") return true;

@@ -110,6 +110,8 @@ rotor:               # required
     #                  # pitch-link stiffness towards the swashplate command)
     #     damper: 0.0  # N m s/rad, >= 0, default 0 (a lag damper on a lag hinge)
     #     control: link  # pitch only: link | prescribed, default link
+    # kink: {station: 8.0, sweep_deg: 20.0, droop_deg: 0.0}  # optional: sweep (aft) and
+    #                # droop (down) outboard of station (an element boundary, inside the blade)
     sections:        # required list of >= 1 sections, properties about the reference line.
                      # One entry: a uniform blade (its r is optional and must be 0).
                      # Several: r strictly increasing, the first at 0, the last at length

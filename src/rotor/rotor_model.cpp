@@ -21,10 +21,21 @@ namespace colibri {
 namespace {
 
 // Reference geometry of a blade at arc length s, in the root frame B.
+// Outboard of a kink (sweep and droop) the line continues turned by K about the kink point.
 struct Reference {
-  Vec3 curvature;  // (0, k_flap, k_lag) [1/m]
-  Vec3 position(double s) const { return s * tangent_so3(s * curvature) * Vec3::UnitX(); }
-  Mat3 line_frame(double s) const { return exp_so3(s * curvature); }
+  Vec3 curvature;      // (0, k_flap, k_lag) [1/m]
+  double kink = -1.0;  // arc length of the kink, < 0: none
+  Mat3 K = Mat3::Identity();
+  Vec3 position(double s) const {
+    if (kink < 0.0 || s <= kink) return unkinked(s);
+    return unkinked(kink) + K * (unkinked(s) - unkinked(kink));
+  }
+  // At the kink itself the inboard frame unless `outboard`.
+  Mat3 line_frame(double s, bool outboard = false) const {
+    const Mat3 F = exp_so3(s * curvature);
+    return kink >= 0.0 && (s > kink || (outboard && s == kink)) ? Mat3(K * F) : F;
+  }
+  Vec3 unkinked(double s) const { return s * tangent_so3(s * curvature) * Vec3::UnitX(); }
 };
 
 Mat3 twist_frame(double twist) { return exp_so3(twist * Vec3::UnitX()); }
@@ -397,18 +408,17 @@ int add_hinge(const CaseSpec& spec, const HingeSpec& hinge, int k, double azimut
   return child;
 }
 
-// Welds blade k's root node to the hub node (a prescribed joint with no command: all six
-// relative motions fixed), at the root.
-void add_hub_weld(const CaseSpec& spec, int k, int hub, const Node& root, int root_node,
-                  RotorModel& rotor) {
+// Welds node `child` to node `parent` (a prescribed joint with no command: all six relative
+// motions fixed as in the reference), at the child's reference position.
+void add_weld(const CaseSpec& spec, const std::string& name, int parent, int child,
+              const Node& parent_node, const Node& child_node, RotorModel& rotor) {
   JointProperties p;
   p.kind = JointKind::prescribed;
-  p.point = root.x0;
-  p.axis = root.R0.col(0);
+  p.point = child_node.x0;
+  p.axis = child_node.R0.col(0);
   p.length = std::max(0.1 * spec.rotor.blade.length, 1e-3);
   double ea = 0.0;
   for (const SectionSpec& sec : spec.rotor.blade.sections) ea = std::max(ea, sec.stiffness(0, 0));
-  const std::string name = "blade" + std::to_string(k + 1) + ".root";
   std::array<int, 6> lambda{};
   for (int i = 0; i < Joint::equations(p.kind); ++i) {
     Scalar sc;
@@ -418,9 +428,9 @@ void add_hub_weld(const CaseSpec& spec, int k, int hub, const Node& root, int ro
     sc.algebraic = true;
     lambda[static_cast<size_t>(i)] = rotor.model.add_scalar(sc);
   }
-  rotor.model.add_element(std::make_unique<Joint>(name, hub, root_node, Vec3::Zero(),
-                                                  Mat3::Identity(), root.x0, root.R0, p,
-                                                  lambda));
+  rotor.model.add_element(std::make_unique<Joint>(name, parent, child, parent_node.x0,
+                                                  parent_node.R0, child_node.x0, child_node.R0,
+                                                  p, lambda));
 }
 
 std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
@@ -437,6 +447,11 @@ std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
   const SpanwiseSections sections(blade.sections);
   Reference ref;
   ref.curvature = Vec3(0.0, blade.curvature_flap, blade.curvature_lag);
+  if (blade.kink_station >= 0.0) {
+    // Sweep aft (towards -y) about z, then droop (towards -z) about y, in the blade frame.
+    ref.kink = blade.kink_station;
+    ref.K = exp_so3(-blade.sweep * Vec3::UnitZ()) * exp_so3(blade.droop * Vec3::UnitY());
+  }
   const int nb = spec.rotor.blades;
   std::unique_ptr<AeroBuilder> aero;
   if (spec.aero.enabled) aero = std::make_unique<AeroBuilder>(spec, ref, *rotor);
@@ -502,7 +517,9 @@ std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
       if (i == 0 && hub >= 0) node.clamped = false;  // welded to the hub below
       node_in.push_back(rotor->model.add_node(node));
       if (i == 0) bn.root_node = node_in.back();
-      if (i == 0 && hub >= 0) add_hub_weld(spec, k, hub, node, node_in.back(), *rotor);
+      if (i == 0 && hub >= 0)
+        add_weld(spec, "blade" + std::to_string(k + 1) + ".root", hub, node_in.back(),
+                 rotor->model.nodes()[static_cast<size_t>(hub)], node, *rotor);
       int last = node_in.back();
       for (const HingeSpec& hinge : blade.hinges) {
         if (std::lround(hinge.station / h) != i) continue;
@@ -512,6 +529,17 @@ std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
         const int next = rotor->model.add_node(child);
         last = add_hinge(spec, hinge, k, azimuth, R_unpitched * ref.line_frame(s), node.x0,
                          node.R0, last, next, *rotor, bn);
+      }
+      if (ref.kink >= 0.0 && std::lround(ref.kink / h) == i) {
+        // The kink: a coincident node in the outboard frame, welded to the inboard one.
+        Node child = node;
+        child.label += ".kink";
+        child.clamped = false;
+        child.R0 = RB * (ref.line_frame(s, true) * twist_frame(sections.at(s).twist));
+        const int next = rotor->model.add_node(child);
+        add_weld(spec, "blade" + std::to_string(k + 1) + ".kink", last, next,
+                 rotor->model.nodes()[static_cast<size_t>(last)], child, *rotor);
+        last = next;
       }
       node_out.push_back(last);
       bn.nodes.push_back(last);
@@ -534,9 +562,11 @@ std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
       // Node-centred volumes in arc length: [s_0, s_a], [s_a, s_b], [s_b, s_2].
       const double bounds[4] = {(i0)*h, s_a, s_b, (i0 + 2) * h};
       std::array<RigidInertia, 3> inertia;
+      // About each node's own reference (at a kink or hinge: the copy of its side), in B.
+      const Mat3 RBt = RB.transpose();
       for (int j = 0; j < 3; ++j)
-        inertia[j] =
-            volume_inertia(sections, ref, bounds[j], bounds[j + 1], x_B[i0 + j], R_B[i0 + j]);
+        inertia[j] = volume_inertia(sections, ref, bounds[j], bounds[j + 1],
+                                    RBt * (x0[j] - root), RBt * R0[j]);
       rotor->model.add_element(std::make_unique<FiniteVolumeBeam>(
           "blade" + std::to_string(k + 1) + ".beam" + std::to_string(e + 1), nodes, x0, R0, D,
           inertia));
