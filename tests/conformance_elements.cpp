@@ -287,6 +287,16 @@ TEST(PointLoad, ResidualIsMinusTheScaledLoad) {
   EXPECT_EQ(test::local_jacobian(load, s, {1.0, 1.0, 1.0}).norm(), 0.0);
 }
 
+TEST(Assembly, AllocationCounterSeesEigenAllocations) {
+  if (!COLIBRI_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocation count unavailable under ASan";
+  const long before = g_allocations.load();
+  {
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(100);  // malloc, not operator new
+    EXPECT_EQ(v.sum(), 0.0);
+  }
+  EXPECT_GT(g_allocations.load() - before, 0);
+}
+
 TEST(Assembly, ResidualAndJacobianDoNotAllocate) {
   if (!COLIBRI_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocation count unavailable under ASan";
   BeamFixture f(5);
@@ -298,6 +308,25 @@ TEST(Assembly, ResidualAndJacobianDoNotAllocate) {
   const long before = g_allocations.load();
   for (int k = 0; k < 10; ++k) assembler.assemble(s, {1.0, 0.5, 0.25}, r, &J);
   EXPECT_EQ(g_allocations.load() - before, 0);
+  // Joints (every kind), their constraint and acceleration-level rows included.
+  for (JointKind kind : {JointKind::spherical, JointKind::revolute, JointKind::prescribed,
+                         JointKind::in_plane}) {
+    JointFixture jf(kind, 60);
+    Assembler ja(jf.model);
+    SparseMatrix JJ = ja.pattern();
+    Eigen::VectorXd rj(jf.model.dof_count());
+    const State js = jf.random_state(61);
+    JacobianCoefficients acc{0.0, 0.0, 1.0};
+    acc.acceleration_constraints = true;
+    ja.assemble(js, {1.0, 0.5, 0.25}, rj, &JJ);  // warm-up
+    const long start = g_allocations.load();
+    for (int k = 0; k < 10; ++k) {
+      ja.assemble(js, {1.0, 0.5, 0.25}, rj, &JJ);
+      ja.assemble(js, acc, rj, &JJ);
+      ja.assemble(js, acc, rj, nullptr);
+    }
+    EXPECT_EQ(g_allocations.load() - start, 0) << "joint kind " << static_cast<int>(kind);
+  }
   // Assembled matrix equals the element's dense Jacobian (one element, no clamp).
   const Eigen::MatrixXd dense = test::local_jacobian(*f.beam, s, {1.0, 0.5, 0.25});
   EXPECT_LT((Eigen::MatrixXd(J) - dense).norm(), 1e-12 * dense.norm());

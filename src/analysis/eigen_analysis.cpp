@@ -424,7 +424,7 @@ std::vector<EigenPair> eigen_pairs(const LinearizedSystem& sys, const EigenSpec&
     LinearizedSystem sub{restrict_to(sys.M, dofs, local), restrict_to(sys.G, dofs, local),
                          restrict_to(sys.K, dofs, local)};
     bool empty = true;  // a part with no stiffness, damping or mass (an unused dof): no roots
-    for (const SparseMatrix* A : {&sub.K, &sub.G, &sub.M}) empty = empty && A->nonZeros() == 0;
+    for (const SparseMatrix* A : {&sub.K, &sub.G, &sub.M}) empty = empty && A->norm() == 0.0;
     if (!empty)
       for (EigenPair& p : eigen_pairs_connected(sub, options)) {
         EigenPair q;

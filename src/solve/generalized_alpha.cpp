@@ -90,7 +90,8 @@ bool GeneralizedAlpha::initialize(State& state, const TimeData& data) {
       const double d = dv_[model_.scalar_dof(static_cast<int>(i))];
       if (model_.scalars()[i].second_order) {
         state.scalars[i].a += d;
-      } else if (algebraic) {
+      } else if (algebraic || model_.scalars()[i].algebraic) {
+        // Solved for its value (joint multipliers come with the accelerations).
         state.scalars[i].q += d;
         change = std::max(change, std::abs(d) / model_.scalars()[i].scale);
       } else {

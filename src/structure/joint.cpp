@@ -19,6 +19,16 @@ V3<T> turn(const Mat3& R, const V3<T>& phi, const Vec3& v0) {
   return v + phi.cross(v);
 }
 
+// atan2 in T. Eigen's AutoDiff atan2 returns a dynamic-size derivative (a heap allocation
+// per call): this one keeps the fixed size.
+double angle_of(double s, double c) { return std::atan2(s, c); }
+AD angle_of(const AD& s, const AD& c) {
+  const double sv = s.value(), cv = c.value();
+  const Eigen::Matrix<double, kDerivatives, 1> d =
+      (cv * s.derivatives() - sv * c.derivatives()) / (sv * sv + cv * cv);
+  return AD(std::atan2(sv, cv), d);
+}
+
 Vec3 normal_to(const Vec3& e) {
   const Vec3 trial = std::abs(e.x()) < 0.6 ? Vec3::UnitX() : Vec3::UnitY();
   return (trial - trial.dot(e) * e).normalized();
@@ -99,8 +109,7 @@ Evaluated<T> evaluate_joint(const Joint::Frames& f, const JointProperties& p, co
   const V3<T> uA = turn(A.R, q.phiA, f.t1A), uB = turn(B.R, q.phiB, f.t1B);
   const V3<T> axb = uA.cross(uB);
   const T s = axb.dot(eH), c = uA.dot(uB);
-  using std::atan2;
-  out.theta = atan2(s, c);
+  out.theta = angle_of(s, c);
   const V3<T> sA = uA.cross(uB.cross(eH)) + eH.cross(axb);
   const V3<T> sB = uB.cross(eH.cross(uA));
   const T den = s * s + c * c;
@@ -223,7 +232,9 @@ void Joint::add(const State& state, Eigen::Ref<Eigen::VectorXd> r, Eigen::Ref<Ei
   }
   for (int i = 0; i < 12; ++i) r[i] += e.node_rows[i].value();
   Eigen::Ref<Eigen::MatrixXd>& Jm = *J;
-  const double kq = c.stiffness, kl = c.scalar_value();
+  // Multiplier columns: with the constraints on the accelerations (consistent start) the
+  // multipliers are solved for with the accelerations, whatever the scalar coefficients.
+  const double kq = c.stiffness, kl = c.acceleration_constraints ? 1.0 : c.scalar_value();
   for (int i = 0; i < 12; ++i) {
     const auto& d = e.node_rows[i].derivatives();
     if (kq != 0.0) Jm.block(i, 0, 1, 12) += kq * d.head<12>().transpose();
