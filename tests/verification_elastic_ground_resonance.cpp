@@ -10,6 +10,8 @@
 // flexibility); stable outside the band, unstable inside.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <complex>
 #include <cstdio>
 
 #include "analysis/run_case.hpp"
@@ -51,5 +53,21 @@ TEST(ElasticGroundResonance, BandEdgesMatchTheMultibladeModel) {
       const bool inside = point.omega > ref.first && point.omega < ref.second;
       EXPECT_EQ(unstable(point.modes), inside) << "Omega " << point.omega;
     }
+    // At 1 rad/s the two hub modes (label hub): a fixed-frame root of the multiblade model
+    // seen from H, shifted by -+ Omega.
+    const SweepPoint& first = r.points.front();
+    const std::vector<std::complex<double>> fixed = gr::eigenvalues(p, first.omega);
+    int hub = 0;
+    for (const Mode& m : first.modes) {
+      if (m.label != "hub") continue;
+      ++hub;
+      double best = 1e300;
+      for (const std::complex<double>& sf : fixed)
+        for (double shift : {-first.omega, first.omega})
+          best = std::min(best, std::abs(std::abs(m.imag) - std::abs(sf.imag() + shift)) +
+                                    std::abs(m.real - sf.real()));
+      EXPECT_LT(best, 1e-4 * m.frequency) << "hub mode at " << m.frequency << " rad/s";
+    }
+    EXPECT_EQ(hub, 2);
   }
 }

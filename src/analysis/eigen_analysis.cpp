@@ -90,7 +90,7 @@ void classify(const RotorModel& rotor, const State& state, const SparseMatrix& M
   const Eigen::Index nn = static_cast<Eigen::Index>(model.nodes().size());
   mode.shape_real = Eigen::MatrixXd::Zero(nn, 6);
   mode.shape_imag = Eigen::MatrixXd::Zero(nn, 6);
-  double max_disp = 0.0, max_rot = 0.0;
+  double max_disp = 0.0, max_rot = 0.0, e_hub = 0.0;
   for (Eigen::Index i = 0; i < nn; ++i) {
     const int k = model.first_dof(static_cast<int>(i));
     if (k < 0) continue;
@@ -108,6 +108,10 @@ void classify(const RotorModel& rotor, const State& state, const SparseMatrix& M
       for (int b = 0; b < 3; ++b) Jr(a, b) = M.coeff(k + 3 + a, k + 3 + b);
     const Mat3 Jn = Rt * Jr * Rt.transpose();
     const double m = M.coeff(k, k);
+    if (static_cast<int>(i) == rotor.hub_node) {  // elastic blades on a hub: its own share
+      e_hub += m * q.segment<3>(k).squaredNorm();
+      continue;
+    }
     e[0] += m * std::norm(dx[2]) + Jn(1, 1) * std::norm(dphi[1]);  // flap: w and its slope
     e[1] += m * std::norm(dx[1]) + Jn(2, 2) * std::norm(dphi[2]);  // lag: v and its slope
     e[2] += Jn(0, 0) * std::norm(dphi[0]);                         // torsion
@@ -121,6 +125,8 @@ void classify(const RotorModel& rotor, const State& state, const SparseMatrix& M
     if (mode.share[j] > mode.share[best]) best = j;
   }
   mode.label = names[best];
+  // A hub node (elastic blades on a hub) that moves more than the blades' largest kind.
+  if (e_hub > e[best]) mode.label = "hub";
   // Dynamic inflow states (first-order scalars with their own rates; the quasi-steady
   // momentum inflow is algebraic and follows the blades): a mode whose inflow part,
   // relative to the states' scales, outweighs the node displacements relative to the model
