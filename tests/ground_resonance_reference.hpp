@@ -308,6 +308,23 @@ inline std::vector<std::pair<double, double>> unstable_bands(const Params& p, do
   return bands;
 }
 
+// The isotropic rotor of the rotor issue: 4 blades of 50 kg, uniform rods of 5 m from lag
+// hinges at 0.3 m, hub 1800 kg on 3.2e5 N/m; damped: hub 2530 N s/m, lag 1000 N m s/rad.
+inline Params issue_isotropic_rotor(bool damped) {
+  Params p;
+  p.blades = 4;
+  p.blade_mass = 50.0;
+  p.blade_length = 5.0;
+  p.hinge_offset = 0.3;
+  p.hub_mass = 1800.0;
+  p.kx = p.ky = 3.2e5;
+  if (damped) {
+    p.cx = p.cy = 2530.0;
+    p.lag_damper = 1000.0;
+  }
+  return p;
+}
+
 // The first unstable band in [omega_lo, omega_hi] (see unstable_bands), {NaN, NaN} if none.
 inline std::pair<double, double> unstable_band(const Params& p, double omega_lo, double omega_hi,
                                                double tol) {

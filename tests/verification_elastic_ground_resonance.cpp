@@ -24,17 +24,8 @@ namespace gr = ground_resonance_reference;
 TEST(ElasticGroundResonance, BandEdgesMatchTheMultibladeModel) {
   for (bool damped : {false, true}) {
     CaseSpec spec = read_case("cases/ground_resonance_elastic_blades.yaml");
-    gr::Params p;
-    p.blades = 4;
-    p.blade_mass = 50.0;
-    p.blade_length = 5.0;
-    p.hinge_offset = 0.3;
-    p.hub_mass = 1800.0;
-    p.kx = p.ky = 3.2e5;
-    if (damped) {
-      p.cx = p.cy = 2530.0;
-      p.lag_damper = 1000.0;
-    } else {
+    const gr::Params p = gr::issue_isotropic_rotor(damped);
+    if (!damped) {
       spec.rotor.hub.damping_x = spec.rotor.hub.damping_y = 0.0;
       spec.rotor.blade.hinges[0].damper = 0.0;
     }

@@ -84,20 +84,7 @@ struct GroundResonanceRotor {
   }
 };
 
-gr::Params issue_rotor(bool damped) {
-  gr::Params p;
-  p.blades = 4;
-  p.blade_mass = 50.0;
-  p.blade_length = 5.0;
-  p.hinge_offset = 0.3;
-  p.hub_mass = 1800.0;
-  p.kx = p.ky = 3.2e5;
-  if (damped) {
-    p.cx = p.cy = 2530.0;
-    p.lag_damper = 1000.0;
-  }
-  return p;
-}
+gr::Params issue_rotor(bool damped) { return gr::issue_isotropic_rotor(damped); }
 
 // Bisection of the sign change of f (unstable > 0) between lo and hi to tol.
 template <class F>

@@ -25,6 +25,7 @@
 
 #include "analysis/time_march.hpp"
 #include "beam_cases.hpp"
+#include "time_response.hpp"
 #include "hover_cases.hpp"
 #include "io/case_reader.hpp"
 #include "io/reference_table.hpp"
@@ -194,18 +195,12 @@ TEST(ArticulatedBlade, FreeFlapVibrationInAMarchHasTheEigenFrequency) {
   data.load_factor = [](double) { return 0.0; };
   ASSERT_TRUE(integrator.initialize(state, data));
   const double h = 2.0 * M_PI / flap->frequency / 400.0;
-  std::vector<double> crossings;
-  double prev = state.nodes[static_cast<size_t>(tip)].x.z() - z0, t_prev = 0.0;
-  for (int n = 0; n < 2400; ++n) {
-    const StepStatus st = integrator.step(state, h, data);
-    ASSERT_TRUE(st.converged) << st.message;
-    const double w = state.nodes[static_cast<size_t>(tip)].x.z() - z0;
-    if ((prev < 0.0) != (w < 0.0)) crossings.push_back(t_prev + h * prev / (prev - w));
-    prev = w;
-    t_prev = state.time;
-  }
-  ASSERT_GE(crossings.size(), 8u);
-  const double measured = M_PI * (crossings.size() - 1) / (crossings.back() - crossings.front());
+  const test::CrossingFrequency fit = test::crossing_frequency(
+      integrator, state, data, h, 2400,
+      [tip, z0](const State& st) { return st.nodes[static_cast<size_t>(tip)].x.z() - z0; });
+  ASSERT_TRUE(fit.ok) << fit.message;
+  ASSERT_GE(fit.crossings, 8);
+  const double measured = fit.frequency;
   EXPECT_NEAR(measured / flap->frequency - 1.0, 0.0, 1e-4)
       << "eigen " << flap->frequency << " rad/s, time response " << measured << " rad/s";
 }

@@ -13,6 +13,7 @@
 #include <cstdio>
 
 #include "beam_cases.hpp"
+#include "time_response.hpp"
 #include "solve/generalized_alpha.hpp"
 #include "solve/ida_integrator.hpp"
 
@@ -85,18 +86,12 @@ TEST(GeneralizedAlpha, SmallFreeVibrationMatchesEigenFrequency) {
   ASSERT_TRUE(integrator.initialize(state, data));
   const double period = 2.0 * M_PI / flap->frequency;
   const double h = period / 400.0;
-  std::vector<double> crossings;
-  double prev = state.nodes[static_cast<size_t>(tip)].x.z() - z0, t_prev = 0.0;
-  for (int n = 0; n < 4000; ++n) {
-    const StepStatus st = integrator.step(state, h, data);
-    ASSERT_TRUE(st.converged) << st.message;
-    const double w = state.nodes[static_cast<size_t>(tip)].x.z() - z0;
-    if ((prev < 0.0) != (w < 0.0)) crossings.push_back(t_prev + h * prev / (prev - w));
-    prev = w;
-    t_prev = state.time;
-  }
-  ASSERT_GE(crossings.size(), 10u);
-  const double measured = M_PI * (crossings.size() - 1) / (crossings.back() - crossings.front());
+  const test::CrossingFrequency fit = test::crossing_frequency(
+      integrator, state, data, h, 4000,
+      [tip, z0](const State& st) { return st.nodes[static_cast<size_t>(tip)].x.z() - z0; });
+  ASSERT_TRUE(fit.ok) << fit.message;
+  ASSERT_GE(fit.crossings, 10);
+  const double measured = fit.frequency;
   EXPECT_NEAR(measured / flap->frequency - 1.0, 0.0, 1e-4)
       << "eigen " << flap->frequency << " rad/s, time response " << measured << " rad/s";
 }

@@ -364,6 +364,31 @@ std::unique_ptr<RotorModel> build_rigid_rotor(const CaseSpec& spec) {
   return rotor;
 }
 
+namespace {
+
+// The stiffest section's EA [N]: reactions count in Newton's tests relative to the force of
+// 1e-6 strain of it (at least 1 N).
+double reaction_scale(const CaseSpec& spec) {
+  double ea = 0.0;
+  for (const SectionSpec& sec : spec.rotor.blade.sections) ea = std::max(ea, sec.stiffness(0, 0));
+  return std::max(1.0, 1e-6 * ea);
+}
+
+// The multipliers of a joint: algebraic model scalars `name.reaction1..m` in N.
+std::array<int, 6> add_multipliers(RotorModel& rotor, const std::string& name, JointKind kind,
+                                   double scale) {
+  std::array<int, 6> lambda{};
+  for (int i = 0; i < Joint::equations(kind); ++i) {
+    Scalar sc;
+    sc.label = name + ".reaction" + std::to_string(i + 1);
+    sc.scale = scale;
+    sc.unit = "N";
+    sc.algebraic = true;
+    lambda[static_cast<size_t>(i)] = rotor.model.add_scalar(sc);
+  }
+  return lambda;
+}
+
 // Joins node `parent` to its coincident copy `child` by the revolute joint of a blade hinge
 // (multipliers: algebraic scalars in N) and returns the child. Axes in the blade's unpitched
 // line frame F_L at the station: flap about -y (flap up positive), lag about +z (lead
@@ -387,20 +412,8 @@ int add_hinge(const CaseSpec& spec, const HingeSpec& hinge, int k, double azimut
     p.command_sin = spec.rotor.cyclic_sin;
     p.command_azimuth = azimuth;
   }
-  // Reactions count in Newton's tests relative to a force that 1e-6 strain of the stiffest
-  // section carries (at least 1 N).
-  double ea = 0.0;
-  for (const SectionSpec& sec : spec.rotor.blade.sections) ea = std::max(ea, sec.stiffness(0, 0));
   const std::string name = "blade" + std::to_string(k + 1) + "." + hinge.type + "_hinge";
-  std::array<int, 6> lambda{};
-  for (int i = 0; i < Joint::equations(p.kind); ++i) {
-    Scalar sc;
-    sc.label = name + ".reaction" + std::to_string(i + 1);
-    sc.scale = std::max(1.0, 1e-6 * ea);
-    sc.unit = "N";
-    sc.algebraic = true;
-    lambda[static_cast<size_t>(i)] = rotor.model.add_scalar(sc);
-  }
+  const std::array<int, 6> lambda = add_multipliers(rotor, name, p.kind, reaction_scale(spec));
   auto joint = std::make_unique<Joint>(name, parent, child, x0, R0, x0, R0, p, lambda);
   bn.hinges.push_back(joint.get());
   bn.hinge_types.push_back(hinge.type);
@@ -417,21 +430,13 @@ void add_weld(const CaseSpec& spec, const std::string& name, int parent, int chi
   p.point = child_node.x0;
   p.axis = child_node.R0.col(0);
   p.length = std::max(0.1 * spec.rotor.blade.length, 1e-3);
-  double ea = 0.0;
-  for (const SectionSpec& sec : spec.rotor.blade.sections) ea = std::max(ea, sec.stiffness(0, 0));
-  std::array<int, 6> lambda{};
-  for (int i = 0; i < Joint::equations(p.kind); ++i) {
-    Scalar sc;
-    sc.label = name + ".reaction" + std::to_string(i + 1);
-    sc.scale = std::max(1.0, 1e-6 * ea);
-    sc.unit = "N";
-    sc.algebraic = true;
-    lambda[static_cast<size_t>(i)] = rotor.model.add_scalar(sc);
-  }
+  const std::array<int, 6> lambda = add_multipliers(rotor, name, p.kind, reaction_scale(spec));
   rotor.model.add_element(std::make_unique<Joint>(name, parent, child, parent_node.x0,
                                                   parent_node.R0, child_node.x0, child_node.R0,
                                                   p, lambda));
 }
+
+}  // namespace
 
 std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
   if (spec.rotor.rigid_blade.enabled) return build_rigid_rotor(spec);
@@ -472,15 +477,8 @@ std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
     p.kind = JointKind::in_plane;
     p.axis = Vec3::UnitZ();
     p.length = std::max(0.1 * blade.length, 1e-3);
-    std::array<int, 6> lambda{};
-    for (int i = 0; i < Joint::equations(p.kind); ++i) {
-      Scalar sc;
-      sc.label = "hub.plane.reaction" + std::to_string(i + 1);
-      sc.scale = std::max(1.0, h.mass_x * 9.81);
-      sc.unit = "N";
-      sc.algebraic = true;
-      lambda[static_cast<size_t>(i)] = rotor->model.add_scalar(sc);
-    }
+    const std::array<int, 6> lambda =
+        add_multipliers(*rotor, "hub.plane", p.kind, std::max(1.0, h.mass_x * 9.81));
     rotor->model.add_element(std::make_unique<Joint>("hub.plane", g, hub, Vec3::Zero(),
                                                      Mat3::Identity(), Vec3::Zero(),
                                                      Mat3::Identity(), p, lambda));

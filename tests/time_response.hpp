@@ -1,0 +1,45 @@
+// The frequency of a free vibration from a time march: zero crossings of a signal.
+#pragma once
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "solve/generalized_alpha.hpp"
+
+namespace colibri::test {
+
+struct CrossingFrequency {
+  bool ok = false;
+  std::string message;  // when not ok: the step that failed
+  int crossings = 0;
+  double frequency = 0.0;  // [rad/s], pi per half period, from the first to the last crossing
+};
+
+// Steps `integrator` `steps` times by h and times the sign changes of signal(state) (linear
+// interpolation within a step).
+template <class Signal>
+CrossingFrequency crossing_frequency(GeneralizedAlpha& integrator, State& state,
+                                     const TimeData& data, double h, int steps, Signal signal) {
+  CrossingFrequency out;
+  std::vector<double> crossings;
+  double prev = signal(state), t_prev = state.time;
+  for (int n = 0; n < steps; ++n) {
+    const StepStatus st = integrator.step(state, h, data);
+    if (!st.converged) {
+      out.message = st.message;
+      return out;
+    }
+    const double w = signal(state);
+    if ((prev < 0.0) != (w < 0.0)) crossings.push_back(t_prev + h * prev / (prev - w));
+    prev = w;
+    t_prev = state.time;
+  }
+  out.crossings = static_cast<int>(crossings.size());
+  if (crossings.size() >= 2)
+    out.frequency = M_PI * (crossings.size() - 1) / (crossings.back() - crossings.front());
+  out.ok = true;
+  return out;
+}
+
+}  // namespace colibri::test
