@@ -50,6 +50,13 @@ inline CaseSpec uniform_case(const UniformBeam& b) {
   return spec;
 }
 
+// The first (lowest) mode with this label, or null.
+inline const Mode* first_mode(const std::vector<Mode>& modes, const std::string& label) {
+  for (const Mode& m : modes)
+    if (m.label == label) return &m;
+  return nullptr;
+}
+
 // Equilibrium at omega, then the modes about it.
 struct Solved {
   std::unique_ptr<RotorModel> rotor;

@@ -63,12 +63,6 @@ HingeSpec hinge(const std::string& type, double spring = 0.0, double damper = 0.
   return h;
 }
 
-const Mode* first(const std::vector<Mode>& modes, const std::string& label) {
-  for (const Mode& m : modes)
-    if (m.label == label) return &m;
-  return nullptr;
-}
-
 }  // namespace
 
 TEST(ArticulatedBlade, FlapAndLagFrequenciesMatchTheRigidBladeClosedForm) {
@@ -81,8 +75,8 @@ TEST(ArticulatedBlade, FlapAndLagFrequenciesMatchTheRigidBladeClosedForm) {
     const test::Solved s =
         test::solve(hinged_case(e, {hinge("flap"), hinge("lag")}), kOmega, 4, 1.0);
     ASSERT_TRUE(s.status.converged) << s.status.message;
-    const Mode* flap = first(s.modes, "flap");
-    const Mode* lag = first(s.modes, "lag");
+    const Mode* flap = test::first_mode(s.modes, "flap");
+    const Mode* lag = test::first_mode(s.modes, "lag");
     ASSERT_NE(flap, nullptr);
     ASSERT_NE(lag, nullptr);
     const double nu_f = flap->frequency / kOmega, nu_l = lag->frequency / kOmega;
@@ -104,8 +98,8 @@ TEST(ArticulatedBlade, HingeSpringAndLagDamper) {
   const test::Solved s =
       test::solve(hinged_case(e, {hinge("flap", K), hinge("lag", 0.0, C)}), kOmega, 4, 1.0);
   ASSERT_TRUE(s.status.converged) << s.status.message;
-  const Mode* flap = first(s.modes, "flap");
-  const Mode* lag = first(s.modes, "lag");
+  const Mode* flap = test::first_mode(s.modes, "flap");
+  const Mode* lag = test::first_mode(s.modes, "lag");
   ASSERT_NE(flap, nullptr);
   ASSERT_NE(lag, nullptr);
   const double nu_f2 = 1.0 + e * kRadius * S / I + K / (I * kOmega * kOmega);
@@ -167,7 +161,7 @@ TEST(PitchBearing, PrescribedPitchFollowsTheSwashplateInAMarch) {
 TEST(ArticulatedBlade, FreeFlapVibrationInAMarchHasTheEigenFrequency) {
   const test::Solved s = test::solve(hinged_case(0.05, {hinge("flap")}, 4), kOmega, 3, 1.0);
   ASSERT_TRUE(s.status.converged) << s.status.message;
-  const Mode* flap = first(s.modes, "flap");
+  const Mode* flap = test::first_mode(s.modes, "flap");
   ASSERT_NE(flap, nullptr);
   const Model& model = s.rotor->model;
   const int tip = s.rotor->blades[0].nodes.back();

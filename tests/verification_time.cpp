@@ -57,12 +57,6 @@ Eigen::VectorXd mode_vector(const Model& model, const Mode& mode, int tip, doubl
   return dq;
 }
 
-const Mode* first(const std::vector<Mode>& modes, const std::string& label) {
-  for (const Mode& m : modes)
-    if (m.label == label) return &m;
-  return nullptr;
-}
-
 }  // namespace
 
 TEST(GeneralizedAlpha, SmallFreeVibrationMatchesEigenFrequency) {
@@ -70,7 +64,7 @@ TEST(GeneralizedAlpha, SmallFreeVibrationMatchesEigenFrequency) {
   const CaseSpec spec = test::uniform_case(wright_beam(8));
   test::Solved s = test::solve(spec, omega, 4);
   ASSERT_TRUE(s.status.converged);
-  const Mode* flap = first(s.modes, "flap");
+  const Mode* flap = test::first_mode(s.modes, "flap");
   ASSERT_NE(flap, nullptr);
   // Start on the mode shape (phase-aligned real vector), tip amplitude 1 mm.
   const Model& model = s.rotor->model;
@@ -103,7 +97,7 @@ TEST(GeneralizedAlpha, SecondOrderInDisplacementForNonlinearFreeVibration) {
   const double omega = 6.0;
   test::Solved s = test::solve(test::uniform_case(wright_beam(4)), omega, 4);
   ASSERT_TRUE(s.status.converged) << s.status.message;
-  const Mode* flap = first(s.modes, "flap");
+  const Mode* flap = test::first_mode(s.modes, "flap");
   ASSERT_NE(flap, nullptr);
   const Model& model = s.rotor->model;
   const int tip = s.rotor->blades[0].nodes.back();
