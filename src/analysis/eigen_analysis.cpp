@@ -22,8 +22,8 @@ namespace {
 
 constexpr Eigen::Index kDenseEigenLimit = 200;  // first-order pencil size solved densely
 constexpr Eigen::Index kDenseFallbackLimit = 4000;  // dense when Krylov-Schur fails
-constexpr double kInfiniteRoot = 1e6;
-constexpr double kZeroPair = 1e-7;  // of w_ref: a real pair +-sigma below it is a zero pair           // |s| beyond this times w_ref: infinite
+constexpr double kInfiniteRoot = 1e6;  // |s| beyond this times w_ref: infinite
+constexpr double kZeroPair = 1e-7;     // of w_ref: a real root below it is a rounding zero
 
 using RowSparse = Eigen::SparseMatrix<double, Eigen::RowMajor, int>;
 
