@@ -15,6 +15,7 @@
 #include <cstdio>
 
 #include "analysis/run_case.hpp"
+#include "analysis/time_march.hpp"
 #include "ground_resonance_reference.hpp"
 #include "io/case_reader.hpp"
 
@@ -61,4 +62,21 @@ TEST(ElasticGroundResonance, BandEdgesMatchTheMultibladeModel) {
     }
     EXPECT_EQ(hub, 2);
   }
+}
+
+TEST(ElasticGroundResonance, RootLoadsAreTheRootWeldsReaction) {
+  // A short march from the equilibrium at 10 rad/s: each blade's root force is its
+  // centrifugal tension m Omega^2 (R^2 - e^2) / 2 = 14000 N, pulling inwards.
+  CaseSpec spec = read_case("cases/ground_resonance_elastic_blades.yaml");
+  spec.analysis = "march";
+  spec.speed.profile = "constant";
+  spec.speed.omega = 10.0;
+  spec.march.t_end = 0.02;
+  spec.march.dt = 0.005;
+  spec.march.start = "equilibrium";
+  spec.output.clear();
+  const MarchSummary m = run_march(spec, nullptr, nullptr);
+  ASSERT_TRUE(m.completed) << m.message;
+  for (Eigen::Index b = 0; b < m.last.root_loads.rows(); ++b)
+    EXPECT_NEAR(m.last.root_loads(b, 0) / -14000.0, 1.0, 1e-6) << "blade " << b + 1;
 }
