@@ -12,6 +12,7 @@
 #include "allocation_counter.hpp"
 #include "model/assembly.hpp"
 #include "structure/finite_volume_beam.hpp"
+#include "structure/hub_node.hpp"
 #include "structure/joint.hpp"
 #include "structure/point_load.hpp"
 #include "test_support.hpp"
@@ -215,7 +216,7 @@ struct JointFixture {
 
 TEST(Joint, JacobianBlocksMatchFiniteDifferences) {
   for (JointKind kind : {JointKind::spherical, JointKind::revolute, JointKind::prescribed,
-                        JointKind::in_plane}) {
+                        JointKind::in_plane, JointKind::tilting}) {
     for (unsigned seed = 30; seed < 33; ++seed) {
       JointFixture f(kind, seed);
       SCOPED_TRACE("kind " + std::to_string(static_cast<int>(kind)) + " seed " +
@@ -240,9 +241,27 @@ TEST(Joint, InPlaneJointLetsTheNodeSlideButNotLiftOrTurn) {
   EXPECT_GT(test::local_residual(*f.joint, c).segment(13, 2).norm(), 1e-5);
 }
 
+TEST(Joint, TiltingJointLetsTheNodeSlideAndTiltButNotLiftOrTurn) {
+  JointFixture f(JointKind::tilting, 43);
+  State s = f.model.reference_state();
+  s.frame.azimuth = std::atan(2.0) - 0.5;  // command 0.2 cos - 0.1 sin = 0
+  const Vec3 e = f.joint->axis_in_hub(s);
+  const Vec3 slide = e.cross(Vec3(0.3, -0.8, 0.5));  // normal to the axis
+  State a = s, b = s, c = s, d = s;
+  a.nodes[1].x += 0.2 * slide;
+  b.nodes[1].R = exp_so3(1e-3 * slide.normalized()) * b.nodes[1].R;
+  c.nodes[1].x += 1e-3 * e;
+  d.nodes[1].R = exp_so3(1e-3 * e) * d.nodes[1].R;
+  EXPECT_LT(test::local_residual(*f.joint, a).tail(2).norm(), 1e-14);
+  // Tilting: the spin row stays zero to first order (second order in the tilt).
+  EXPECT_LT(std::abs(test::local_residual(*f.joint, b)[13]), 1e-6 * 0.7);
+  EXPECT_NEAR(test::local_residual(*f.joint, c)[12], 1e-3, 1e-15);
+  EXPECT_NEAR(test::local_residual(*f.joint, d)[13], 0.7 * 1e-3, 1e-9);
+}
+
 TEST(Joint, ReferenceStateSatisfiesTheConstraintsAndConstraintRowsScale) {
   for (JointKind kind : {JointKind::spherical, JointKind::revolute, JointKind::prescribed,
-                        JointKind::in_plane}) {
+                        JointKind::in_plane, JointKind::tilting}) {
     JointFixture f(kind, 40);
     State s = f.model.reference_state();
     EXPECT_NEAR(f.joint->angle(s), 0.0, 1e-14);
@@ -250,7 +269,8 @@ TEST(Joint, ReferenceStateSatisfiesTheConstraintsAndConstraintRowsScale) {
     const Eigen::VectorXd r = test::local_residual(*f.joint, s);
     const int m = Joint::equations(kind);
     // Position-level rows vanish except the prescribed angle row, l (0 - theta_c).
-    const bool angle_row = kind == JointKind::prescribed || kind == JointKind::in_plane;
+    const bool angle_row = kind == JointKind::prescribed || kind == JointKind::in_plane ||
+                           kind == JointKind::tilting;
     for (int i = 0; i < m; ++i)
       EXPECT_NEAR(r[12 + i], angle_row && i == m - 1 ? -0.7 * 0.2 : 0.0, 1e-14) << "row " << i;
     // constraint_scale multiplies the constraint rows (residual and Jacobian) only.
@@ -261,6 +281,39 @@ TEST(Joint, ReferenceStateSatisfiesTheConstraintsAndConstraintRowsScale) {
     const Eigen::MatrixXd J7 = test::local_jacobian(*f.joint, t, c7);
     EXPECT_LT(relative_error(J7.topRows(12), J.topRows(12)), 1e-15);
     EXPECT_LT(relative_error(J7.bottomRows(m), 7.0 * J.bottomRows(m)), 1e-15);
+  }
+}
+
+// The hub node with the airframe's roll and pitch: its blocks at a tilted, moving state in
+// a turning, accelerating frame.
+TEST(HubNode, JacobianBlocksMatchFiniteDifferences) {
+  for (unsigned seed = 80; seed < 83; ++seed) {
+    std::mt19937 g(seed);
+    Model model;
+    model.add_node(Node{});
+    HubNodeProperties p;
+    p.mass = 3.0;
+    p.stiffness = 5.0;
+    p.damping = 0.7;
+    p.tilts = true;
+    p.tilt_inertia = 2.0;
+    p.tilt_stiffness = 4.0;
+    p.tilt_damping = 0.9;
+    p.centre_below_hub = 0.6;
+    model.add_element(std::make_unique<HubNode>("hub", 0, p, Vec3::UnitZ()));
+    model.finalize();
+    State s = model.reference_state();
+    NodeState& n = s.nodes[0];
+    n.x = test::random_vec(g, 0.1);
+    n.R = exp_so3(test::random_vec(g, 0.3));
+    n.v = test::random_vec(g, 1.0);
+    n.w = test::random_vec(g, 1.0);
+    n.a = test::random_vec(g, 1.0);
+    n.wd = test::random_vec(g, 1.0);
+    s.frame.omega = Vec3(0.0, 0.0, 2.0);
+    s.frame.omega_dot = Vec3(0.0, 0.0, 0.4);
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    test::expect_jacobians_match(model, s, 1e-6, 1e-7);
   }
 }
 
@@ -310,7 +363,7 @@ TEST(Assembly, ResidualAndJacobianDoNotAllocate) {
   EXPECT_EQ(g_allocations.load() - before, 0);
   // Joints (every kind), their constraint and acceleration-level rows included.
   for (JointKind kind : {JointKind::spherical, JointKind::revolute, JointKind::prescribed,
-                         JointKind::in_plane}) {
+                         JointKind::in_plane, JointKind::tilting}) {
     JointFixture jf(kind, 60);
     Assembler ja(jf.model);
     SparseMatrix JJ = ja.pattern();

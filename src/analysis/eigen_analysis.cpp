@@ -109,7 +109,11 @@ void classify(const RotorModel& rotor, const State& state, const SparseMatrix& M
     const Mat3 Jn = Rt * Jr * Rt.transpose();
     const double m = M.coeff(k, k);
     if (static_cast<int>(i) == rotor.hub_node) {  // elastic blades on a hub: its own share
-      e_hub += m * q.segment<3>(k).squaredNorm();
+      // Translation and (airframe roll and pitch) tilt.
+      e_hub += m * q.segment<3>(k).squaredNorm() +
+               (q.segment<3>(k + 3).adjoint() * Jr.cast<std::complex<double>>() *
+                q.segment<3>(k + 3))(0, 0)
+                   .real();
       continue;
     }
     e[0] += m * std::norm(dx[2]) + Jn(1, 1) * std::norm(dphi[1]);  // flap: w and its slope

@@ -61,7 +61,9 @@ const std::vector<std::string> kRigidBladeKeys = {
     "first_moment", "second_moment", "spring", "damper",
     "damper_law",   "damper_knee_rate", "damper_post_knee"};
 const std::vector<std::string> kBladeChangeKeys = {"blade", "damper", "spring"};
-const std::vector<std::string> kHubKeys = {"mass", "stiffness", "damping"};
+const std::vector<std::string> kHubKeys = {"mass",         "stiffness",      "damping",
+                                           "tilt_inertia", "tilt_stiffness", "tilt_damping",
+                                           "centre_below_hub"};
 const std::vector<std::string> kBladeKeys = {"length",        "elements", "root",
                                              "curvature_flap", "curvature_lag", "sections",
                                              "hinges",        "kink"};
@@ -603,6 +605,20 @@ RotorSpec read_rotor(const Value& value, const std::filesystem::path& case_direc
     xy("mass", true, positive(), "kg", hub.mass_x, hub.mass_y);
     xy("stiffness", true, positive(), "N/m", hub.stiffness_x, hub.stiffness_y);
     xy("damping", false, non_negative(), "N s/m", hub.damping_x, hub.damping_y);
+    // Roll and pitch with the airframe: one value each (the same about both axes).
+    hub.tilts = h.has("tilt_inertia");
+    if (hub.tilts) {
+      hub.tilt_inertia = h.number("tilt_inertia", positive(), "kg m^2");
+      hub.tilt_stiffness = h.number("tilt_stiffness", positive(), "N m/rad");
+      hub.tilt_damping = h.number("tilt_damping", 0.0, non_negative(), "N m s/rad");
+      hub.centre_below_hub = h.number("centre_below_hub", 0.0, non_negative(), "m");
+    } else {
+      for (const char* key : {"tilt_stiffness", "tilt_damping", "centre_below_hub"})
+        if (h.has(key))
+          h.at(key).fail("found '" + std::string(key) +
+                         "' without 'tilt_inertia'; expected tilt_inertia [kg m^2] too (roll "
+                         "and pitch of the hub with the airframe), or no tilt keys");
+    }
   }
   if (m.has("rigid_blade")) {
     if (m.has("blade"))
@@ -669,6 +685,10 @@ RotorSpec read_rotor(const Value& value, const std::filesystem::path& case_direc
         rotor.blade_changes.push_back(change);
       }
     }
+    if (rotor.hub.tilts)
+      m.at("hub").fail(
+          "the hub's roll and pitch (tilt_inertia) are modelled with elastic blades only (so "
+          "far); expected a 'blade' instead of the 'rigid_blade', or no tilt keys");
     for (const char* key : {"hub_radius", "precone_deg"})
       if (m.has(key))
         m.at(key).fail("found '" + std::string(key) +

@@ -96,6 +96,14 @@ struct HubSpec {
   double mass_x = 0.0, mass_y = 0.0;            // hub/airframe mass without the blades [kg]
   double stiffness_x = 0.0, stiffness_y = 0.0;  // [N/m]
   double damping_x = 0.0, damping_y = 0.0;      // [N s/m]
+  // Roll and pitch of the hub with the airframe (elastic blades; the same about both
+  // in-plane axes), about the hub's centre; the airframe's centre of mass, where its mass
+  // sits, a height centre_below_hub below the hub on the shaft.
+  bool tilts = false;
+  double tilt_inertia = 0.0;      // about the centre of mass [kg m^2]
+  double tilt_stiffness = 0.0;    // [N m/rad]
+  double tilt_damping = 0.0;      // [N m s/rad]
+  double centre_below_hub = 0.0;  // [m]
   bool isotropic() const {
     return mass_x == mass_y && stiffness_x == stiffness_y && damping_x == damping_y;
   }

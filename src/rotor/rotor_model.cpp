@@ -462,7 +462,8 @@ std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
   if (spec.aero.enabled) aero = std::make_unique<AeroBuilder>(spec, ref, *rotor);
 
   // A hub on in-plane springs (isotropic, in H): a node kept in the hub plane, unturned, by
-  // an in_plane joint to the ground point; the blade roots are welded to it.
+  // an in_plane joint to the ground point (a tilting joint when the airframe rolls and
+  // pitches: structure/hub_node.hpp); the blade roots are welded to it.
   int hub = -1;
   if (spec.rotor.hub.enabled) {
     const HubSpec& h = spec.rotor.hub;
@@ -474,7 +475,7 @@ std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
     node.label = "hub";
     hub = rotor->model.add_node(node);
     JointProperties p;
-    p.kind = JointKind::in_plane;
+    p.kind = h.tilts ? JointKind::tilting : JointKind::in_plane;
     p.axis = Vec3::UnitZ();
     p.length = std::max(0.1 * blade.length, 1e-3);
     const std::array<int, 6> lambda =
@@ -482,8 +483,16 @@ std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
     rotor->model.add_element(std::make_unique<Joint>("hub.plane", g, hub, Vec3::Zero(),
                                                      Mat3::Identity(), Vec3::Zero(),
                                                      Mat3::Identity(), p, lambda));
-    rotor->model.add_element(std::make_unique<HubNode>("hub", hub, h.mass_x, h.stiffness_x,
-                                                       h.damping_x, Vec3::UnitZ()));
+    HubNodeProperties hp;
+    hp.mass = h.mass_x;
+    hp.stiffness = h.stiffness_x;
+    hp.damping = h.damping_x;
+    hp.tilts = h.tilts;
+    hp.tilt_inertia = h.tilt_inertia;
+    hp.tilt_stiffness = h.tilt_stiffness;
+    hp.tilt_damping = h.tilt_damping;
+    hp.centre_below_hub = h.centre_below_hub;
+    rotor->model.add_element(std::make_unique<HubNode>("hub", hub, hp, Vec3::UnitZ()));
     rotor->hub_node = hub;
   }
 

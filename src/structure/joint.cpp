@@ -70,7 +70,8 @@ Evaluated<T> evaluate_joint(const Joint::Frames& f, const JointProperties& p, co
   const V3<T> c1 = (q.xB + rb) - (q.xA + ra);
   const V3<T> eH = turn(A.R, q.phiA, f.eA);
   int row = 0;  // next constraint row
-  if (kind == JointKind::in_plane) {
+  const bool sliding = kind == JointKind::in_plane || kind == JointKind::tilting;
+  if (sliding) {
     // Only the component along the axis (the plane's normal).
     out.constraint[0] = eH.dot(c1);
     add_row_reaction(eH, c1, ra, rb, q.lambda[0], out.node_rows);
@@ -93,7 +94,7 @@ Evaluated<T> evaluate_joint(const Joint::Frames& f, const JointProperties& p, co
   const V3<T> rb2 = turn(B.R, q.phiB, Vec3(f.b + l * f.eB));
   const V3<T> d2 = (q.xB + rb2) - (q.xA + ra2);
   const std::array<V3<T>, 2> n = {turn(A.R, q.phiA, f.t1A), turn(A.R, q.phiA, f.t2A)};
-  for (int i = 0; i < 2; ++i, ++row) {
+  for (int i = 0; i < 2 && kind != JointKind::tilting; ++i, ++row) {
     const V3<T>& ni = n[static_cast<size_t>(i)];
     const T& li = q.lambda[static_cast<size_t>(row)];
     out.constraint[static_cast<size_t>(row)] = ni.dot(d2);
@@ -115,7 +116,7 @@ Evaluated<T> evaluate_joint(const Joint::Frames& f, const JointProperties& p, co
   const T den = s * s + c * c;
   const V3<T> thetaA = (c * sA - s * axb) / den;
   const V3<T> thetaB = (c * sB + s * axb) / den;
-  if (kind == JointKind::prescribed || kind == JointKind::in_plane) {
+  if (kind == JointKind::prescribed || sliding) {
     const T lr = q.lambda[static_cast<size_t>(row)];
     out.constraint[static_cast<size_t>(row)] = l * (out.theta - theta_c);
     out.node_rows.template segment<3>(3) += (lr * l) * thetaA;
@@ -178,8 +179,10 @@ void Joint::add(const State& state, Eigen::Ref<Eigen::VectorXd> r, Eigen::Ref<Ei
   const NodeState& B = state.nodes[static_cast<size_t>(node_b_)];
   const int m = equations(props_.kind);
   // The angle row (prescribed, in_plane): the last one.
-  const int angle_row =
-      props_.kind == JointKind::prescribed || props_.kind == JointKind::in_plane ? m - 1 : -1;
+  const int angle_row = props_.kind == JointKind::prescribed || props_.kind == JointKind::in_plane ||
+                                props_.kind == JointKind::tilting
+                            ? m - 1
+                            : -1;
   const double theta_c = command(state);
   const double scale = c.constraint_scale;
   // The command's second time derivative (acceleration-level angle row).

@@ -10,6 +10,9 @@
 //                the controls                                                 (6 equations)
 //   in_plane:    e_H . c_1 = 0, the two normal rows c_2,i and l theta = 0: B slides in the
 //                plane normal to e without turning (a hub on in-plane springs)  (4 equations)
+//   tilting:     e_H . c_1 = 0 and l theta = 0: B slides in the plane and tilts freely but
+//                does not turn about e (a hub that rolls and pitches with the airframe;
+//                to first order in the tilt, theta is B's turn about e)      (2 equations)
 // The hinge angle theta about e is atan2((u_A x u_B) . e_H, u_A . u_B), u_A = R_A t_1,
 // u_B = R_B t_1B, e_H = R_A e_A (zero in the reference state). A revolute joint carries a
 // spring and a damper about its axis, M = k (theta - theta_c) + c theta_dot with
@@ -38,7 +41,7 @@
 
 namespace colibri {
 
-enum class JointKind { spherical, revolute, prescribed, in_plane };
+enum class JointKind { spherical, revolute, prescribed, in_plane, tilting };
 
 struct JointProperties {
   JointKind kind = JointKind::revolute;
@@ -66,6 +69,7 @@ class Joint final : public Element {
       case JointKind::revolute: return 5;
       case JointKind::prescribed: return 6;
       case JointKind::in_plane: return 4;
+      case JointKind::tilting: return 2;
     }
     return 0;
   }
