@@ -162,7 +162,7 @@ TEST(FiniteVolumeBeam, StiffnessFactorOfAnUnstressedBeamIsItsStiffness) {
 struct JointFixture {
   Model model;
   const Joint* joint = nullptr;
-  JointFixture(JointKind kind, unsigned seed) {
+  JointFixture(JointKind kind, unsigned seed, bool piecewise_damper = false) {
     std::mt19937 g(seed);
     const Vec3 xa = test::random_vec(g, 1.0), xb = test::random_vec(g, 1.0);
     const Mat3 Ra = exp_so3(test::random_vec(g, 1.0)), Rb = exp_so3(test::random_vec(g, 1.0));
@@ -187,6 +187,9 @@ struct JointFixture {
     if (kind == JointKind::revolute) {
       p.spring = 3.0;
       p.damper = 0.8;
+      p.damper_piecewise = piecewise_damper;
+      p.damper_knee_rate = 0.3;
+      p.damper_post_knee = 0.1;
     }
     p.command_cos = 0.2;
     p.command_sin = -0.1;
@@ -224,6 +227,23 @@ TEST(Joint, JacobianBlocksMatchFiniteDifferences) {
       test::expect_jacobians_match(f.model, f.random_state(seed), 1e-6, 1e-7);
     }
   }
+}
+
+// A relief-valve lag damper on the hinge: the blocks on both sides of the knee (relative
+// rates about the axis of about +-1 rad/s against a knee at 0.3).
+TEST(Joint, PiecewiseLinearDamperBlocksMatchFiniteDifferences) {
+  int beyond = 0, below = 0;
+  for (unsigned seed = 30; seed < 40; ++seed) {
+    JointFixture f(JointKind::revolute, seed, true);
+    const State s = f.random_state(seed);
+    const double rate =
+        f.joint->axis_in_hub(s).dot(s.nodes[1].w - s.nodes[0].w);
+    (std::abs(rate) > 0.3 ? beyond : below)++;
+    SCOPED_TRACE("seed " + std::to_string(seed) + ", rate " + std::to_string(rate));
+    test::expect_jacobians_match(f.model, s, 1e-6, 1e-7);
+  }
+  EXPECT_GT(beyond, 0);
+  EXPECT_GT(below, 0);
 }
 
 TEST(Joint, InPlaneJointLetsTheNodeSlideButNotLiftOrTurn) {

@@ -68,7 +68,9 @@ const std::vector<std::string> kBladeKeys = {"length",        "elements", "root"
                                              "curvature_flap", "curvature_lag", "sections",
                                              "hinges",        "kink"};
 const std::vector<std::string> kKinkKeys = {"station", "sweep_deg", "droop_deg"};
-const std::vector<std::string> kHingeKeys = {"type", "station", "spring", "damper", "control"};
+const std::vector<std::string> kHingeKeys = {"type",         "station",          "spring",
+                                             "damper",       "damper_law",       "damper_knee_rate",
+                                             "damper_post_knee", "control"};
 const std::vector<std::string> kEngineeringKeys = {
     "EA", "GA_lag", "GA_flap", "GJ", "EI_flap", "EI_lag", "elastic_axis", "shear_centre"};
 const std::vector<std::string> kSectionKeys = {
@@ -456,6 +458,24 @@ SectionSpec read_section(const MapReader& m) {
   return s;
 }
 
+// A damper's law (rigid-blade hinges and the hinges of elastic blades): damper_law linear
+// (default) or piecewise_linear, which needs damper_knee_rate [rad/s] and damper_post_knee
+// [N m s/rad]; those two are refused with a linear law.
+void read_damper_law(const MapReader& r, std::string& law, double& knee_rate,
+                     double& post_knee) {
+  law = r.choice("damper_law", "linear", {"linear", "piecewise_linear"});
+  if (law == "piecewise_linear") {
+    knee_rate = r.number("damper_knee_rate", positive(), "rad/s");
+    post_knee = r.number("damper_post_knee", non_negative(), "N m s/rad");
+    return;
+  }
+  for (const char* key : {"damper_knee_rate", "damper_post_knee"})
+    if (r.has(key))
+      r.at(key).fail("found '" + std::string(key) +
+                     "' with damper_law linear; expected it only with damper_law "
+                     "piecewise_linear");
+}
+
 BladeSpec read_blade(const Value& value) {
   const MapReader m(value, kBladeKeys);
   BladeSpec b;
@@ -494,13 +514,15 @@ BladeSpec read_blade(const Value& value) {
                               " m, the previous hinge's (hinges are listed root to tip)");
       hinge.spring = h.number("spring", 0.0, non_negative(), "N m/rad");
       hinge.damper = h.number("damper", 0.0, non_negative(), "N m s/rad");
+      read_damper_law(h, hinge.damper_law, hinge.damper_knee_rate, hinge.damper_post_knee);
       if (hinge.type == "pitch") {
         hinge.control = h.choice("control", "link", {"link", "prescribed"});
         if (hinge.control == "link" && !(hinge.spring > 0.0))
           h.self().fail("a pitch hinge with control 'link' needs its pitch-link (control "
                         "system) stiffness: give spring > 0 [N m/rad], or control: prescribed");
-        if (hinge.control == "prescribed" && (h.has("spring") || h.has("damper")))
-          h.at(h.has("spring") ? "spring" : "damper")
+        if (hinge.control == "prescribed" &&
+            (h.has("spring") || h.has("damper") || h.has("damper_law")))
+          h.at(h.has("spring") ? "spring" : h.has("damper") ? "damper" : "damper_law")
               .fail("a prescribed pitch hinge follows the controls rigidly; expected no "
                     "spring or damper with control: prescribed");
       } else if (h.has("control")) {
@@ -654,17 +676,7 @@ RotorSpec read_rotor(const Value& value, const std::filesystem::path& case_direc
     }
     b.spring = r.number("spring", 0.0, non_negative(), "N m/rad");
     b.damper = r.number("damper", 0.0, non_negative(), "N m s/rad");
-    b.damper_law = r.choice("damper_law", "linear", {"linear", "piecewise_linear"});
-    if (b.damper_law == "piecewise_linear") {
-      b.damper_knee_rate = r.number("damper_knee_rate", positive(), "rad/s");
-      b.damper_post_knee = r.number("damper_post_knee", non_negative(), "N m s/rad");
-    } else {
-      for (const char* key : {"damper_knee_rate", "damper_post_knee"})
-        if (r.has(key))
-          r.at(key).fail("found '" + std::string(key) +
-                         "' with damper_law linear; expected it only with damper_law "
-                         "piecewise_linear");
-    }
+    read_damper_law(r, b.damper_law, b.damper_knee_rate, b.damper_post_knee);
     if (m.has("blade_changes")) {
       const std::string expected =
           "a list of maps (" + map_with_keys(kBladeChangeKeys) + "), one per modified blade";

@@ -36,6 +36,10 @@ struct HingeSpec {
   double station = 0.0;       // span station from the blade root [m]
   double spring = 0.0;        // about the hinge axis [N m/rad]; pitch: pitch-link stiffness
   double damper = 0.0;        // about the hinge axis [N m s/rad]
+  // Damper law: "linear", or "piecewise_linear" (slope `damper` up to damper_knee_rate
+  // [rad/s], then damper_post_knee [N m s/rad]: a relief valve or saturation).
+  std::string damper_law = "linear";
+  double damper_knee_rate = 0.0, damper_post_knee = 0.0;
   // pitch: "link" (spring towards the swashplate command) or "prescribed" (rigid controls).
   std::string control = "link";
   int line = 0;

@@ -89,11 +89,17 @@ rotor:               # required
   # blade_changes:   # with rigid_blade only, optional: blades made different (damper
   #                  # failure studies); refused where it makes the rotor periodic
   #   - {blade: 2, damper: 0.0, spring: 0.0}  # blade 1..blades; damper, spring as above
-  # hub:             # with rigid_blade only: the hub on in-plane springs and dampers in the
+  # hub:             # optional: the hub on in-plane springs and dampers in the
   #                  # non-rotating frame; each value a number (x and y) or a list [x, y]
+  #                  # (a list: rigid_blade only; elastic blades need an isotropic hub)
   #   mass: 1800.0   # kg, > 0, required: hub/airframe mass without the blades
   #   stiffness: 3.2e5   # N/m, > 0, required
   #   damping: 0.0   # N s/m, >= 0, default 0
+  #   tilt_inertia: 4000.0    # kg m^2, > 0, elastic blades only: the hub rolls and pitches
+  #                           # with the airframe (inertia about its centre of mass)
+  #   tilt_stiffness: 2.5e6   # N m/rad, > 0, required with tilt_inertia
+  #   tilt_damping: 0.0       # N m s/rad, >= 0, default 0
+  #   centre_below_hub: 0.0   # m, >= 0, default 0: the airframe's centre of mass below the hub
   blade:             # required: a map as below, or the path of a blade file (text, relative
                      # to this case file's directory) whose only top-level key is `blade:`
     length: 10.0     # m, > 0, required: length of the blade reference line

@@ -406,6 +406,9 @@ int add_hinge(const CaseSpec& spec, const HingeSpec& hinge, int k, double azimut
   p.length = std::max(0.1 * spec.rotor.blade.length, 1e-3);
   p.spring = hinge.spring;
   p.damper = hinge.damper;
+  p.damper_piecewise = hinge.damper_law == "piecewise_linear";
+  p.damper_knee_rate = hinge.damper_knee_rate;
+  p.damper_post_knee = hinge.damper_post_knee;
   if (hinge.type == "pitch") {
     // The collective is in the blade's reference geometry; the controls add the cyclic.
     p.command_cos = spec.rotor.cyclic_cos;

@@ -1,5 +1,7 @@
 #include "structure/hinged_rigid_blade.hpp"
 
+#include "structure/damper_law.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -17,13 +19,7 @@ RigidBladeProperties RigidBladeProperties::uniform_rod(double mu, double L, doub
 }
 
 double RigidBladeProperties::damper_moment(double v, double& slope) const {
-  if (!piecewise || std::abs(v) <= knee_rate) {
-    slope = damper;
-    return damper * v;
-  }
-  slope = post_knee;
-  const double s = v > 0.0 ? 1.0 : -1.0;
-  return s * (damper * knee_rate + post_knee * (std::abs(v) - knee_rate));
+  return DamperLaw{damper, piecewise, knee_rate, post_knee}.moment(v, slope);
 }
 
 namespace {

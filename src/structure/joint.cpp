@@ -1,5 +1,7 @@
 #include "structure/joint.hpp"
 
+#include "structure/damper_law.hpp"
+
 #include <unsupported/Eigen/AutoDiff>
 #include <cmath>
 
@@ -27,6 +29,21 @@ AD angle_of(const AD& s, const AD& c) {
   const Eigen::Matrix<double, kDerivatives, 1> d =
       (cv * s.derivatives() - sv * c.derivatives()) / (sv * sv + cv * cv);
   return AD(std::atan2(sv, cv), d);
+}
+
+// The damper moment of a rate v in T (the law's slope carries the derivative).
+double damper_of(const DamperLaw& law, double v) {
+  double slope = 0.0;
+  return law.moment(v, slope);
+}
+AD damper_of(const DamperLaw& law, const AD& v) {
+  double slope = 0.0;
+  const double m = law.moment(v.value(), slope);
+  return AD(m, slope * v.derivatives());
+}
+
+DamperLaw damper_law(const JointProperties& p) {
+  return {p.damper, p.damper_piecewise, p.damper_knee_rate, p.damper_post_knee};
 }
 
 Vec3 normal_to(const Vec3& e) {
@@ -122,9 +139,9 @@ Evaluated<T> evaluate_joint(const Joint::Frames& f, const JointProperties& p, co
     out.node_rows.template segment<3>(3) += (lr * l) * thetaA;
     out.node_rows.template segment<3>(9) += (lr * l) * thetaB;
   }
-  if (kind == JointKind::revolute && (p.spring != 0.0 || p.damper != 0.0)) {
+  if (kind == JointKind::revolute && (p.spring != 0.0 || p.damper != 0.0 || p.damper_piecewise)) {
     const V3<T> dw = (B.w - A.w).cast<T>();
-    const T moment = p.spring * (out.theta - theta_c) + p.damper * eH.dot(dw);
+    const T moment = p.spring * (out.theta - theta_c) + damper_of(damper_law(p), T(eH.dot(dw)));
     out.node_rows.template segment<3>(3) += moment * thetaA;
     out.node_rows.template segment<3>(9) += moment * thetaB;
   }
@@ -256,12 +273,15 @@ void Joint::add(const State& state, Eigen::Ref<Eigen::VectorXd> r, Eigen::Ref<Ei
     }
   }
   // Damping block: the damper moment c e_H . (w_B - w_A) on the angle's gradients.
-  if (c.damping != 0.0 && props_.damper != 0.0 && props_.kind == JointKind::revolute) {
+  if (c.damping != 0.0 && (props_.damper != 0.0 || props_.damper_piecewise) &&
+      props_.kind == JointKind::revolute) {
     // d theta / d phi_A and d phi_B are the AD angle's derivatives.
     const auto& dth = e.theta.derivatives();
     const Vec3 thetaA = dth.segment<3>(3), thetaB = dth.segment<3>(9);
     const Vec3 eH = A.R * f_.eA;
-    const double k = c.damping * props_.damper;
+    double slope = 0.0;
+    damper_law(props_).moment(eH.dot(B.w - A.w), slope);
+    const double k = c.damping * slope;
     Jm.block<3, 3>(3, 9) += k * thetaA * eH.transpose();
     Jm.block<3, 3>(3, 3) -= k * thetaA * eH.transpose();
     Jm.block<3, 3>(9, 9) += k * thetaB * eH.transpose();
