@@ -184,7 +184,7 @@ struct JointFixture {
     p.point = test::random_vec(g, 1.0);
     p.axis = test::random_vec(g, 1.0).normalized();
     p.length = 0.7;
-    if (kind == JointKind::revolute) {
+    if (kind == JointKind::revolute || kind == JointKind::spherical) {
       p.spring = 3.0;
       p.damper = 0.8;
       p.damper_piecewise = piecewise_damper;

@@ -320,6 +320,31 @@ TEST(EigenAnalysis, IdenticalBladesInVacuumGiveTheSingleBladeRootsRepeated) {
   }
 }
 
+TEST(SphericalBearing, LinearizesLikeFlapLagAndPitchHingesAtOnePoint) {
+  // A spherical hinge (flap and lag free, the pitch through the pitch link about the span)
+  // and the stacked flap, lag and pitch hinges at the same station differ only at second
+  // order in the angles: the same roots about the undeflected equilibrium in vacuum.
+  const double link = 5e4;  // N m/rad
+  const CaseSpec stacked =
+      hinged_case(0.05, {hinge("flap"), hinge("lag"), hinge("pitch", link)}, 6);
+  const CaseSpec spherical = hinged_case(0.05, {hinge("spherical", link)}, 6);
+  const test::Solved a = test::solve(stacked, kOmega, 6, 1.0);
+  const test::Solved b = test::solve(spherical, kOmega, 6, 1.0);
+  ASSERT_TRUE(a.status.converged && b.status.converged);
+  ASSERT_EQ(a.modes.size(), 6u);
+  ASSERT_EQ(b.modes.size(), 6u);
+  for (size_t i = 0; i < 6; ++i) {
+    std::printf("mode %zu: stacked %.10f, spherical %.10f rad/s (%s)\n", i, a.modes[i].frequency,
+                b.modes[i].frequency, a.modes[i].label.c_str());
+    // Equilibria to Newton's tolerance: measured 7e-8.
+    EXPECT_NEAR(b.modes[i].frequency / a.modes[i].frequency, 1.0, 1e-6) << "mode " << i;
+    EXPECT_EQ(b.modes[i].label, a.modes[i].label) << "mode " << i;
+  }
+  bool pitch = false;  // the pitch mode, on the link
+  for (const Mode& m : b.modes) pitch = pitch || m.label == "torsion";
+  EXPECT_TRUE(pitch);
+}
+
 TEST(SweptTip, FlapLoadOnASweptTipTwistsTheBlade) {
   // Tip swept 30 deg aft from 8 m on a 10 m blade (a welded kink): a flap tip force P acts
   // at 2 sin 30 = 1 m behind the inboard line, a torque -P (1 m) on it: the kink twists by

@@ -500,7 +500,7 @@ BladeSpec read_blade(const Value& value) {
          m.at("hinges").list("a list of hinge maps (" + map_with_keys(kHingeKeys) + ")", 1)) {
       const MapReader h(entry, kHingeKeys);
       HingeSpec hinge;
-      hinge.type = h.choice("type", {"flap", "lag", "pitch"});
+      hinge.type = h.choice("type", {"flap", "lag", "pitch", "spherical"});
       hinge.station = h.number("station", 0.0, Range{0.0, b.length, false, true}, "m");
       const double k = std::round(hinge.station / boundary);
       if (std::abs(hinge.station - k * boundary) > kStationTolerance * b.length)
@@ -525,6 +525,17 @@ BladeSpec read_blade(const Value& value) {
           h.at(h.has("spring") ? "spring" : h.has("damper") ? "damper" : "damper_law")
               .fail("a prescribed pitch hinge follows the controls rigidly; expected no "
                     "spring or damper with control: prescribed");
+      } else if (hinge.type == "spherical") {
+        // A spherical bearing: flap and lag free, the pitch through the pitch link.
+        if (!(hinge.spring > 0.0))
+          h.self().fail("a spherical hinge turns freely in flap and lag and takes its pitch "
+                        "through the pitch link: give its stiffness, spring > 0 [N m/rad]");
+        for (const char* key : {"damper", "damper_law", "control"})
+          if (h.has(key))
+            h.at(key).fail("found '" + std::string(key) +
+                           "' on a spherical hinge; expected only spring (the pitch link). A "
+                           "lag damper needs a lag axis: use flap, lag and pitch hinges at the "
+                           "same station instead");
       } else if (h.has("control")) {
         h.at("control").fail("control applies to pitch hinges only; expected it with type pitch");
       }

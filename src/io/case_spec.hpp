@@ -32,7 +32,7 @@ struct SectionSpec {
 // A hinge of an elastic blade (articulated and pitch-bearing blades), at an element
 // boundary: the blade is split there and its two parts joined by a revolute joint.
 struct HingeSpec {
-  std::string type = "flap";  // flap | lag | pitch
+  std::string type = "flap";  // flap | lag | pitch | spherical (flap, lag free; pitch link)
   double station = 0.0;       // span station from the blade root [m]
   double spring = 0.0;        // about the hinge axis [N m/rad]; pitch: pitch-link stiffness
   double damper = 0.0;        // about the hinge axis [N m s/rad]
@@ -59,7 +59,7 @@ struct BladeSpec {
   double sweep = 0.0, droop = 0.0;  // [rad]
   bool has_pitch_hinge() const {
     for (const HingeSpec& h : hinges)
-      if (h.type == "pitch") return true;
+      if (h.type == "pitch" || h.type == "spherical") return true;
     return false;
   }
 };

@@ -389,7 +389,8 @@ std::array<int, 6> add_multipliers(RotorModel& rotor, const std::string& name, J
   return lambda;
 }
 
-// Joins node `parent` to its coincident copy `child` by the revolute joint of a blade hinge
+// Joins node `parent` to its coincident copy `child` by the joint of a blade hinge (revolute;
+// prescribed for a rigidly controlled pitch bearing; spherical, its spring the pitch link)
 // (multipliers: algebraic scalars in N) and returns the child. Axes in the blade's unpitched
 // line frame F_L at the station: flap about -y (flap up positive), lag about +z (lead
 // positive), pitch about the span axis x (nose up positive).
@@ -398,6 +399,7 @@ int add_hinge(const CaseSpec& spec, const HingeSpec& hinge, int k, double azimut
               RotorModel& rotor, BladeNodes& bn) {
   JointProperties p;
   p.kind = hinge.type == "pitch" && hinge.control == "prescribed" ? JointKind::prescribed
+           : hinge.type == "spherical"                            ? JointKind::spherical
                                                                   : JointKind::revolute;
   p.point = x0;
   p.axis = hinge.type == "flap"  ? Vec3(-F_L.col(1))
@@ -409,7 +411,7 @@ int add_hinge(const CaseSpec& spec, const HingeSpec& hinge, int k, double azimut
   p.damper_piecewise = hinge.damper_law == "piecewise_linear";
   p.damper_knee_rate = hinge.damper_knee_rate;
   p.damper_post_knee = hinge.damper_post_knee;
-  if (hinge.type == "pitch") {
+  if (hinge.type == "pitch" || hinge.type == "spherical") {
     // The collective is in the blade's reference geometry; the controls add the cyclic.
     p.command_cos = spec.rotor.cyclic_cos;
     p.command_sin = spec.rotor.cyclic_sin;

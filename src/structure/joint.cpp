@@ -103,7 +103,10 @@ Evaluated<T> evaluate_joint(const Joint::Frames& f, const JointProperties& p, co
     row = 3;
   }
   out.theta = T(0.0);
-  if (kind == JointKind::spherical) return out;
+  // A spherical joint has no axis rows; with a spring about its axis (a pitch link on a
+  // spherical bearing) it still needs the angle below.
+  if (kind == JointKind::spherical && p.spring == 0.0) return out;
+  const bool axis_rows = kind != JointKind::spherical && kind != JointKind::tilting;
 
   // Second point along the axis: the two components normal to it.
   const double l = p.length;
@@ -111,7 +114,7 @@ Evaluated<T> evaluate_joint(const Joint::Frames& f, const JointProperties& p, co
   const V3<T> rb2 = turn(B.R, q.phiB, Vec3(f.b + l * f.eB));
   const V3<T> d2 = (q.xB + rb2) - (q.xA + ra2);
   const std::array<V3<T>, 2> n = {turn(A.R, q.phiA, f.t1A), turn(A.R, q.phiA, f.t2A)};
-  for (int i = 0; i < 2 && kind != JointKind::tilting; ++i, ++row) {
+  for (int i = 0; i < 2 && axis_rows; ++i, ++row) {
     const V3<T>& ni = n[static_cast<size_t>(i)];
     const T& li = q.lambda[static_cast<size_t>(row)];
     out.constraint[static_cast<size_t>(row)] = ni.dot(d2);
@@ -139,7 +142,8 @@ Evaluated<T> evaluate_joint(const Joint::Frames& f, const JointProperties& p, co
     out.node_rows.template segment<3>(3) += (lr * l) * thetaA;
     out.node_rows.template segment<3>(9) += (lr * l) * thetaB;
   }
-  if (kind == JointKind::revolute && (p.spring != 0.0 || p.damper != 0.0 || p.damper_piecewise)) {
+  if ((kind == JointKind::revolute || kind == JointKind::spherical) &&
+      (p.spring != 0.0 || p.damper != 0.0 || p.damper_piecewise)) {
     const V3<T> dw = (B.w - A.w).cast<T>();
     const T moment = p.spring * (out.theta - theta_c) + damper_of(damper_law(p), T(eH.dot(dw)));
     out.node_rows.template segment<3>(3) += moment * thetaA;
@@ -185,7 +189,7 @@ double Joint::angle(const State& state) const {
 }
 
 void Joint::add_energy(const State& state, EnergyBalance& balance) const {
-  if (props_.kind == JointKind::spherical || props_.spring == 0.0) return;
+  if (props_.spring == 0.0) return;
   const double d = angle(state) - command(state);
   balance.strain += 0.5 * props_.spring * d * d;
 }
@@ -274,7 +278,7 @@ void Joint::add(const State& state, Eigen::Ref<Eigen::VectorXd> r, Eigen::Ref<Ei
   }
   // Damping block: the damper moment c e_H . (w_B - w_A) on the angle's gradients.
   if (c.damping != 0.0 && (props_.damper != 0.0 || props_.damper_piecewise) &&
-      props_.kind == JointKind::revolute) {
+      (props_.kind == JointKind::revolute || props_.kind == JointKind::spherical)) {
     // d theta / d phi_A and d phi_B are the AD angle's derivatives.
     const auto& dth = e.theta.derivatives();
     const Vec3 thetaA = dth.segment<3>(3), thetaB = dth.segment<3>(9);

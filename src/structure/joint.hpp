@@ -13,6 +13,8 @@
 //   tilting:     e_H . c_1 = 0 and l theta = 0: B slides in the plane and tilts freely but
 //                does not turn about e (a hub that rolls and pitches with the airframe;
 //                to first order in the tilt, theta is B's turn about e)      (2 equations)
+// A spherical joint may carry a spring (and a damper) about its axis: the pitch link of a
+// spherical bearing, flap and lag free, the pitch through the link.
 // The hinge angle theta about e is atan2((u_A x u_B) . e_H, u_A . u_B), u_A = R_A t_1,
 // u_B = R_B t_1B, e_H = R_A e_A (zero in the reference state). A revolute joint carries a
 // spring and a damper about its axis, M = k (theta - theta_c) + M_d(theta_dot) with
