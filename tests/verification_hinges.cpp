@@ -320,6 +320,28 @@ TEST(EigenAnalysis, IdenticalBladesInVacuumGiveTheSingleBladeRootsRepeated) {
   }
 }
 
+TEST(SweptTip, SpuriousDampingOfTheFiniteVolumeBeamFallsWithTheElementSizeSquared) {
+  // cases/swept_tip_fan_plot.yaml at 12 rad/s in vacuum: a conservative structure, neutral,
+  // but the finite-volume beam is not variational (slightly non-symmetric stiffness): the
+  // coupled swept blade's roots get damping ratios of either sign that fall as h^2
+  // (measured on the largest: 1.01e-5, 2.54e-6, 6.34e-7 for 10, 20, 40 elements).
+  CaseSpec spec = read_case("cases/swept_tip_fan_plot.yaml");
+  double previous = 0.0;
+  for (int elements : {10, 20, 40}) {
+    spec.rotor.blade.elements = elements;
+    const test::Solved s = test::solve(spec, 12.0, 10, 1.0);
+    ASSERT_TRUE(s.status.converged);
+    double largest = 0.0;
+    for (const Mode& m : s.modes) largest = std::max(largest, std::abs(m.damping_ratio));
+    std::printf("swept tip, %d elements: largest |damping ratio| %.3e\n", elements, largest);
+    EXPECT_LT(largest, 1.5e-5 * std::pow(10.0 / elements, 2));
+    if (previous > 0.0) {
+      EXPECT_NEAR(previous / largest, 4.0, 0.4);  // second order
+    }
+    previous = largest;
+  }
+}
+
 TEST(SphericalBearing, LinearizesLikeFlapLagAndPitchHingesAtOnePoint) {
   // A spherical hinge (flap and lag free, the pitch through the pitch link about the span)
   // and the stacked flap, lag and pitch hinges at the same station differ only at second

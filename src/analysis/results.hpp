@@ -80,6 +80,7 @@ struct Results {
   // Coordinates of the modes: "rotating" (frequencies seen from the rotating hub frame) or
   // "multiblade" (seen from the fixed frame).
   std::string frame = "rotating";
+  double neutral_damping_ratio = 0.0;  // eigen.neutral_damping_ratio of the case
   // Collective and parameter sweeps: the varied case key (e.g. rotor.rigid_blade.damper).
   std::string parameter;
   std::vector<SweepPoint> points;
@@ -89,9 +90,12 @@ struct Results {
 // The least stable mode's real part, and whether it counts as growing: Re s above
 // kNeutralRealPart times the largest |s|. Rounding of a neutral (undamped) mode stays below
 // (it reaches a few 1e-9 beside a defective zero pair, free hinges at Omega = 0); a growth
-// rate that small doubles over some 1e7 periods.
+// rate that small doubles over some 1e7 periods. With neutral_ratio > 0
+// (eigen.neutral_damping_ratio), a mode grows only if its damping ratio is below
+// -neutral_ratio too.
 constexpr double kNeutralRealPart = 1e-8;
-bool unstable(const std::vector<Mode>& modes, const Mode** least_stable = nullptr);
+bool unstable(const std::vector<Mode>& modes, const Mode** least_stable = nullptr,
+              double neutral_ratio = 0.0);
 
 }  // namespace colibri
 

@@ -16,15 +16,22 @@
 
 namespace colibri {
 
-bool unstable(const std::vector<Mode>& modes, const Mode** least_stable) {
+bool unstable(const std::vector<Mode>& modes, const Mode** least_stable, double neutral_ratio) {
   const Mode* worst = nullptr;
   double size = 1.0;
   for (const Mode& m : modes) {
     size = std::max(size, m.frequency);
     if (!worst || m.real > worst->real) worst = &m;
   }
-  if (least_stable) *least_stable = worst;
-  return worst && worst->real > kNeutralRealPart * size;
+  // The least stable mode: the fastest-growing one of those that count as growing, or the
+  // largest real part.
+  const Mode* growing = nullptr;
+  for (const Mode& m : modes)
+    if (m.real > kNeutralRealPart * size && -m.damping_ratio > neutral_ratio &&
+        (!growing || m.real > growing->real))
+      growing = &m;
+  if (least_stable) *least_stable = growing ? growing : worst;
+  return growing != nullptr;
 }
 
 namespace {
@@ -58,7 +65,9 @@ std::vector<StabilityBoundary> locate_boundaries(const CaseSpec& spec, const Rot
   for (size_t local = 0; local < states.size(); ++local) {
     const size_t p = static_cast<size_t>(first) + local;
     if (p + 1 >= points.size()) break;
-    const bool a = unstable(points[p].modes), b = unstable(points[p + 1].modes);
+    const double neutral = spec.eigen.neutral_damping_ratio;
+    const bool a = unstable(points[p].modes, nullptr, neutral),
+               b = unstable(points[p + 1].modes, nullptr, neutral);
     if (a == b) continue;
     double lo = points[p].omega, hi = points[p + 1].omega;
     State start = states[local];
@@ -72,7 +81,7 @@ std::vector<StabilityBoundary> locate_boundaries(const CaseSpec& spec, const Rot
       if (!st.converged) break;  // keep the bracket found so far
       const std::vector<Mode> modes = stability_modes(spec, rotor, newton, trial, mid);
       const Mode* worst = nullptr;
-      const bool u = unstable(modes, &worst);
+      const bool u = unstable(modes, &worst, neutral);
       if (u && worst) label = worst->label;
       if (u == a) {
         lo = mid;
@@ -87,7 +96,7 @@ std::vector<StabilityBoundary> locate_boundaries(const CaseSpec& spec, const Rot
     boundary.becomes_unstable = !a;
     boundary.tolerance = hi - lo;
     const Mode* worst = nullptr;
-    unstable(points[a ? p : p + 1].modes, &worst);
+    unstable(points[a ? p : p + 1].modes, &worst, neutral);
     boundary.label = label.empty() && worst ? worst->label : label;
     boundaries.push_back(boundary);
   }
@@ -140,7 +149,8 @@ std::vector<StabilityBoundary> locate_parameter_boundaries(const CaseSpec& spec,
   for (int p = begin; p < end && p + 1 < static_cast<int>(points.size()); ++p) {
     const SweepPoint& a = points[static_cast<size_t>(p)];
     const SweepPoint& b = points[static_cast<size_t>(p) + 1];
-    const bool ua = unstable(a.modes), ub = unstable(b.modes);
+    const double neutral = spec.eigen.neutral_damping_ratio;
+    const bool ua = unstable(a.modes, nullptr, neutral), ub = unstable(b.modes, nullptr, neutral);
     if (ua == ub) continue;
     double lo = a.parameter, hi = b.parameter;
     const double tolerance = 1e-7 * std::max({1.0, std::abs(lo), std::abs(hi)});
@@ -155,7 +165,7 @@ std::vector<StabilityBoundary> locate_parameter_boundaries(const CaseSpec& spec,
         break;  // keep the bracket found so far
       }
       const Mode* worst = nullptr;
-      const bool u = unstable(trial.modes, &worst);
+      const bool u = unstable(trial.modes, &worst, neutral);
       if (u && worst) label = worst->label;
       (u == ua ? lo : hi) = mid;
     }
@@ -165,7 +175,7 @@ std::vector<StabilityBoundary> locate_parameter_boundaries(const CaseSpec& spec,
     boundary.becomes_unstable = !ua;
     boundary.tolerance = std::abs(hi - lo);
     const Mode* worst = nullptr;
-    unstable((ua ? a : b).modes, &worst);
+    unstable((ua ? a : b).modes, &worst, neutral);
     boundary.label = label.empty() && worst ? worst->label : label;
     boundaries.push_back(boundary);
   }
@@ -180,6 +190,7 @@ Results run_case(const CaseSpec& spec, const PointObserver& observer) {
   results.case_text = spec.text;
   results.analysis = spec.analysis;
   results.frame = spec.eigen.frame;
+  results.neutral_damping_ratio = spec.eigen.neutral_damping_ratio;
   // Collective and parameter sweeps: every point its own model at spec.omega (the value
   // changes the model), started from rest. Fan plots: one model, continued along Omega.
   const bool collective_sweep = spec.analysis == "collective_sweep";

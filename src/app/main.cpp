@@ -130,6 +130,7 @@ int run(const std::string& case_path, std::string output, const std::string& sum
   partial.case_text = spec.text;
   partial.analysis = spec.analysis;
   partial.frame = spec.eigen.frame;
+  partial.neutral_damping_ratio = spec.eigen.neutral_damping_ratio;
   partial.parameter =
       spec.analysis == "collective_sweep" ? std::string("rotor.collective_deg") : spec.sweep_parameter;
   auto observer = [&](const colibri::SweepPoint& point, int index, int count) {

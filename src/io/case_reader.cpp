@@ -81,7 +81,7 @@ const std::vector<std::string> kSectionKeys = {
 const std::vector<std::string> kLoadKeys = {"r", "force", "moment", "history"};
 const std::vector<std::string> kEquilibriumKeys = {"steps", "max_steps", "tolerance",
                                                    "max_iterations"};
-const std::vector<std::string> kEigenKeys = {"modes", "target", "frame"};
+const std::vector<std::string> kEigenKeys = {"modes", "target", "frame", "neutral_damping_ratio"};
 const std::vector<std::string> kOutputKeys = {"file"};
 const std::vector<std::string> kBladeFileKeys = {"blade"};
 
@@ -910,6 +910,8 @@ EigenSpec read_eigen(const Value& value) {
   e.modes = m.integer("modes", e.modes, 1, kMaxModes);
   e.target = m.number("target", e.target, non_negative(), "rad/s");
   e.frame = m.choice("frame", "auto", {"auto", "rotating", "multiblade"});
+  e.neutral_damping_ratio =
+      m.number("neutral_damping_ratio", 0.0, closed(0.0, 1e-2), "(damping ratio)");
   return e;
 }
 

@@ -198,17 +198,26 @@ std::string summary_table(const Results& r) {
       size = std::max(size, p.modes[i].frequency);
       if (p.modes[i].real > p.modes[worst].real) worst = i;
     }
+    const double neutral = r.neutral_damping_ratio;
+    const Mode* least = nullptr;
+    const bool grows = unstable(p.modes, &least, neutral);
+    if (grows) worst = static_cast<std::size_t>(least - p.modes.data());
     const Mode& w = p.modes[worst];
-    if (unstable(p.modes))
+    if (grows)
       s += format(
           "  UNSTABLE: mode %zu (%s, %.6g rad/s) grows at %.4g 1/s (damping ratio %.3e): its "
           "amplitude doubles every %.3g s\n",
           worst + 1, w.label.c_str(), w.imag, w.real, w.damping_ratio, std::log(2.0) / w.real);
-    else if (w.real > -kNeutralRealPart * size)
+    else if (std::abs(w.real) <= kNeutralRealPart * size)
       s += format(
           "  neutral: no mode damped beyond rounding (least damped: mode %zu, %s, %.6g "
           "rad/s)\n",
           worst + 1, w.label.c_str(), w.imag);
+    else if (std::abs(w.damping_ratio) <= neutral)
+      s += format(
+          "  neutral: no mode damped beyond the neutral band +-%.1e (least damped: mode %zu, "
+          "%s, %.6g rad/s, damping ratio %.3e)\n",
+          neutral, worst + 1, w.label.c_str(), w.imag, w.damping_ratio);
     else
       s += format("  stable: least damped mode %zu (%s, %.6g rad/s), damping ratio %.3e\n",
                   worst + 1, w.label.c_str(), w.imag, w.damping_ratio);
