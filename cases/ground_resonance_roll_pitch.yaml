@@ -6,8 +6,9 @@
 # of 2.5e6 N m/rad (the gear's vertical springs), all isotropic so that the rotating frame
 # is time-invariant (structure/hub_node.hpp). In vacuum: no aerodynamic flap damping.
 # What to expect: the regressing lag mode (Omega - nu_lag Omega in the fixed frame) meets the
-# coupled hub translation/tilt modes: an unstable band of rotor speed where they coalesce,
-# narrowed by the lag dampers and the hub and tilt dampers. The flap modes couple with the
+# coupled hub translation/tilt modes: two unstable bands of rotor speed where they coalesce,
+# 11.956 to 18.443 rad/s (with a tilt mode) and from 29.889 rad/s on (with the hub's
+# translation; still open at 50 rad/s), in spite of the lag, hub and tilt dampers. The flap modes couple with the
 # tilt through the hinge offset (hub moment). tests/verification_hub_tilt.cpp checks every
 # root against an independent Lagrangian model of rigid blades on the tilting hub.
 # Run:  colibri run cases/ground_resonance_roll_pitch.yaml

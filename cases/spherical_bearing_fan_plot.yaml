@@ -5,9 +5,11 @@
 # axis for one: stack flap, lag and pitch hinges for that).
 # What to expect: the rigid flapping mode near 1/rev (nu^2 = 1 + 3 e / 2 L: 1.04/rev), the
 # rigid lagging mode at sqrt(3 e / 2 L) = 0.27/rev, each four times (one per blade: in
-# vacuum the blades do not couple), the first elastic flap mode near 2.7/rev; the pitch mode
-# on the link lies near sqrt(k / I_pitch) = 220 rad/s, above the 12 modes listed. The same roots as stacked flap, lag and pitch hinges at the same
-# point (tests/verification_hinges.cpp checks that within 1e-6).
+# vacuum the blades do not couple), the first elastic flap mode near 2.7/rev; the pitch mode,
+# the link in series with the blade's torsion (GJ / L = 1e4 N m/rad), lies at 132 rad/s,
+# above the 12 modes listed. About the undeflected equilibrium a spherical bearing
+# linearizes as stacked flap, lag and pitch hinges at one point
+# (tests/verification_hinges.cpp checks that on a stiff blade, within 1e-6).
 # Run:  colibri run cases/spherical_bearing_fan_plot.yaml
 # Plot: /usr/bin/python3 postproc/fan_plot.py spherical_bearing_fan_plot.h5
 title: "Rotor on spherical bearings, 4 elastic blades, fan plot"

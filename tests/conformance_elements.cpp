@@ -162,7 +162,8 @@ TEST(FiniteVolumeBeam, StiffnessFactorOfAnUnstressedBeamIsItsStiffness) {
 struct JointFixture {
   Model model;
   const Joint* joint = nullptr;
-  JointFixture(JointKind kind, unsigned seed, bool piecewise_damper = false) {
+  JointFixture(JointKind kind, unsigned seed, bool piecewise_damper = false,
+               bool spring = true) {
     std::mt19937 g(seed);
     const Vec3 xa = test::random_vec(g, 1.0), xb = test::random_vec(g, 1.0);
     const Mat3 Ra = exp_so3(test::random_vec(g, 1.0)), Rb = exp_so3(test::random_vec(g, 1.0));
@@ -184,7 +185,7 @@ struct JointFixture {
     p.point = test::random_vec(g, 1.0);
     p.axis = test::random_vec(g, 1.0).normalized();
     p.length = 0.7;
-    if (kind == JointKind::revolute || kind == JointKind::spherical) {
+    if ((kind == JointKind::revolute || kind == JointKind::spherical) && spring) {
       p.spring = 3.0;
       p.damper = 0.8;
       p.damper_piecewise = piecewise_damper;
@@ -231,6 +232,11 @@ TEST(Joint, JacobianBlocksMatchFiniteDifferences) {
 
 // A relief-valve lag damper on the hinge: the blocks on both sides of the knee (relative
 // rates about the axis of about +-1 rad/s against a knee at 0.3).
+TEST(Joint, SpringlessSphericalJointBlocksMatchFiniteDifferences) {
+  JointFixture f(JointKind::spherical, 34, false, false);
+  test::expect_jacobians_match(f.model, f.random_state(34), 1e-6, 1e-7);
+}
+
 TEST(Joint, PiecewiseLinearDamperBlocksMatchFiniteDifferences) {
   int beyond = 0, below = 0;
   for (unsigned seed = 30; seed < 40; ++seed) {
@@ -381,14 +387,12 @@ TEST(Assembly, ResidualAndJacobianDoNotAllocate) {
   const long before = g_allocations.load();
   for (int k = 0; k < 10; ++k) assembler.assemble(s, {1.0, 0.5, 0.25}, r, &J);
   EXPECT_EQ(g_allocations.load() - before, 0);
-  // Joints (every kind), their constraint and acceleration-level rows included.
-  for (JointKind kind : {JointKind::spherical, JointKind::revolute, JointKind::prescribed,
-                         JointKind::in_plane, JointKind::tilting}) {
-    JointFixture jf(kind, 60);
-    Assembler ja(jf.model);
+  // Joints (every kind, and a relief-valve damper), their constraint and acceleration-level
+  // rows included; the hub node with the airframe's tilt.
+  auto expect_no_allocation = [](const Model& model, const State& js, const std::string& what) {
+    Assembler ja(model);
     SparseMatrix JJ = ja.pattern();
-    Eigen::VectorXd rj(jf.model.dof_count());
-    const State js = jf.random_state(61);
+    Eigen::VectorXd rj(model.dof_count());
     JacobianCoefficients acc{0.0, 0.0, 1.0};
     acc.acceleration_constraints = true;
     ja.assemble(js, {1.0, 0.5, 0.25}, rj, &JJ);  // warm-up
@@ -398,8 +402,33 @@ TEST(Assembly, ResidualAndJacobianDoNotAllocate) {
       ja.assemble(js, acc, rj, &JJ);
       ja.assemble(js, acc, rj, nullptr);
     }
-    EXPECT_EQ(g_allocations.load() - start, 0) << "joint kind " << static_cast<int>(kind);
+    EXPECT_EQ(g_allocations.load() - start, 0) << what;
+  };
+  for (JointKind kind : {JointKind::spherical, JointKind::revolute, JointKind::prescribed,
+                         JointKind::in_plane, JointKind::tilting}) {
+    JointFixture jf(kind, 60);
+    expect_no_allocation(jf.model, jf.random_state(61),
+                         "joint kind " + std::to_string(static_cast<int>(kind)));
   }
+  JointFixture relief(JointKind::revolute, 62, true);
+  expect_no_allocation(relief.model, relief.random_state(63), "piecewise-linear damper");
+  Model hub_model;
+  hub_model.add_node(Node{});
+  HubNodeProperties hp;
+  hp.mass = 3.0;
+  hp.stiffness = 5.0;
+  hp.tilts = true;
+  hp.tilt_inertia = 2.0;
+  hp.tilt_stiffness = 4.0;
+  hp.tilt_damping = 0.9;
+  hp.centre_below_hub = 0.6;
+  hub_model.add_element(std::make_unique<HubNode>("hub", 0, hp, Vec3::UnitZ()));
+  hub_model.finalize();
+  State hs = hub_model.reference_state();
+  hs.nodes[0].R = exp_so3(Vec3(0.1, -0.2, 0.05));
+  hs.nodes[0].w = Vec3(0.3, 0.1, -0.2);
+  hs.frame.omega = Vec3(0.0, 0.0, 2.0);
+  expect_no_allocation(hub_model, hs, "hub node");
   // Assembled matrix equals the element's dense Jacobian (one element, no clamp).
   const Eigen::MatrixXd dense = test::local_jacobian(*f.beam, s, {1.0, 0.5, 0.25});
   EXPECT_LT((Eigen::MatrixXd(J) - dense).norm(), 1e-12 * dense.norm());

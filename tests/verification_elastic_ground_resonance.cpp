@@ -80,3 +80,48 @@ TEST(ElasticGroundResonance, RootLoadsAreTheRootWeldsReaction) {
   for (Eigen::Index b = 0; b < m.last.root_loads.rows(); ++b)
     EXPECT_NEAR(m.last.root_loads(b, 0) / -14000.0, 1.0, 1e-6) << "blade " << b + 1;
 }
+
+TEST(ElasticGroundResonance, AnInoperativeLagDamperGivesTheRigidRotorsRoots) {
+  // A damper-failure study: blade 2's lag damper inoperative (blade_changes). On an
+  // isotropic hub the rotating frame stays time-invariant with dissimilar blades; the
+  // elastic route (stiff blades on lag hinges) and the rigid-blade route give the same
+  // roots (all six: four blades and the hub's two directions; within 2e-5 relative,
+  // measured 5e-6).
+  CaseSpec elastic = read_case("cases/ground_resonance_elastic_blades.yaml");
+  CaseSpec rigid = read_case("cases/ground_resonance_isotropic.yaml");
+  BladeChangeSpec change;
+  change.blade = 2;
+  change.has_damper = true;
+  change.damper = 0.0;
+  rigid.rotor.blade_changes = {change};
+  change.hinge = "lag";
+  elastic.rotor.blade_changes = {change};
+  ASSERT_FALSE(elastic.rotor.identical_blades());
+  for (CaseSpec* s : {&elastic, &rigid}) {
+    s->sweep_omega = {8.0, 16.0, 30.0};
+    s->eigen.modes = 6;
+    s->output.clear();
+  }
+  const Results a = run_case(elastic, nullptr), b = run_case(rigid, nullptr);
+  ASSERT_EQ(a.points.size(), 3u);
+  ASSERT_EQ(b.points.size(), 3u);
+  double worst = 0.0;
+  for (size_t p = 0; p < 3; ++p) {
+    ASSERT_EQ(a.points[p].modes.size(), 6u);
+    ASSERT_EQ(b.points[p].modes.size(), 6u);
+    for (const Mode& m : a.points[p].modes) {
+      double best = 1e300;
+      for (const Mode& r : b.points[p].modes)
+        best = std::min(best, std::abs(std::complex<double>(m.real - r.real, m.imag - r.imag)) /
+                                  r.frequency);
+      worst = std::max(worst, best);
+      EXPECT_LT(best, 2e-5) << "Omega " << a.points[p].omega << ": " << m.real << " + "
+                            << m.imag << " i";
+    }
+  }
+  std::printf("inoperative lag damper on blade 2: elastic vs rigid route, worst root %.2e\n",
+              worst);
+  // The failure matters: at 16 rad/s the rotor is unstable (it is at the 1000 N m s/rad of
+  // every blade too, inside the band), and more so with one damper gone.
+  EXPECT_TRUE(unstable(a.points[1].modes));
+}

@@ -241,3 +241,24 @@ TEST(HubTilt, EveryRootAndTheBandsMatchTheLagrangianModel) {
   }
   std::printf(" rad/s\n");
 }
+
+TEST(HubTilt, AirResonanceCaseHeaderHolds) {
+  // cases/air_resonance_hover.yaml states its numbers: stable up to 20.118 rad/s, then
+  // unstable to the end of the sweep; a lag damper of 300 N m s/rad removes the band that
+  // starts there (the regressing lag mode with the airframe) but not the one beyond about
+  // 30 rad/s (the soft in-plane support: first edge 32.15 rad/s).
+  CaseSpec spec = read_case("cases/air_resonance_hover.yaml");
+  spec.output.clear();
+  const Results bare = run_case(spec, nullptr);
+  ASSERT_EQ(bare.boundaries.size(), 1u);
+  EXPECT_TRUE(bare.boundaries[0].becomes_unstable);
+  EXPECT_NEAR(bare.boundaries[0].omega, 20.118, 1e-3);
+  EXPECT_EQ(bare.boundaries[0].label, "lag");
+  spec.rotor.blade.hinges[1].damper = 300.0;  // the lag hinge
+  const Results damped = run_case(spec, nullptr);
+  ASSERT_EQ(damped.boundaries.size(), 1u);
+  EXPECT_TRUE(damped.boundaries[0].becomes_unstable);
+  EXPECT_NEAR(damped.boundaries[0].omega, 32.15, 1e-2);
+  std::printf("air resonance: unstable from %.4f rad/s; with 300 N m s/rad lag dampers from %.4f\n",
+              bare.boundaries[0].omega, damped.boundaries[0].omega);
+}

@@ -60,7 +60,7 @@ const std::vector<std::string> kRigidBladeKeys = {
     "hinge",  "hinge_offset", "length",           "mass",
     "first_moment", "second_moment", "spring", "damper",
     "damper_law",   "damper_knee_rate", "damper_post_knee"};
-const std::vector<std::string> kBladeChangeKeys = {"blade", "damper", "spring"};
+const std::vector<std::string> kBladeChangeKeys = {"blade", "hinge", "damper", "spring"};
 const std::vector<std::string> kHubKeys = {"mass",         "stiffness",      "damping",
                                            "tilt_inertia", "tilt_stiffness", "tilt_damping",
                                            "centre_below_hub"};
@@ -512,6 +512,24 @@ BladeSpec read_blade(const Value& value) {
       if (!b.hinges.empty() && hinge.station < b.hinges.back().station)
         h.at("station").wrong("a station >= " + format(b.hinges.back().station) +
                               " m, the previous hinge's (hinges are listed root to tip)");
+      // A spherical bearing turns about every axis: no other hinge may share its station (the
+      // massless node between them would turn freely).
+      for (const HingeSpec& other : b.hinges)
+        if (other.station == hinge.station && (other.type == "spherical" || hinge.type == "spherical"))
+          h.at("type").fail("a spherical hinge and a " +
+                            (other.type == "spherical" ? hinge.type : other.type) +
+                            " hinge at the same station " + format(hinge.station) +
+                            " m (line " + std::to_string(other.line) +
+                            "): the spherical one already turns about every axis; expected "
+                            "one of them, or another station");
+      if (hinge.type == "spherical")
+        for (const char* key : {"damper", "damper_law", "damper_knee_rate", "damper_post_knee",
+                                "control"})
+          if (h.has(key))
+            h.at(key).fail("found '" + std::string(key) +
+                           "' on a spherical hinge; expected only spring (the pitch link). A "
+                           "lag damper needs a lag axis: use flap, lag and pitch hinges at the "
+                           "same station instead");
       hinge.spring = h.number("spring", 0.0, non_negative(), "N m/rad");
       hinge.damper = h.number("damper", 0.0, non_negative(), "N m s/rad");
       read_damper_law(h, hinge.damper_law, hinge.damper_knee_rate, hinge.damper_post_knee);
@@ -530,12 +548,6 @@ BladeSpec read_blade(const Value& value) {
         if (!(hinge.spring > 0.0))
           h.self().fail("a spherical hinge turns freely in flap and lag and takes its pitch "
                         "through the pitch link: give its stiffness, spring > 0 [N m/rad]");
-        for (const char* key : {"damper", "damper_law", "control"})
-          if (h.has(key))
-            h.at(key).fail("found '" + std::string(key) +
-                           "' on a spherical hinge; expected only spring (the pitch link). A "
-                           "lag damper needs a lag axis: use flap, lag and pitch hinges at the "
-                           "same station instead");
       } else if (h.has("control")) {
         h.at("control").fail("control applies to pitch hinges only; expected it with type pitch");
       }
@@ -603,6 +615,61 @@ BladeSpec read_blade(const Value& value) {
     }
   }
   return b;
+}
+
+// blade_changes: blades made different from the others (damper-failure studies). Each entry
+// replaces the damper or spring of one blade: of its rigid blade, or of one hinge of its
+// elastic blade (`hinge`, the hinge's type; it may be left out when the blade has one hinge).
+void read_blade_changes(const MapReader& m, RotorSpec& rotor) {
+  if (!m.has("blade_changes")) return;
+  const std::string expected =
+      "a list of maps (" + map_with_keys(kBladeChangeKeys) + "), one per modified blade";
+  const bool rigid = rotor.rigid_blade.enabled;
+  for (const Value& entry : m.at("blade_changes").list(expected, 1)) {
+    const MapReader c(entry, kBladeChangeKeys);
+    BladeChangeSpec change;
+    change.blade = c.integer("blade", 1, rotor.blades);
+    change.line = entry.line;
+    if (rigid) {
+      if (c.has("hinge"))
+        c.at("hinge").fail("a rigid blade has one hinge; expected no 'hinge' key (it is for the "
+                           "hinges of elastic blades)");
+    } else {
+      const std::vector<HingeSpec>& hinges = rotor.blade.hinges;
+      if (hinges.empty())
+        c.self().fail("the blade has no hinges, so there is no damper or spring to change; "
+                      "expected rotor.blade.hinges");
+      std::vector<std::string> types;
+      for (const HingeSpec& h : hinges) types.push_back(h.type);
+      change.hinge = hinges.size() == 1 ? c.choice("hinge", types.front(), types)
+                                        : c.choice("hinge", types);
+      if (std::count(types.begin(), types.end(), change.hinge) > 1)
+        c.at("hinge").fail("the blade has more than one " + change.hinge +
+                           " hinge; expected a hinge type that names one of them");
+    }
+    const HingeSpec* hinge = rotor.changed_hinge(change);
+    if (hinge && hinge->type == "pitch" && hinge->control == "prescribed")
+      c.self().fail("a prescribed pitch hinge has no spring or damper to change; expected "
+                    "another hinge");
+    change.has_damper = c.has("damper");
+    change.has_spring = c.has("spring");
+    const double damper = hinge ? hinge->damper : rotor.rigid_blade.damper;
+    const double spring = hinge ? hinge->spring : rotor.rigid_blade.spring;
+    change.damper = c.number("damper", damper, non_negative(), "N m s/rad");
+    change.spring = c.number("spring", spring, non_negative(), "N m/rad");
+    if (hinge && hinge->type == "spherical" && change.has_damper)
+      c.at("damper").fail("a spherical hinge has no damper; expected spring only");
+    if (hinge && ((hinge->type == "pitch" && hinge->control == "link") ||
+                  hinge->type == "spherical") && !(change.spring > 0.0))
+      c.at("spring").wrong("a pitch-link stiffness > 0 [N m/rad] (the pitch would be free)");
+    for (const BladeChangeSpec& other : rotor.blade_changes)
+      if (other.blade == change.blade && other.hinge == change.hinge)
+        c.at("blade").fail("blade " + std::to_string(change.blade) +
+                           (change.hinge.empty() ? "" : " (" + change.hinge + " hinge)") +
+                           " is changed twice (first on line " + std::to_string(other.line) +
+                           "); expected one entry per blade and hinge");
+    rotor.blade_changes.push_back(change);
+  }
 }
 
 RotorSpec read_rotor(const Value& value, const std::filesystem::path& case_directory) {
@@ -688,26 +755,7 @@ RotorSpec read_rotor(const Value& value, const std::filesystem::path& case_direc
     b.spring = r.number("spring", 0.0, non_negative(), "N m/rad");
     b.damper = r.number("damper", 0.0, non_negative(), "N m s/rad");
     read_damper_law(r, b.damper_law, b.damper_knee_rate, b.damper_post_knee);
-    if (m.has("blade_changes")) {
-      const std::string expected =
-          "a list of maps (" + map_with_keys(kBladeChangeKeys) + "), one per modified blade";
-      for (const Value& entry : m.at("blade_changes").list(expected, 1)) {
-        const MapReader c(entry, kBladeChangeKeys);
-        BladeChangeSpec change;
-        change.blade = c.integer("blade", 1, rotor.blades);
-        change.has_damper = c.has("damper");
-        change.has_spring = c.has("spring");
-        change.damper = c.number("damper", b.damper, non_negative(), "N m s/rad");
-        change.spring = c.number("spring", b.spring, non_negative(), "N m/rad");
-        change.line = entry.line;
-        for (const BladeChangeSpec& other : rotor.blade_changes)
-          if (other.blade == change.blade)
-            c.at("blade").fail("blade " + std::to_string(change.blade) +
-                               " is changed twice (first on line " + std::to_string(other.line) +
-                               "); expected one entry per blade");
-        rotor.blade_changes.push_back(change);
-      }
-    }
+    read_blade_changes(m, rotor);
     if (rotor.hub.tilts)
       m.at("hub").fail(
           "the hub's roll and pitch (tilt_inertia) are modelled with elastic blades only (so "
@@ -719,9 +767,6 @@ RotorSpec read_rotor(const Value& value, const std::filesystem::path& case_direc
                        "rigid blade's hinge_offset places it)");
     return rotor;
   }
-  if (m.has("blade_changes"))
-    m.at("blade_changes")
-        .fail("blade_changes apply to rigid_blade rotors only (so far); expected a 'rigid_blade'");
   if (m.has("hub") && !rotor.hub.isotropic())
     m.at("hub").fail(
         "an anisotropic hub (different x and y values) with elastic blades: its equations are "
@@ -730,14 +775,15 @@ RotorSpec read_rotor(const Value& value, const std::filesystem::path& case_direc
   const Value& blade = m.get("blade", map_with_keys(kBladeKeys) + ", or the path of a blade file");
   if (!blade.node.IsScalar()) {
     rotor.blade = read_blade(blade);
-    return rotor;
+  } else {
+    const std::filesystem::path name = blade.text();
+    const std::string file = (name.is_absolute() ? name : case_directory / name).string();
+    const std::string text = read_text(file, blade.where(), blade.path, "blade file");
+    const YAML::Node root = parse(file, text);
+    const MapReader top(Value{root, file, "", line_of(root)}, kBladeFileKeys);
+    rotor.blade = read_blade(top.get("blade", map_with_keys(kBladeKeys)));
   }
-  const std::filesystem::path name = blade.text();
-  const std::string file = (name.is_absolute() ? name : case_directory / name).string();
-  const std::string text = read_text(file, blade.where(), blade.path, "blade file");
-  const YAML::Node root = parse(file, text);
-  const MapReader top(Value{root, file, "", line_of(root)}, kBladeFileKeys);
-  rotor.blade = read_blade(top.get("blade", map_with_keys(kBladeKeys)));
+  read_blade_changes(m, rotor);
   return rotor;
 }
 
@@ -917,10 +963,12 @@ EigenSpec read_eigen(const Value& value) {
 
 // The first blade change that makes its blade differ from the others.
 const BladeChangeSpec& first_difference(const RotorSpec& rotor) {
-  for (const BladeChangeSpec& change : rotor.blade_changes)
-    if ((change.has_damper && change.damper != rotor.rigid_blade.damper) ||
-        (change.has_spring && change.spring != rotor.rigid_blade.spring))
+  for (const BladeChangeSpec& change : rotor.blade_changes) {
+    const HingeSpec* h = rotor.changed_hinge(change);
+    if ((change.has_damper && change.damper != (h ? h->damper : rotor.rigid_blade.damper)) ||
+        (change.has_spring && change.spring != (h ? h->spring : rotor.rigid_blade.spring)))
       return change;
+  }
   return rotor.blade_changes.front();
 }
 
@@ -1252,10 +1300,18 @@ CaseSpec read_case(const std::string& path) {
   return c;
 }
 
+const HingeSpec* RotorSpec::changed_hinge(const BladeChangeSpec& change) const {
+  if (rigid_blade.enabled) return nullptr;
+  for (const HingeSpec& h : blade.hinges)
+    if (h.type == change.hinge) return &h;
+  return nullptr;
+}
+
 bool RotorSpec::identical_blades() const {
   for (const BladeChangeSpec& change : blade_changes) {
-    if (change.has_damper && change.damper != rigid_blade.damper) return false;
-    if (change.has_spring && change.spring != rigid_blade.spring) return false;
+    const HingeSpec* h = changed_hinge(change);
+    if (change.has_damper && change.damper != (h ? h->damper : rigid_blade.damper)) return false;
+    if (change.has_spring && change.spring != (h ? h->spring : rigid_blade.spring)) return false;
   }
   return true;
 }

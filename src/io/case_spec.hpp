@@ -84,9 +84,11 @@ struct RigidBladeSpec {
 };
 
 // One blade made different from the others (a damper failure study): what is given
-// replaces the rigid_blade value for that blade.
+// replaces the rigid_blade value for that blade, or with elastic blades the value of its
+// hinge of type `hinge`.
 struct BladeChangeSpec {
   int blade = 1;          // 1-based
+  std::string hinge;      // elastic blades: the hinge's type (flap, lag, pitch, spherical)
   bool has_damper = false, has_spring = false;
   double damper = 0.0;    // [N m s/rad]
   double spring = 0.0;    // [N m/rad]
@@ -124,8 +126,10 @@ struct RotorSpec {
   BladeSpec blade;
   RigidBladeSpec rigid_blade;  // used instead of `blade` when enabled
   HubSpec hub;
-  std::vector<BladeChangeSpec> blade_changes;  // rigid blades only
+  std::vector<BladeChangeSpec> blade_changes;  // damper-failure studies
   bool identical_blades() const;               // no change makes a blade differ
+  // The elastic blade's hinge a change applies to (null for rigid blades).
+  const HingeSpec* changed_hinge(const BladeChangeSpec& change) const;
 };
 
 // Aerodynamic section at a span station (linear between stations).

@@ -86,9 +86,11 @@ rotor:               # required
   #   damper_law: linear   # linear | piecewise_linear, default linear
   #   damper_knee_rate: 0.02  # rad/s, > 0, required with piecewise_linear: knee of the law
   #   damper_post_knee: 300.0 # N m s/rad, >= 0, required with piecewise_linear: slope beyond
-  # blade_changes:   # with rigid_blade only, optional: blades made different (damper
-  #                  # failure studies); refused where it makes the rotor periodic
+  # blade_changes:   # optional: blades made different (damper failure studies); refused
+  #                  # where it makes the rotor periodic
   #   - {blade: 2, damper: 0.0, spring: 0.0}  # blade 1..blades; damper, spring as above
+  #   - {blade: 3, hinge: lag, damper: 0.0}   # elastic blades: hinge, the type of one of
+  #                                           # the blade's hinges (optional if it has one)
   # hub:             # optional: the hub on in-plane springs and dampers in the
   #                  # non-rotating frame; each value a number (x and y) or a list [x, y]
   #                  # (a list: rigid_blade only; elastic blades need an isotropic hub)
@@ -110,11 +112,15 @@ rotor:               # required
     curvature_lag: 0.0   # 1/m, default 0: initial curvature about axis 3
     # hinges:        # optional, root to tip (none: hingeless); each splits the blade at an
     #                # element boundary and joins the parts by a revolute joint
-    #   - type: flap   # flap | lag | pitch, required
+    #   - type: flap   # flap | lag | pitch | spherical, required (spherical: flap and lag
+    #                  # free, the pitch through its spring, the pitch link; alone at its station)
     #     station: 0.0 # m, 0 <= station < length, default 0: a multiple of length / elements
     #     spring: 0.0  # N m/rad, >= 0, default 0 (pitch with control link: > 0, the
     #                  # pitch-link stiffness towards the swashplate command)
     #     damper: 0.0  # N m s/rad, >= 0, default 0 (a lag damper on a lag hinge)
+    #     damper_law: linear  # linear | piecewise_linear, default linear (relief valve)
+    #     damper_knee_rate: 0.02  # rad/s, > 0, required with piecewise_linear
+    #     damper_post_knee: 300.0 # N m s/rad, >= 0, required with piecewise_linear
     #     control: link  # pitch only: link | prescribed, default link
     # kink: {station: 8.0, sweep_deg: 20.0, droop_deg: 0.0}  # optional: sweep (aft) and
     #                # droop (down) outboard of station (an element boundary, inside the blade)
@@ -212,6 +218,9 @@ eigen:               # optional
                      # multiblade (identical rigid blades, the hub in the fixed frame;
                      # frequencies seen from the fixed frame); auto: multiblade for an
                      # anisotropic hub, rotating otherwise
+  neutral_damping_ratio: 0.0  # 0..0.01, default 0: damping ratios within +- this count as
+                     # neutral in stability verdicts and boundaries (the finite-volume
+                     # beam's own O(h^2) damping of coupled modes; 0: rounding only)
 
 output:              # optional
   file: results.h5   # text, default "" (no results file): HDF5 results file; a relative

@@ -408,6 +408,11 @@ int add_hinge(const CaseSpec& spec, const HingeSpec& hinge, int k, double azimut
   p.length = std::max(0.1 * spec.rotor.blade.length, 1e-3);
   p.spring = hinge.spring;
   p.damper = hinge.damper;
+  for (const BladeChangeSpec& change : spec.rotor.blade_changes)  // a damper-failure study
+    if (change.blade == k + 1 && change.hinge == hinge.type) {
+      if (change.has_spring) p.spring = change.spring;
+      if (change.has_damper) p.damper = change.damper;
+    }
   p.damper_piecewise = hinge.damper_law == "piecewise_linear";
   p.damper_knee_rate = hinge.damper_knee_rate;
   p.damper_post_knee = hinge.damper_post_knee;

@@ -11,7 +11,9 @@
 // shaft (x + R (-h e_z); h = 0 without tilt), as a point mass in the moving frame
 // (structure/rigid_inertia).
 //
-// Roll and pitch (air resonance; the hub with the airframe tilting about the hub's centre):
+// Roll and pitch (air resonance; the hub with the airframe tilting about the hub's centre).
+// The frame H turns about the shaft (its angular velocity Omega along e_z, as every
+// analysis here prescribes), so that R Omega is the rotor's spin carried by the tilt:
 // the hub node turns with R; the airframe is the hub without the rotor's spin, so its
 // absolute angular velocity in H components is omega_a = Omega + w - R Omega (w + Omega x a
 // for a small tilt a). With the airframe's tilt inertia I (about its centre of mass, the

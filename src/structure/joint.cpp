@@ -105,7 +105,8 @@ Evaluated<T> evaluate_joint(const Joint::Frames& f, const JointProperties& p, co
   out.theta = T(0.0);
   // A spherical joint has no axis rows; with a spring about its axis (a pitch link on a
   // spherical bearing) it still needs the angle below.
-  if (kind == JointKind::spherical && p.spring == 0.0) return out;
+  if (kind == JointKind::spherical && p.spring == 0.0 && p.damper == 0.0 && !p.damper_piecewise)
+    return out;
   const bool axis_rows = kind != JointKind::spherical && kind != JointKind::tilting;
 
   // Second point along the axis: the two components normal to it.
