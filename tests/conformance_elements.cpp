@@ -191,6 +191,10 @@ struct JointFixture {
       p.damper_piecewise = piecewise_damper;
       p.damper_knee_rate = 0.3;
       p.damper_post_knee = 0.1;
+      // With the relief-valve damper, a spring that stiffens past 0.2 rad too.
+      p.spring_piecewise = piecewise_damper;
+      p.spring_knee = 0.2;
+      p.spring_post_knee = 7.0;
     }
     p.command_cos = 0.2;
     p.command_sin = -0.1;
@@ -230,26 +234,31 @@ TEST(Joint, JacobianBlocksMatchFiniteDifferences) {
   }
 }
 
-// A relief-valve lag damper on the hinge: the blocks on both sides of the knee (relative
-// rates about the axis of about +-1 rad/s against a knee at 0.3).
 TEST(Joint, SpringlessSphericalJointBlocksMatchFiniteDifferences) {
   JointFixture f(JointKind::spherical, 34, false, false);
   test::expect_jacobians_match(f.model, f.random_state(34), 1e-6, 1e-7);
 }
 
-TEST(Joint, PiecewiseLinearDamperBlocksMatchFiniteDifferences) {
-  int beyond = 0, below = 0;
-  for (unsigned seed = 30; seed < 40; ++seed) {
+// A relief-valve lag damper and a stiffening spring on the hinge: the blocks on both sides
+// of each knee (relative rates about the axis of about +-1 rad/s against a knee at 0.3;
+// angles from the command against a knee at 0.2 rad).
+TEST(Joint, PiecewiseLinearDamperAndSpringBlocksMatchFiniteDifferences) {
+  int rate_beyond = 0, rate_below = 0, angle_beyond = 0, angle_below = 0;
+  for (unsigned seed = 30; seed < 50; ++seed) {
     JointFixture f(JointKind::revolute, seed, true);
     const State s = f.random_state(seed);
-    const double rate =
-        f.joint->axis_in_hub(s).dot(s.nodes[1].w - s.nodes[0].w);
-    (std::abs(rate) > 0.3 ? beyond : below)++;
-    SCOPED_TRACE("seed " + std::to_string(seed) + ", rate " + std::to_string(rate));
+    const double rate = f.joint->axis_in_hub(s).dot(s.nodes[1].w - s.nodes[0].w);
+    const double angle = f.joint->angle(s) - f.joint->command(s);
+    (std::abs(rate) > 0.3 ? rate_beyond : rate_below)++;
+    (std::abs(angle) > 0.2 ? angle_beyond : angle_below)++;
+    SCOPED_TRACE("seed " + std::to_string(seed) + ", rate " + std::to_string(rate) +
+                 ", angle " + std::to_string(angle));
     test::expect_jacobians_match(f.model, s, 1e-6, 1e-7);
   }
-  EXPECT_GT(beyond, 0);
-  EXPECT_GT(below, 0);
+  EXPECT_GT(rate_beyond, 0);
+  EXPECT_GT(rate_below, 0);
+  EXPECT_GT(angle_beyond, 0);
+  EXPECT_GT(angle_below, 0);
 }
 
 TEST(Joint, InPlaneJointLetsTheNodeSlideButNotLiftOrTurn) {

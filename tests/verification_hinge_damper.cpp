@@ -1,7 +1,7 @@
 // A relief-valve lag damper on the hinge of an elastic blade (rotor issue: nonlinear lag
 // dampers), cases/elastic_lag_damper_relief_valve_march.yaml: a stiff elastic blade (5 m, 50 kg, EI = 1e9 N m^2) on a lag hinge 0.3 m off the
 // shaft at 18 rad/s, its damper 6000 N m s/rad up to the knee rate 0.02 rad/s and 300 beyond
-// (structure/damper_law.hpp), driven by an in-plane tip force F sin(w t), F = 100 N,
+// (structure/piecewise_law.hpp), driven by an in-plane tip force F sin(w t), F = 100 N,
 // w = 3 rad/s (below the lag frequency, 5.4 rad/s): the lag rate goes past the knee. Against
 // the rigid rod's lag equation integrated here (RK4, 1e-5 s steps):
 //   I zeta'' + M_d(zeta') + e S Omega^2 sin zeta = F L cos zeta sin(w t),
@@ -17,7 +17,7 @@
 
 #include "analysis/time_march.hpp"
 #include "io/case_reader.hpp"
-#include "structure/damper_law.hpp"
+#include "structure/piecewise_law.hpp"
 
 using namespace colibri;
 
@@ -52,17 +52,17 @@ std::vector<double> march_angle(bool piecewise, std::vector<double>& t) {
 
 // The rigid rod's lag angle at the times t, by RK4.
 std::vector<double> reference_angle(const std::vector<double>& t) {
-  DamperLaw law;
-  law.damper = 6000.0;
+  PiecewiseLinearLaw law;
+  law.slope = 6000.0;
   law.piecewise = true;
-  law.knee_rate = 0.02;
+  law.knee = 0.02;
   law.post_knee = 300.0;
   const double I = kMass * kLength * kLength / 3.0, S = kMass * kLength / 2.0;
   auto rhs = [&](double time, double z, double v, double& dz, double& dv) {
     double slope = 0.0;
     const double load = kForce * kLength * std::cos(z) * std::sin(kFrequency * time);
     dz = v;
-    dv = (load - law.moment(v, slope) - kOffset * S * kOmega * kOmega * std::sin(z)) / I;
+    dv = (load - law.value(v, slope) - kOffset * S * kOmega * kOmega * std::sin(z)) / I;
   };
   std::vector<double> out;
   double time = 0.0, z = 0.0, v = 0.0;

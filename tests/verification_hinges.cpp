@@ -110,6 +110,37 @@ TEST(ArticulatedBlade, HingeSpringAndLagDamper) {
   EXPECT_NEAR(lag->imag / std::sqrt(w2 - C * C / (4.0 * I * I)), 1.0, 2e-4);
 }
 
+TEST(ArticulatedBlade, PiecewiseLinearHingeSpringPastItsKnee) {
+  // A flap hinge spring that stiffens past 2 deg (1e4 N m/rad, then 1e5: a flap stop),
+  // at rest, under a tip force F = 100 N up (fixed in the blade's root frame) at L from the
+  // hinge: M_s(beta) = F L cos(beta), solved here by Newton; the stiff blade adds nothing
+  // to the hinge angle (its bending is below 1e-8 of it).
+  HingeSpec flap = hinge("flap", 1e4);
+  flap.spring_law = "piecewise_linear";
+  flap.spring_knee = 2.0 * M_PI / 180.0;
+  flap.spring_post_knee = 1e5;
+  CaseSpec spec = hinged_case(0.05, {flap}, 6);
+  const double L = spec.rotor.blade.length, F = 100.0;
+  LoadSpec load;
+  load.r = L;
+  load.force = Vec3(0.0, 0.0, F);
+  spec.loads.push_back(load);
+  const test::Solved s = test::solve(spec, 0.0, 0);
+  ASSERT_TRUE(s.status.converged) << s.status.message;
+  const double beta = s.rotor->blades[0].hinges[0]->angle(s.state);
+  double b = 0.0;
+  for (int i = 0; i < 50; ++i) {  // k_2 (b - b_k) + k b_k = F L cos b beyond the knee
+    const double r = flap.spring * flap.spring_knee + flap.spring_post_knee * (b - flap.spring_knee) -
+                     F * L * std::cos(b);
+    b -= r / (flap.spring_post_knee + F * L * std::sin(b));
+  }
+  std::printf("stiffening flap spring: hinge angle %.9f deg, closed form %.9f deg (linear "
+              "spring: %.3f deg)\n",
+              beta * 180.0 / M_PI, b * 180.0 / M_PI, F * L / flap.spring * 180.0 / M_PI);
+  ASSERT_GT(b, flap.spring_knee);
+  EXPECT_NEAR(beta / b, 1.0, 1e-6);
+}
+
 TEST(PitchBearing, PitchLinkStiffnessActsInSeriesWithTorsion) {
   // Non-rotating, a tip moment M about the span: tip twist M / k + M L / GJ.
   const double k = 2e5, M = 50.0;

@@ -68,9 +68,10 @@ const std::vector<std::string> kBladeKeys = {"length",        "elements", "root"
                                              "curvature_flap", "curvature_lag", "sections",
                                              "hinges",        "kink"};
 const std::vector<std::string> kKinkKeys = {"station", "sweep_deg", "droop_deg"};
-const std::vector<std::string> kHingeKeys = {"type",         "station",          "spring",
-                                             "damper",       "damper_law",       "damper_knee_rate",
-                                             "damper_post_knee", "control"};
+const std::vector<std::string> kHingeKeys = {
+    "type",       "station",          "spring",           "spring_law",
+    "spring_knee_deg", "spring_post_knee", "damper",      "damper_law",
+    "damper_knee_rate", "damper_post_knee", "control"};
 const std::vector<std::string> kEngineeringKeys = {
     "EA", "GA_lag", "GA_flap", "GJ", "EI_flap", "EI_lag", "elastic_axis", "shear_centre"};
 const std::vector<std::string> kSectionKeys = {
@@ -524,23 +525,38 @@ BladeSpec read_blade(const Value& value) {
                             "one of them, or another station");
       if (hinge.type == "spherical")
         for (const char* key : {"damper", "damper_law", "damper_knee_rate", "damper_post_knee",
-                                "control"})
+                                "control", "spring_law", "spring_knee_deg", "spring_post_knee"})
           if (h.has(key))
             h.at(key).fail("found '" + std::string(key) +
-                           "' on a spherical hinge; expected only spring (the pitch link). A "
-                           "lag damper needs a lag axis: use flap, lag and pitch hinges at the "
-                           "same station instead");
+                           "' on a spherical hinge; expected only spring (the pitch link, "
+                           "linear). A lag damper needs a lag axis: use flap, lag and pitch "
+                           "hinges at the same station instead");
       hinge.spring = h.number("spring", 0.0, non_negative(), "N m/rad");
       hinge.damper = h.number("damper", 0.0, non_negative(), "N m s/rad");
       read_damper_law(h, hinge.damper_law, hinge.damper_knee_rate, hinge.damper_post_knee);
+      // The spring's law: as the damper's, in the angle from the command.
+      hinge.spring_law = h.choice("spring_law", "linear", {"linear", "piecewise_linear"});
+      if (hinge.spring_law == "piecewise_linear") {
+        hinge.spring_knee = h.number("spring_knee_deg", Range{0.0, 90.0, true, false}, "deg") * kDegree;
+        hinge.spring_post_knee = h.number("spring_post_knee", non_negative(), "N m/rad");
+      } else {
+        for (const char* key : {"spring_knee_deg", "spring_post_knee"})
+          if (h.has(key))
+            h.at(key).fail("found '" + std::string(key) +
+                           "' with spring_law linear; expected it only with spring_law "
+                           "piecewise_linear");
+      }
       if (hinge.type == "pitch") {
         hinge.control = h.choice("control", "link", {"link", "prescribed"});
         if (hinge.control == "link" && !(hinge.spring > 0.0))
           h.self().fail("a pitch hinge with control 'link' needs its pitch-link (control "
                         "system) stiffness: give spring > 0 [N m/rad], or control: prescribed");
         if (hinge.control == "prescribed" &&
-            (h.has("spring") || h.has("damper") || h.has("damper_law")))
-          h.at(h.has("spring") ? "spring" : h.has("damper") ? "damper" : "damper_law")
+            (h.has("spring") || h.has("damper") || h.has("damper_law") || h.has("spring_law")))
+          h.at(h.has("spring")        ? "spring"
+               : h.has("damper")      ? "damper"
+               : h.has("damper_law")  ? "damper_law"
+                                      : "spring_law")
               .fail("a prescribed pitch hinge follows the controls rigidly; expected no "
                     "spring or damper with control: prescribed");
       } else if (hinge.type == "spherical") {

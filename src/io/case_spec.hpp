@@ -40,6 +40,10 @@ struct HingeSpec {
   // [rad/s], then damper_post_knee [N m s/rad]: a relief valve or saturation).
   std::string damper_law = "linear";
   double damper_knee_rate = 0.0, damper_post_knee = 0.0;
+  // Spring law: "linear", or "piecewise_linear" (slope `spring` up to spring_knee [rad] from
+  // the command, then spring_post_knee [N m/rad]: a stop that stiffens, or a softening).
+  std::string spring_law = "linear";
+  double spring_knee = 0.0, spring_post_knee = 0.0;
   // pitch: "link" (spring towards the swashplate command) or "prescribed" (rigid controls).
   std::string control = "link";
   int line = 0;

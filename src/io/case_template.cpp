@@ -117,6 +117,9 @@ rotor:               # required
     #     station: 0.0 # m, 0 <= station < length, default 0: a multiple of length / elements
     #     spring: 0.0  # N m/rad, >= 0, default 0 (pitch with control link: > 0, the
     #                  # pitch-link stiffness towards the swashplate command)
+    #     spring_law: linear  # linear | piecewise_linear, default linear (a flap stop)
+    #     spring_knee_deg: 2.0    # deg, in (0, 90], required with piecewise_linear
+    #     spring_post_knee: 2.0e5 # N m/rad, >= 0, required with piecewise_linear
     #     damper: 0.0  # N m s/rad, >= 0, default 0 (a lag damper on a lag hinge)
     #     damper_law: linear  # linear | piecewise_linear, default linear (relief valve)
     #     damper_knee_rate: 0.02  # rad/s, > 0, required with piecewise_linear

@@ -416,6 +416,9 @@ int add_hinge(const CaseSpec& spec, const HingeSpec& hinge, int k, double azimut
   p.damper_piecewise = hinge.damper_law == "piecewise_linear";
   p.damper_knee_rate = hinge.damper_knee_rate;
   p.damper_post_knee = hinge.damper_post_knee;
+  p.spring_piecewise = hinge.spring_law == "piecewise_linear";
+  p.spring_knee = hinge.spring_knee;
+  p.spring_post_knee = hinge.spring_post_knee;
   if (hinge.type == "pitch" || hinge.type == "spherical") {
     // The collective is in the blade's reference geometry; the controls add the cyclic.
     p.command_cos = spec.rotor.cyclic_cos;

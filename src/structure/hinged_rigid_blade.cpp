@@ -1,6 +1,6 @@
 #include "structure/hinged_rigid_blade.hpp"
 
-#include "structure/damper_law.hpp"
+#include "structure/piecewise_law.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -19,7 +19,7 @@ RigidBladeProperties RigidBladeProperties::uniform_rod(double mu, double L, doub
 }
 
 double RigidBladeProperties::damper_moment(double v, double& slope) const {
-  return DamperLaw{damper, piecewise, knee_rate, post_knee}.moment(v, slope);
+  return PiecewiseLinearLaw{damper, piecewise, knee_rate, post_knee}.value(v, slope);
 }
 
 namespace {

@@ -1,6 +1,6 @@
 #include "structure/joint.hpp"
 
-#include "structure/damper_law.hpp"
+#include "structure/piecewise_law.hpp"
 
 #include <unsupported/Eigen/AutoDiff>
 #include <cmath>
@@ -31,19 +31,22 @@ AD angle_of(const AD& s, const AD& c) {
   return AD(std::atan2(sv, cv), d);
 }
 
-// The damper moment of a rate v in T (the law's slope carries the derivative).
-double damper_of(const DamperLaw& law, double v) {
+// A law's moment at x in T (the law's slope carries the derivative).
+double moment_of(const PiecewiseLinearLaw& law, double x) {
   double slope = 0.0;
-  return law.moment(v, slope);
+  return law.value(x, slope);
 }
-AD damper_of(const DamperLaw& law, const AD& v) {
+AD moment_of(const PiecewiseLinearLaw& law, const AD& x) {
   double slope = 0.0;
-  const double m = law.moment(v.value(), slope);
-  return AD(m, slope * v.derivatives());
+  const double m = law.value(x.value(), slope);
+  return AD(m, slope * x.derivatives());
 }
 
-DamperLaw damper_law(const JointProperties& p) {
+PiecewiseLinearLaw damper_law(const JointProperties& p) {
   return {p.damper, p.damper_piecewise, p.damper_knee_rate, p.damper_post_knee};
+}
+PiecewiseLinearLaw spring_law(const JointProperties& p) {
+  return {p.spring, p.spring_piecewise, p.spring_knee, p.spring_post_knee};
 }
 
 Vec3 normal_to(const Vec3& e) {
@@ -105,7 +108,8 @@ Evaluated<T> evaluate_joint(const Joint::Frames& f, const JointProperties& p, co
   out.theta = T(0.0);
   // A spherical joint has no axis rows; with a spring about its axis (a pitch link on a
   // spherical bearing) it still needs the angle below.
-  if (kind == JointKind::spherical && p.spring == 0.0 && p.damper == 0.0 && !p.damper_piecewise)
+  if (kind == JointKind::spherical && p.spring == 0.0 && !p.spring_piecewise && p.damper == 0.0 &&
+      !p.damper_piecewise)
     return out;
   const bool axis_rows = kind != JointKind::spherical && kind != JointKind::tilting;
 
@@ -144,9 +148,10 @@ Evaluated<T> evaluate_joint(const Joint::Frames& f, const JointProperties& p, co
     out.node_rows.template segment<3>(9) += (lr * l) * thetaB;
   }
   if ((kind == JointKind::revolute || kind == JointKind::spherical) &&
-      (p.spring != 0.0 || p.damper != 0.0 || p.damper_piecewise)) {
+      (p.spring != 0.0 || p.spring_piecewise || p.damper != 0.0 || p.damper_piecewise)) {
     const V3<T> dw = (B.w - A.w).cast<T>();
-    const T moment = p.spring * (out.theta - theta_c) + damper_of(damper_law(p), T(eH.dot(dw)));
+    const T moment = moment_of(spring_law(p), T(out.theta - theta_c)) +
+                     moment_of(damper_law(p), T(eH.dot(dw)));
     out.node_rows.template segment<3>(3) += moment * thetaA;
     out.node_rows.template segment<3>(9) += moment * thetaB;
   }
@@ -190,9 +195,8 @@ double Joint::angle(const State& state) const {
 }
 
 void Joint::add_energy(const State& state, EnergyBalance& balance) const {
-  if (props_.spring == 0.0) return;
-  const double d = angle(state) - command(state);
-  balance.strain += 0.5 * props_.spring * d * d;
+  if (props_.spring == 0.0 && !props_.spring_piecewise) return;
+  balance.strain += spring_law(props_).integral(angle(state) - command(state));
 }
 
 void Joint::add(const State& state, Eigen::Ref<Eigen::VectorXd> r, Eigen::Ref<Eigen::MatrixXd>* J,
@@ -285,7 +289,7 @@ void Joint::add(const State& state, Eigen::Ref<Eigen::VectorXd> r, Eigen::Ref<Ei
     const Vec3 thetaA = dth.segment<3>(3), thetaB = dth.segment<3>(9);
     const Vec3 eH = A.R * f_.eA;
     double slope = 0.0;
-    damper_law(props_).moment(eH.dot(B.w - A.w), slope);
+    damper_law(props_).value(eH.dot(B.w - A.w), slope);
     const double k = c.damping * slope;
     Jm.block<3, 3>(3, 9) += k * thetaA * eH.transpose();
     Jm.block<3, 3>(3, 3) -= k * thetaA * eH.transpose();

@@ -17,9 +17,9 @@
 // spherical bearing, flap and lag free, the pitch through the link.
 // The hinge angle theta about e is atan2((u_A x u_B) . e_H, u_A . u_B), u_A = R_A t_1,
 // u_B = R_B t_1B, e_H = R_A e_A (zero in the reference state). A revolute joint carries a
-// spring and a damper about its axis, M = k (theta - theta_c) + M_d(theta_dot) with
-// theta_dot = e_H . (w_B - w_A) and M_d linear (c theta_dot) or piecewise linear
-// (structure/damper_law.hpp): hinge springs and lag dampers, and a pitch bearing with the
+// spring and a damper about its axis, M = M_s(theta - theta_c) + M_d(theta_dot) with
+// theta_dot = e_H . (w_B - w_A), each linear (k, c) or piecewise linear
+// (structure/piecewise_law.hpp): hinge springs and lag dampers, and a pitch bearing with the
 // pitch-link (control system) stiffness k towards the swashplate command
 //   theta_c = theta_1c cos(psi + psi_k) + theta_1s sin(psi + psi_k),
 // psi the rotor azimuth (state.frame), psi_k the blade's.
@@ -53,11 +53,16 @@ struct JointProperties {
   double length = 1.0;            // l: second point along the axis; scales the angle row [m]
   double spring = 0.0;            // k about the axis [N m/rad] (revolute)
   double damper = 0.0;            // c about the axis [N m s/rad] (revolute)
-  // The damper's law beyond linear (structure/damper_law.hpp): piecewise linear in the
+  // The damper's law beyond linear (structure/piecewise_law.hpp): piecewise linear in the
   // rate, slope `damper` up to damper_knee_rate [rad/s], damper_post_knee [N m s/rad] beyond.
   bool damper_piecewise = false;
   double damper_knee_rate = 0.0;
   double damper_post_knee = 0.0;
+  // The spring's law beyond linear: piecewise linear in theta - theta_c, slope `spring` up
+  // to spring_knee [rad], spring_post_knee [N m/rad] beyond.
+  bool spring_piecewise = false;
+  double spring_knee = 0.0;
+  double spring_post_knee = 0.0;
   double command_cos = 0.0;       // theta_1c [rad]
   double command_sin = 0.0;       // theta_1s [rad]
   double command_azimuth = 0.0;   // psi_k: the blade's azimuth offset [rad]
