@@ -15,6 +15,7 @@
 #include "structure/hub_node.hpp"
 #include "structure/joint.hpp"
 #include "structure/point_load.hpp"
+#include "structure/rigid_body.hpp"
 #include "test_support.hpp"
 
 using namespace colibri;
@@ -350,6 +351,30 @@ TEST(HubNode, JacobianBlocksMatchFiniteDifferences) {
     SCOPED_TRACE("seed " + std::to_string(seed));
     test::expect_jacobians_match(model, s, 1e-6, 1e-7);
   }
+}
+
+TEST(RigidBody, JacobianBlocksMatchFiniteDifferences) {
+  // A lumped mass off its node with its own inertia, in a turning, accelerating frame.
+  std::mt19937 g(90);
+  Model model;
+  model.add_node(Node{});
+  RigidInertia body;
+  body.mass = 2.0;
+  body.offset = Vec3(0.1, -0.3, 0.2);
+  body.inertia = Mat3(Vec3(0.5, 0.2, 0.3).asDiagonal()) - 2.0 * skew(body.offset) * skew(body.offset);
+  model.add_element(std::make_unique<RigidBody>("mass", 0, body));
+  model.finalize();
+  State s = model.reference_state();
+  NodeState& n = s.nodes[0];
+  n.x = test::random_vec(g, 1.0);
+  n.R = exp_so3(test::random_vec(g, 1.0));
+  n.v = test::random_vec(g, 1.0);
+  n.w = test::random_vec(g, 1.0);
+  n.a = test::random_vec(g, 1.0);
+  n.wd = test::random_vec(g, 1.0);
+  s.frame.omega = Vec3(0.0, 0.0, 3.0);
+  s.frame.omega_dot = Vec3(0.0, 0.0, 0.5);
+  test::expect_jacobians_match(model, s, 1e-6, 1e-7);
 }
 
 TEST(RigidInertia, JacobianBlocksMatchFiniteDifferences) {

@@ -189,3 +189,46 @@ TEST(SectionOffsets, TensionOffTheElasticAxisBendsTheBeam) {
   const double stretch = P * b.length * (1.0 / b.EA + e * e / b.EI_flap);
   EXPECT_NEAR((tip.x() - b.length) / stretch, 1.0, 1e-3);
 }
+
+TEST(TipMass, CantileverWithATipMassMatchesTheFrequencyEquation) {
+  // A point mass M at the tip of a uniform cantilever (rotor.blade.masses, a rigid body on
+  // the tip node), M = m L: the Euler-Bernoulli frequency equation
+  //   1 + cos(l) cosh(l) + (M / m L) l (cos(l) sinh(l) - sin(l) cosh(l)) = 0,
+  //   w = l^2 sqrt(EI / (m L^4)),
+  // has l_1 = 1.24792, l_2 = 4.03114. 20 elements, shear-stiff, no rotary inertia: flap 1
+  // and 2 within 1e-3 (the beam's O(h^2) error; measured 3e-6 and 1.6e-4).
+  test::UniformBeam b = test::ten_metre_blade(20);
+  b.EA = b.GA = 1e12;
+  b.inertia_polar = 1e-3;
+  b.inertia_flap = b.inertia_lag = 0.0;
+  CaseSpec spec = test::uniform_case(b);
+  BladeMassSpec tip;
+  tip.station = b.length;
+  tip.mass = b.mass * b.length;
+  spec.rotor.blade.masses.push_back(tip);
+  const test::Solved s = test::solve(spec, 0.0, 6);
+  ASSERT_TRUE(s.status.converged);
+  auto f = [](double l) {
+    return 1.0 + std::cos(l) * std::cosh(l) +
+           l * (std::cos(l) * std::sinh(l) - std::sin(l) * std::cosh(l));
+  };
+  auto root = [&](double lo, double hi) {
+    for (int i = 0; i < 200; ++i) {
+      const double mid = 0.5 * (lo + hi);
+      ((f(lo) > 0.0) == (f(mid) > 0.0) ? lo : hi) = mid;
+    }
+    return 0.5 * (lo + hi);
+  };
+  const double scale = std::sqrt(b.EI_flap / (b.mass * std::pow(b.length, 4)));
+  const double w1 = std::pow(root(1.0, 2.0), 2) * scale, w2 = std::pow(root(3.5, 4.5), 2) * scale;
+  std::vector<double> flap;
+  for (const Mode& m : s.modes)
+    if (m.label == "flap") flap.push_back(m.frequency);
+  ASSERT_GE(flap.size(), 2u);
+  std::printf("tip mass M = m L: flap %.6f, %.6f rad/s; frequency equation %.6f, %.6f\n", flap[0],
+              flap[1], w1, w2);
+  EXPECT_NEAR(flap[0] / w1, 1.0, 1e-3);
+  EXPECT_NEAR(flap[1] / w2, 1.0, 1e-3);
+  // Without the mass the first flap frequency is 1.875^2 scale: the mass is there.
+  EXPECT_LT(flap[0], 0.75 * 3.5160 * scale);
+}

@@ -66,7 +66,8 @@ const std::vector<std::string> kHubKeys = {"mass",         "stiffness",      "da
                                            "centre_below_hub"};
 const std::vector<std::string> kBladeKeys = {"length",        "elements", "root",
                                              "curvature_flap", "curvature_lag", "sections",
-                                             "hinges",        "kink"};
+                                             "hinges",        "kink",     "masses"};
+const std::vector<std::string> kMassKeys = {"station", "mass", "offset", "inertia"};
 const std::vector<std::string> kKinkKeys = {"station", "sweep_deg", "droop_deg"};
 const std::vector<std::string> kHingeKeys = {
     "type",       "station",          "spring",           "spring_law",
@@ -572,6 +573,28 @@ BladeSpec read_blade(const Value& value) {
     }
     if (b.root != "clamped")
       m.at("hinges").fail("hinges join the blade to its clamped root; expected root: clamped");
+  }
+
+  if (m.has("masses")) {
+    // Rigid bodies on nodes: nodes sit every length / (2 elements).
+    const double spacing = b.length / (2.0 * b.elements);
+    for (const Value& entry : m.at("masses").list(
+             "a list of mass maps (" + map_with_keys(kMassKeys) + ")", 1)) {
+      const MapReader c(entry, kMassKeys);
+      BladeMassSpec mass;
+      mass.station = c.number("station", closed(0.0, b.length), "m");
+      const double n = std::round(mass.station / spacing);
+      if (std::abs(mass.station - n * spacing) > kStationTolerance * b.length)
+        c.at("station").wrong("a node's station, a multiple of length / (2 elements) = " +
+                              format(spacing) + " m (nearest: " +
+                              format(std::floor(mass.station / spacing) * spacing) + " or " +
+                              format(std::ceil(mass.station / spacing) * spacing) + " m)");
+      mass.station = n * spacing;
+      mass.mass = c.number("mass", positive(), "kg");
+      mass.offset = c.vec<3>("offset", finite(), "m");
+      mass.inertia = c.vec<3>("inertia", non_negative(), "kg m^2");
+      b.masses.push_back(mass);
+    }
   }
 
   if (m.has("kink")) {

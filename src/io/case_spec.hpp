@@ -49,6 +49,15 @@ struct HingeSpec {
   int line = 0;
 };
 
+// A rigid body on a blade node (a tip weight, a balance mass): mass, centre of mass and
+// rotary inertia about it, in the section frame at the station.
+struct BladeMassSpec {
+  double station = 0.0;                  // span station of a node [m]
+  double mass = 0.0;                     // [kg]
+  Vec3 offset = Vec3::Zero();            // centre of mass from the node, section frame [m]
+  Vec3 inertia = Vec3::Zero();           // polar, flap, lag about the centre of mass [kg m^2]
+};
+
 struct BladeSpec {
   double length = 0.0;                // reference-line length [m]
   int elements = 0;                   // number of three-node finite-volume beam elements
@@ -57,6 +66,7 @@ struct BladeSpec {
   double curvature_lag = 0.0;         // initial curvature about axis 3 [1/m]
   std::string root = "clamped";       // "clamped" or "free" (free-free beam)
   std::vector<HingeSpec> hinges;      // root to tip (articulated blades); none: hingeless
+  std::vector<BladeMassSpec> masses;  // rigid bodies on nodes
   // Sweep and droop of the blade outboard of a kink at an element boundary [m] (< 0: none):
   // sweep aft (towards the trailing edge) about the blade's z, then droop down about its y.
   double kink_station = -1.0;

@@ -125,6 +125,10 @@ rotor:               # required
     #     damper_knee_rate: 0.02  # rad/s, > 0, required with piecewise_linear
     #     damper_post_knee: 300.0 # N m s/rad, >= 0, required with piecewise_linear
     #     control: link  # pitch only: link | prescribed, default link
+    # masses:       # optional: rigid bodies on nodes (tip weights, balance masses)
+    #   - {station: 10.0, mass: 20.0, offset: [0.0, 0.05, 0.0], inertia: [0.2, 0.0, 0.0]}
+    #                # m (a node: a multiple of length / (2 elements)), kg > 0, m (section
+    #                # frame), kg m^2 >= 0 (polar, flap, lag about the body's centre of mass)
     # kink: {station: 8.0, sweep_deg: 20.0, droop_deg: 0.0}  # optional: sweep (aft) and
     #                # droop (down) outboard of station (an element boundary, inside the blade)
     sections:        # required list of >= 1 sections, properties about the reference line.

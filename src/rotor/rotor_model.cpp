@@ -14,6 +14,7 @@
 #include "structure/hub_node.hpp"
 #include "structure/joint.hpp"
 #include "structure/point_load.hpp"
+#include "structure/rigid_body.hpp"
 #include "structure/spanwise_sections.hpp"
 
 namespace colibri {
@@ -564,6 +565,19 @@ std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
       node_out.push_back(last);
       bn.nodes.push_back(last);
       bn.span.push_back(s);
+    }
+    // Rigid bodies on nodes (at a hinge or kink: on the outboard copy), about the node in
+    // its frame: the body's inertia about its centre of mass plus the parallel-axis term.
+    for (size_t j = 0; j < blade.masses.size(); ++j) {
+      const BladeMassSpec& lump = blade.masses[j];
+      RigidInertia body;
+      body.mass = lump.mass;
+      body.offset = lump.offset;
+      const Mat3 c = skew(lump.offset);
+      body.inertia = Mat3(lump.inertia.asDiagonal()) - lump.mass * c * c;
+      const int node = bn.nodes[static_cast<size_t>(std::lround(lump.station / h))];
+      rotor->model.add_element(std::make_unique<RigidBody>(
+          "blade" + std::to_string(k + 1) + ".mass" + std::to_string(j + 1), node, body));
     }
     for (int e = 0; e < ne; ++e) {
       const int i0 = 2 * e;
