@@ -15,6 +15,17 @@ inline Vec3 random_vec(std::mt19937& g, double scale) {
   return scale * Vec3(u(g), u(g), u(g));
 }
 
+// A node displaced by up to `dx`, turned by up to `dphi`, with rates and accelerations of up
+// to 1 in every component: a generic state for Jacobian checks.
+inline void randomize(NodeState& n, std::mt19937& g, double dx, double dphi) {
+  n.x = random_vec(g, dx);
+  n.R = exp_so3(random_vec(g, dphi));
+  n.v = random_vec(g, 1.0);
+  n.w = random_vec(g, 1.0);
+  n.a = random_vec(g, 1.0);
+  n.wd = random_vec(g, 1.0);
+}
+
 // A random symmetric positive definite 6x6 (coupled terms included).
 inline Mat6 random_spd6(std::mt19937& g, double diag_scale) {
   std::uniform_real_distribution<double> u(-1.0, 1.0);
