@@ -5,9 +5,10 @@
 # What it models: the hinge moment piecewise linear in the flap angle (the joint's spring
 # law, structure/piecewise_law.hpp), marched by the generalized-alpha scheme.
 # What to expect: the flap angle swings past +-2 deg into the stop, to about +3.6 and
-# -3.1 deg (with the linear spring alone, near resonance, to about 45 deg); the law's
-# static branch is checked in tests/verification_hinges.cpp (within 1e-6 of the closed
-# form).
+# -3.1 deg (with the linear spring alone, near resonance, to about 45 deg). The law's
+# static branch is checked on a similar blade in tests/verification_hinges.cpp (3e-8 from
+# the closed form). The law is symmetric about the reference angle (an asymmetric droop
+# stop is not modelled).
 # Run:  colibri run cases/flap_stop_march.yaml
 # Plot: /usr/bin/python3 postproc/time_history.py flap_stop_march.h5
 title: "Flap stop: a stiffening hinge spring on an elastic blade, harmonic tip force"

@@ -7,7 +7,7 @@
 # 22.67); with three dampers left the rotor is less damped where the band ends, and the
 # blades no longer move as one cyclic pair;
 # tests/verification_elastic_ground_resonance.cpp checks the roots against the rigid-blade
-# route with the same failure (within 2e-5).
+# route with the same failure (measured 2.5e-6) and this band against its band (1e-5).
 # Run:  colibri run cases/ground_resonance_elastic_damper_failure.yaml
 # Plot: /usr/bin/python3 postproc/coleman.py ground_resonance_elastic_damper_failure.h5
 title: "Isotropic ground resonance, elastic lag-hinged blades, blade 2 lag damper inoperative"

@@ -1,7 +1,7 @@
 # Fan plot of a hingeless blade with a tip weight (rotor issue: rigid bodies): the 10 m
 # blade of models/hover_blade_10m.yaml with a 20 kg rigid body at the tip
 # (rotor.blade.masses: its centre of mass 5 cm ahead of the reference line, 0.2 kg m^2 of
-# pitch inertia), in vacuum.
+# pitch inertia, 0.1 about the other axes), in vacuum.
 # What it models: the body's inertia in the rotating frame (centrifugal, Coriolis) on the
 # tip node; its centrifugal pull stiffens the blade, its mass lowers the frequencies, and
 # its offset couples flap and torsion.
@@ -28,7 +28,7 @@ rotor:
       - station: 10.0        # m: the tip node
         mass: 20.0           # kg
         offset: [0.0, 0.05, 0.0]     # m, section frame: 5 cm towards the leading edge
-        inertia: [0.2, 0.0, 0.0]     # kg m^2 about its centre of mass: polar, flap, lag
+        inertia: [0.2, 0.1, 0.1]     # kg m^2 about its centre of mass: polar, flap, lag
     sections:
       - EA: 1.0e9            # N
         GA_lag: 1.0e9        # N

@@ -232,3 +232,29 @@ TEST(TipMass, CantileverWithATipMassMatchesTheFrequencyEquation) {
   // Without the mass the first flap frequency is 1.875^2 scale: the mass is there.
   EXPECT_LT(flap[0], 0.75 * 3.5160 * scale);
 }
+
+TEST(TipMass, TipPitchInertiaMatchesTheTorsionFrequencyEquation) {
+  // A rigid body of polar inertia I_t at the tip (its flap and lag inertia do not enter
+  // torsion): beta tan(beta) = rho J L / I_t, w = (beta / L) sqrt(GJ / rho J); with
+  // I_t = rho J L, beta_1 = 0.860334. Checks the builder's rotary inertia of a body.
+  test::UniformBeam b = test::ten_metre_blade(20);
+  CaseSpec spec = test::uniform_case(b);
+  BladeMassSpec tip;
+  tip.station = b.length;
+  tip.mass = 1.0;  // on the axis: no torsion coupling
+  tip.inertia = Vec3(b.inertia_polar * b.length, 0.5 * b.inertia_polar * b.length,
+                     0.5 * b.inertia_polar * b.length);
+  spec.rotor.blade.masses.push_back(tip);
+  const test::Solved s = test::solve(spec, 0.0, 12);
+  ASSERT_TRUE(s.status.converged);
+  double beta = 0.8;
+  for (int i = 0; i < 50; ++i)
+    beta -= (beta * std::tan(beta) - 1.0) / (std::tan(beta) + beta / std::pow(std::cos(beta), 2));
+  const double w = beta / b.length * std::sqrt(b.GJ / b.inertia_polar);
+  double torsion = 0.0;
+  for (const Mode& m : s.modes)
+    if (m.label == "torsion" && torsion == 0.0) torsion = m.frequency;
+  std::printf("tip pitch inertia rho J L: torsion %.6f rad/s, frequency equation %.6f\n", torsion, w);
+  ASSERT_GT(torsion, 0.0);
+  EXPECT_NEAR(torsion / w, 1.0, 1e-3);
+}

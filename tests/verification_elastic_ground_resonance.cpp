@@ -86,7 +86,8 @@ TEST(ElasticGroundResonance, AnInoperativeLagDamperGivesTheRigidRotorsRoots) {
   // isotropic hub the rotating frame stays time-invariant with dissimilar blades; the
   // elastic route (stiff blades on lag hinges) and the rigid-blade route give the same
   // roots (all six: four blades and the hub's two directions; within 2e-5 relative,
-  // measured 5e-6).
+  // measured 2.5e-6), and the same band through cases/ground_resonance_elastic_damper_failure
+  // (12.88 to 22.95 rad/s; within 1e-5).
   CaseSpec elastic = read_case("cases/ground_resonance_elastic_blades.yaml");
   CaseSpec rigid = read_case("cases/ground_resonance_isotropic.yaml");
   BladeChangeSpec change;
@@ -124,4 +125,17 @@ TEST(ElasticGroundResonance, AnInoperativeLagDamperGivesTheRigidRotorsRoots) {
   // The failure matters: at 16 rad/s the rotor is unstable (it is at the 1000 N m s/rad of
   // every blade too, inside the band), and more so with one damper gone.
   EXPECT_TRUE(unstable(a.points[1].modes));
+  // The case's band, against the rigid route's over the same sweep.
+  CaseSpec c = read_case("cases/ground_resonance_elastic_damper_failure.yaml");
+  c.output.clear();
+  rigid.sweep_omega = c.sweep_omega;
+  const Results band = run_case(c, nullptr), ref = run_case(rigid, nullptr);
+  ASSERT_EQ(band.boundaries.size(), 2u);
+  ASSERT_EQ(ref.boundaries.size(), 2u);
+  for (size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(band.boundaries[i].becomes_unstable, i == 0);
+    EXPECT_NEAR(band.boundaries[i].omega / ref.boundaries[i].omega, 1.0, 1e-5);
+  }
+  std::printf("band %.7f .. %.7f rad/s, rigid route %.7f .. %.7f\n", band.boundaries[0].omega,
+              band.boundaries[1].omega, ref.boundaries[0].omega, ref.boundaries[1].omega);
 }

@@ -593,6 +593,13 @@ BladeSpec read_blade(const Value& value) {
       mass.mass = c.number("mass", positive(), "kg");
       mass.offset = c.vec<3>("offset", finite(), "m");
       mass.inertia = c.vec<3>("inertia", non_negative(), "kg m^2");
+      // Principal moments of a real body: each at most the sum of the other two.
+      const Vec3& J = mass.inertia;
+      for (int a = 0; a < 3; ++a)
+        if (J[a] > J[(a + 1) % 3] + J[(a + 2) % 3] + 1e-12 * J.sum())
+          c.at("inertia").wrong("principal moments of a real body: each at most the sum of "
+                                "the other two (found " + format(J[a]) + " > " +
+                                format(J[(a + 1) % 3] + J[(a + 2) % 3]) + " kg m^2)");
       b.masses.push_back(mass);
     }
   }
@@ -692,6 +699,9 @@ void read_blade_changes(const MapReader& m, RotorSpec& rotor) {
                     "another hinge");
     change.has_damper = c.has("damper");
     change.has_spring = c.has("spring");
+    if (!change.has_damper && !change.has_spring)
+      c.self().fail("a blade change without 'damper' or 'spring' changes nothing; expected "
+                    "at least one of them");
     const double damper = hinge ? hinge->damper : rotor.rigid_blade.damper;
     const double spring = hinge ? hinge->spring : rotor.rigid_blade.spring;
     change.damper = c.number("damper", damper, non_negative(), "N m s/rad");

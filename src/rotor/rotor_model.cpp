@@ -324,10 +324,14 @@ std::unique_ptr<RotorModel> build_rigid_rotor(const CaseSpec& spec) {
   for (int k = 0; k < nb; ++k) {
     p.spring = rb.spring;
     p.damper = rb.damper;
+    p.piecewise = rb.damper_law == "piecewise_linear";
     for (const BladeChangeSpec& change : spec.rotor.blade_changes)
       if (change.blade == k + 1) {
         if (change.has_spring) p.spring = change.spring;
-        if (change.has_damper) p.damper = change.damper;
+        if (change.has_damper) {  // a changed damper is linear: 0 is an inoperative one
+          p.damper = change.damper;
+          p.piecewise = false;
+        }
       }
     Scalar angle;
     angle.second_order = true;
@@ -409,17 +413,24 @@ int add_hinge(const CaseSpec& spec, const HingeSpec& hinge, int k, double azimut
   p.length = std::max(0.1 * spec.rotor.blade.length, 1e-3);
   p.spring = hinge.spring;
   p.damper = hinge.damper;
-  for (const BladeChangeSpec& change : spec.rotor.blade_changes)  // a damper-failure study
-    if (change.blade == k + 1 && change.hinge == hinge.type) {
-      if (change.has_spring) p.spring = change.spring;
-      if (change.has_damper) p.damper = change.damper;
-    }
   p.damper_piecewise = hinge.damper_law == "piecewise_linear";
   p.damper_knee_rate = hinge.damper_knee_rate;
   p.damper_post_knee = hinge.damper_post_knee;
   p.spring_piecewise = hinge.spring_law == "piecewise_linear";
   p.spring_knee = hinge.spring_knee;
   p.spring_post_knee = hinge.spring_post_knee;
+  for (const BladeChangeSpec& change : spec.rotor.blade_changes)  // a damper-failure study
+    if (change.blade == k + 1 && change.hinge == hinge.type) {
+      // A changed spring or damper is linear (damper 0: an inoperative damper).
+      if (change.has_spring) {
+        p.spring = change.spring;
+        p.spring_piecewise = false;
+      }
+      if (change.has_damper) {
+        p.damper = change.damper;
+        p.damper_piecewise = false;
+      }
+    }
   if (hinge.type == "pitch" || hinge.type == "spherical") {
     // The collective is in the blade's reference geometry; the controls add the cyclic.
     p.command_cos = spec.rotor.cyclic_cos;
@@ -576,6 +587,12 @@ std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
       const Mat3 c = skew(lump.offset);
       body.inertia = Mat3(lump.inertia.asDiagonal()) - lump.mass * c * c;
       const int node = bn.nodes[static_cast<size_t>(std::lround(lump.station / h))];
+      if (rotor->model.nodes()[static_cast<size_t>(node)].clamped)
+        throw InputError(spec.path, "rotor.blade.masses",
+                         "mass " + std::to_string(j + 1) + " at station " +
+                             std::to_string(lump.station) +
+                             " m sits on the clamped root node, which does not move; expected "
+                             "a station outboard of the root (or a hinge at the root)");
       rotor->model.add_element(std::make_unique<RigidBody>(
           "blade" + std::to_string(k + 1) + ".mass" + std::to_string(j + 1), node, body));
     }

@@ -11,6 +11,14 @@ void RigidBody::add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
   if (J) J->block<6, 6>(0, 0) += Ji;
 }
 
+bool RigidBody::stiffness_factor(const State& state, Eigen::Ref<Eigen::MatrixXd>,
+                                 Eigen::Ref<Eigen::MatrixXd>) const {
+  const NodeState& n = state.nodes[static_cast<size_t>(node_)];
+  const HubFrameMotion& f = state.frame;
+  return f.omega.isZero() && f.omega_dot.isZero() && f.acceleration.isZero() && n.v.isZero() &&
+         n.w.isZero() && n.a.isZero() && n.wd.isZero();
+}
+
 void RigidBody::add_energy(const State& state, EnergyBalance& balance) const {
   add_rigid_energy(body_, state.nodes[static_cast<size_t>(node_)], state.frame, balance);
 }

@@ -22,6 +22,10 @@ class RigidBody final : public Element {
   void add(const State& state, Eigen::Ref<Eigen::VectorXd> r, Eigen::Ref<Eigen::MatrixXd>* J,
            const JacobianCoefficients& c) const override;
   void add_energy(const State& state, EnergyBalance& balance) const override;
+  // At rest in a frame at rest the body adds no stiffness: an empty factor (so that a free
+  // structure carrying masses keeps the rigid-mode refinement, analysis/zero_roots.hpp).
+  bool stiffness_factor(const State& state, Eigen::Ref<Eigen::MatrixXd> P,
+                        Eigen::Ref<Eigen::MatrixXd> Q) const override;
 
  private:
   std::string label_;
