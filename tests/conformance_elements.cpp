@@ -322,10 +322,11 @@ TEST(Joint, ReferenceStateSatisfiesTheConstraintsAndConstraintRowsScale) {
 
 // The hub node with the airframe's roll and pitch: its blocks at a tilted, moving state in
 // a turning, accelerating frame.
-TEST(HubNode, JacobianBlocksMatchFiniteDifferences) {
-  for (unsigned seed = 80; seed < 83; ++seed) {
-    std::mt19937 g(seed);
-    Model model;
+// A hub node with every term on: translation and tilt supports, tilt inertia, and the
+// airframe's mass below the hub; its state tilted and moving in a turning, accelerating frame.
+struct HubNodeFixture {
+  Model model;
+  HubNodeFixture() {
     model.add_node(Node{});
     HubNodeProperties p;
     p.mass = 3.0;
@@ -338,12 +339,22 @@ TEST(HubNode, JacobianBlocksMatchFiniteDifferences) {
     p.centre_below_hub = 0.6;
     model.add_element(std::make_unique<HubNode>("hub", 0, p, Vec3::UnitZ()));
     model.finalize();
+  }
+  State random_state(unsigned seed) const {
+    std::mt19937 g(seed);
     State s = model.reference_state();
     test::randomize(s.nodes[0], g, 0.1, 0.3);
     s.frame.omega = Vec3(0.0, 0.0, 2.0);
     s.frame.omega_dot = Vec3(0.0, 0.0, 0.4);
+    return s;
+  }
+};
+
+TEST(HubNode, JacobianBlocksMatchFiniteDifferences) {
+  const HubNodeFixture f;
+  for (unsigned seed = 80; seed < 83; ++seed) {
     SCOPED_TRACE("seed " + std::to_string(seed));
-    test::expect_jacobians_match(model, s, 1e-6, 1e-7);
+    test::expect_jacobians_match(f.model, f.random_state(seed), 1e-6, 1e-7);
   }
 }
 
@@ -434,23 +445,8 @@ TEST(Assembly, ResidualAndJacobianDoNotAllocate) {
   }
   JointFixture relief(JointKind::revolute, 62, true);
   expect_no_allocation(relief.model, relief.random_state(63), "piecewise-linear damper");
-  Model hub_model;
-  hub_model.add_node(Node{});
-  HubNodeProperties hp;
-  hp.mass = 3.0;
-  hp.stiffness = 5.0;
-  hp.tilts = true;
-  hp.tilt_inertia = 2.0;
-  hp.tilt_stiffness = 4.0;
-  hp.tilt_damping = 0.9;
-  hp.centre_below_hub = 0.6;
-  hub_model.add_element(std::make_unique<HubNode>("hub", 0, hp, Vec3::UnitZ()));
-  hub_model.finalize();
-  State hs = hub_model.reference_state();
-  hs.nodes[0].R = exp_so3(Vec3(0.1, -0.2, 0.05));
-  hs.nodes[0].w = Vec3(0.3, 0.1, -0.2);
-  hs.frame.omega = Vec3(0.0, 0.0, 2.0);
-  expect_no_allocation(hub_model, hs, "hub node");
+  const HubNodeFixture hub;
+  expect_no_allocation(hub.model, hub.random_state(64), "hub node");
   // Assembled matrix equals the element's dense Jacobian (one element, no clamp).
   const Eigen::MatrixXd dense = test::local_jacobian(*f.beam, s, {1.0, 0.5, 0.25});
   EXPECT_LT((Eigen::MatrixXd(J) - dense).norm(), 1e-12 * dense.norm());

@@ -1,7 +1,6 @@
 #include "structure/hub_node.hpp"
 
 #include "math/rotation.hpp"
-#include "structure/rigid_inertia.hpp"
 
 namespace colibri {
 
@@ -11,28 +10,20 @@ HubNode::HubNode(std::string label, int node, const HubNodeProperties& propertie
       node_(node),
       p_(properties),
       ez_(shaft.normalized()),
-      P_(Mat3::Identity() - ez_ * ez_.transpose()) {}
-
-namespace {
-
-// The airframe as a point mass at its centre of mass (the node frame's -h e_z): its
-// inertia about the node is the parallel-axis term -m [c x]^2 alone.
-RigidInertia airframe_mass(const HubNodeProperties& p, const Vec3& ez) {
-  RigidInertia body;
-  body.mass = p.mass;
-  body.offset = -p.centre_below_hub * ez;  // node frame = H in the reference
-  body.inertia = -p.mass * skew(body.offset) * skew(body.offset);
-  return body;
+      P_(Mat3::Identity() - ez_ * ez_.transpose()) {
+  // The airframe as a point mass at its centre of mass (the node frame's -h e_z; node frame
+  // = H in the reference): its inertia about the node is the parallel-axis term alone.
+  airframe_.mass = p_.mass;
+  airframe_.offset = -p_.centre_below_hub * ez_;
+  airframe_.inertia = -p_.mass * skew(airframe_.offset) * skew(airframe_.offset);
 }
-
-}  // namespace
 
 void HubNode::add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
                   Eigen::Ref<Eigen::MatrixXd>* J, const JacobianCoefficients& c) const {
   const NodeState& n = state.nodes[static_cast<size_t>(node_)];
   const Vec3& W = state.frame.omega;
   Mat6 Ji = Mat6::Zero();
-  add_rigid_inertia(airframe_mass(p_, ez_), n, state.frame, r.head<6>(), J ? &Ji : nullptr,
+  add_rigid_inertia(airframe_, n, state.frame, r.head<6>(), J ? &Ji : nullptr,
                     c.stiffness, c.damping, c.mass);
   r.head<3>() += P_ * (p_.stiffness * n.x + p_.damping * (n.v + W.cross(n.x)));
   if (J) {
@@ -61,7 +52,7 @@ void HubNode::add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
 
 void HubNode::add_energy(const State& state, EnergyBalance& balance) const {
   const NodeState& n = state.nodes[static_cast<size_t>(node_)];
-  add_rigid_energy(airframe_mass(p_, ez_), n, state.frame, balance);
+  add_rigid_energy(airframe_, n, state.frame, balance);
   balance.strain += 0.5 * p_.stiffness * (P_ * n.x).squaredNorm();
   if (!p_.tilts) return;
   const Vec3 omega_a = state.frame.omega + n.w - n.R * state.frame.omega;

@@ -29,6 +29,7 @@
 #include <string>
 
 #include "model/element.hpp"
+#include "structure/rigid_inertia.hpp"
 
 namespace colibri {
 
@@ -60,7 +61,8 @@ class HubNode final : public Element {
   int node_;
   HubNodeProperties p_;
   Vec3 ez_;
-  Mat3 P_;  // projection on the hub plane
+  Mat3 P_;                 // projection on the hub plane
+  RigidInertia airframe_;  // the airframe's mass at its centre of mass
 };
 
 }  // namespace colibri
