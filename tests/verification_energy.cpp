@@ -1,16 +1,25 @@
 // Energy of an unconstrained flexible beam tumbling in space (no hub rotation, no loads):
 // with rho_inf = 1 (no numerical dissipation) the total energy stays within 0.1 % over 1000
 // steps; with rho_inf < 1 it ends lower and rises above its start by at most 5e-5 E
-// (measured 2.3e-5 at rho_inf 0.8, 0 at 0.5). Step to step it is not monotone: the
-// generalized-alpha scheme is energy-decaying for linear problems only, and the
-// finite-volume beam's internal forces are not the gradient of a potential (its stiffness
-// is not symmetric off the linear straight case), so no scheme can make this energy an
-// exact Lyapunov function; single steps gain up to 9e-5 E (dt = 0.01 s; 5e-6 at 0.0025 s,
-// so O(dt^2)). The tumbling is sensitive: Newton paths that differ at the solver's
-// tolerance move these peaks (the factorization-reuse policy moved 0.8's from 0 to
-// 2.3e-5). Linear and angular momentum drift are reported.
+// (measured 2.3e-5 at rho_inf 0.8, 0 at 0.5). Step to step it is not monotone, for two
+// reasons this file measures:
+// - generalized-alpha makes its algorithmic energy decay, not the physical one: even a
+//   small (linear) vibration gains up to 2e-3 E0 in one step at omega h near 1
+//   (SmallFreeVibrationRisesLinearly);
+// - the finite-volume beam's internal loads are not the gradient of a potential off the
+//   straight linear case (its stiffness is not symmetric): step-converged (dt 6.25e-4 s,
+//   rho_inf 1) the tumbling beam's energy still wanders by 3.5e-5 E, so no time scheme could
+//   make it an exact Lyapunov function.
+// Here single steps gain up to 7.6e-5 E (dt = 0.01 s). Forcing the bound by a constraint on
+// each step (a damping load whose multiplier makes E_{n+1} = E_n, after Kuhl and Ramm) was
+// tried: monotone to 1e-12, but first order (observed 1.0 to 1.5) with 5 to 25 times the
+// position error, so it is not in the code (docs/formulation.md, known limits). The tumbling
+// is sensitive: Newton paths that differ at the solver's tolerance move these peaks (the
+// factorization-reuse policy moved 0.8's from 0 to 2.3e-5). Linear and angular momentum
+// drift are reported.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 
@@ -27,9 +36,7 @@ EnergyBalance balance(const Model& model, const State& s) {
   return b;
 }
 
-}  // namespace
-
-TEST(Energy, TumblingFreeBeam) {
+test::UniformBeam tumbling_beam() {
   test::UniformBeam beam;
   beam.length = 10.0;
   beam.mass = 10.0;
@@ -41,21 +48,38 @@ TEST(Energy, TumblingFreeBeam) {
   beam.inertia_flap = beam.inertia_lag = 0.1;
   beam.elements = 8;
   beam.root = "free";
-  const CaseSpec spec = test::uniform_case(beam);
-  const auto rotor = build_rotor_model(spec);
-  const Model& model = rotor->model;
+  return beam;
+}
+
+// Tumbling about an oblique axis through the root, with a flap bending velocity on top.
+State tumbling_start(const Model& model, double length) {
   State start = model.reference_state();
-  // Tumbling about an oblique axis through the root, with a flap bending velocity on top.
   const Vec3 spin(0.3, 0.5, 2.0);
   for (size_t i = 0; i < start.nodes.size(); ++i) {
     NodeState& n = start.nodes[i];
-    const double s = n.x.x() / beam.length;
+    const double s = n.x.x() / length;
     n.w = spin;
     n.v = spin.cross(n.x) + Vec3(0.0, 0.0, 2.0 * std::sin(M_PI * s));
   }
+  return start;
+}
+
+TimeData still_frame() {
   TimeData data;
   data.frame = [](double) { return HubFrameMotion{}; };
   data.load_factor = [](double) { return 0.0; };
+  return data;
+}
+
+}  // namespace
+
+TEST(Energy, TumblingFreeBeam) {
+  const test::UniformBeam beam = tumbling_beam();
+  const CaseSpec spec = test::uniform_case(beam);
+  const auto rotor = build_rotor_model(spec);
+  const Model& model = rotor->model;
+  const State start = tumbling_start(model, beam.length);
+  const TimeData data = still_frame();
   for (double rho : {1.0, 0.8, 0.5}) {
     State state = start;
     GeneralizedAlphaOptions opt;
@@ -85,7 +109,8 @@ TEST(Energy, TumblingFreeBeam) {
     std::printf(
         "rho_inf %.1f: energy %.6e J, max |E - E0|/E0 %.3e, max (E - E0)/E0 %.3e, largest "
         "rise in one step %.3e, final %.3e; angular momentum drift %.3e, linear %.3e\n",
-        rho, E0, max_dev, max_above, max_rise, E_end / E0 - 1.0, L_drift, P_drift);
+        rho, E0, max_dev, max_above, max_rise,
+        E_end / E0 - 1.0, L_drift, P_drift);
     if (rho == 1.0) {
       EXPECT_LT(max_dev, 1e-3);
     } else {
@@ -93,5 +118,56 @@ TEST(Energy, TumblingFreeBeam) {
       EXPECT_LT(max_above, 5e-5);
       EXPECT_LT(E_end, E0);
     }
+  }
+}
+
+// Why the energy of the plain scheme rises in single steps even where nothing is nonlinear:
+// generalized-alpha makes its algorithmic energy decay, not the physical one. A small free
+// vibration about the straight unstressed beam (where the finite-volume beam is the gradient
+// of its energy, FiniteVolumeBeam::add_energy) rises by the same fraction in one step at
+// velocity amplitudes 1e-6 and 1e-2 m/s (measured 2.08e-3 E0 at rho_inf 0.8, 1.30e-3 at 0.5,
+// dt = 0.01 s): the scheme's linear behaviour on the modes near omega h = 1 (a single
+// oscillator at omega h = 1 and rho_inf 0.8 gains 1.7e-3 E0 in one step), while the energy
+// falls over the run (to 0.71 E0 and 0.64 E0).
+TEST(Energy, SmallFreeVibrationRisesLinearly) {
+  const test::UniformBeam beam = tumbling_beam();
+  const CaseSpec spec = test::uniform_case(beam);
+  const auto rotor = build_rotor_model(spec);
+  const Model& model = rotor->model;
+  const TimeData data = still_frame();
+  for (double rho : {0.8, 0.5}) {
+    std::array<double, 2> rise{};
+    for (size_t k = 0; k < 2; ++k) {
+      const double amplitude = k == 0 ? 1e-6 : 1e-2;  // [m/s]
+      State state = model.reference_state();
+      for (auto& n : state.nodes) {
+        const double s = n.x.x() / beam.length;
+        n.v = amplitude *
+              Vec3(std::cos(7.0 * s), std::sin(3.0 * s), std::sin(M_PI * s) + std::cos(11.0 * s));
+        n.w = amplitude * Vec3(std::sin(5.0 * s), 0.3 * s, -0.2 * s) / beam.length;
+      }
+      GeneralizedAlphaOptions opt;
+      opt.rho_inf = rho;
+      opt.tolerance = 1e-12;
+      GeneralizedAlpha integrator(model, opt);
+      ASSERT_TRUE(integrator.initialize(state, data));
+      const EnergyBalance e0 = balance(model, state);
+      const double E0 = e0.kinetic + e0.strain;
+      double previous = E0, max_rise = -1.0;
+      for (int n = 0; n < 1000; ++n) {
+        ASSERT_TRUE(integrator.step(state, 0.01, data).converged);
+        const EnergyBalance e = balance(model, state);
+        const double E = e.kinetic + e.strain;
+        max_rise = std::max(max_rise, (E - previous) / E0);
+        previous = E;
+      }
+      rise[k] = max_rise;
+      std::printf("amplitude %.0e m/s, rho_inf %.1f: largest rise in one step %.3e E0, final "
+                  "%.3f E0\n", amplitude, rho, max_rise, previous / E0);
+      EXPECT_LT(previous, 0.8 * E0);  // it decays over the run
+    }
+    // Linear: the same fraction at both amplitudes (within 1 %), and it is there.
+    EXPECT_NEAR(rise[1] / rise[0], 1.0, 1e-2);
+    EXPECT_GT(rise[0], 1e-4);
   }
 }
