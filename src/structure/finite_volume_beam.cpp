@@ -62,11 +62,13 @@ FiniteVolumeBeam::PointLoads FiniteVolumeBeam::evaluate(const State& state, int 
 }
 
 void FiniteVolumeBeam::add_energy(const State& state, EnergyBalance& balance) const {
-  // For a straight linear element the finite-volume equations are exactly the gradient of
+  // In stretch and twist a straight linear element's finite-volume equations are exactly
+  // the gradient of
   //   U = J/2 [alpha (e_a D e_a + e_b D e_b) + 2 beta e_a D e_b],
   //   alpha = (2 + sqrt 3)/4, beta = (2 - sqrt 3)/4
-  // (solve dU/dq = r with the shape-function derivatives at xi = -+1/sqrt(3)); with large
-  // rotations it is the consistent energy measure, not an exact invariant.
+  // (solve dU/dq = r with the shape-function derivatives at xi = -+1/sqrt(3)). In bending
+  // they are the gradient of no potential (the stiffness is not symmetric, even straight
+  // and linear: tests/verification_energy.cpp): U is a consistent measure, not an invariant.
   constexpr double alpha = 0.93301270189221932338, beta = 0.06698729810778067662;
   const PointLoads a = evaluate(state, 0), b = evaluate(state, 1);
   const Mat6 D_mean = 0.5 * (stiffness_[0] + stiffness_[1]);
