@@ -249,6 +249,8 @@ StepStatus GeneralizedAlpha::step(State& state, double h, const TimeData& data) 
     if (ok) {
       status.converged = true;
       status.substeps = pieces;
+      last_h_ = h;
+      last_substeps_ = pieces;
       return status;
     }
     state.time = start_.time;

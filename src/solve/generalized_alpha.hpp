@@ -20,6 +20,8 @@
 #include <functional>
 #include <string>
 
+#include <Eigen/LU>
+
 #include "model/assembly.hpp"
 #include "solve/sparse_lu.hpp"
 
@@ -57,6 +59,27 @@ class GeneralizedAlpha {
 
   double length_scale() const { return length_scale_; }
 
+  // The step transition (solve/step_transition.cpp; Floquet analysis takes its product over
+  // a period, the monodromy): the derivative of the integrator's state after the last
+  // step() with respect to the state before it, y = (q, v, vdot, a), 4 dof_count() entries
+  // in that order, each over the model's dofs: q the tangent increments (dx, dphi, the left
+  // perturbation of the orientations) and scalar values, v velocities and rates, vdot
+  // accelerations (for first-order and algebraic scalars, their value again: the Newton
+  // unknown), a the algorithmic accelerations. Exact for the scheme (the exponential map's
+  // tangent included): one assembly of K, C and M at the end of the step, one dense
+  // factorization, 4 dof_count() solves. `end` is the state step() returned. False when
+  // that step was cut (its transition is a product over the sub-steps) or the matrix is
+  // singular.
+  bool last_step_transition(const State& end, Eigen::MatrixXd& Phi);
+  // The algorithmic state (vdot, a) the next step starts from, and a way to set it (with a
+  // state whose q and v it belongs to): finite-difference checks of the transition.
+  const Eigen::VectorXd& accelerations() const { return vdot_base_; }
+  const Eigen::VectorXd& algorithmic_accelerations() const { return a_base_; }
+  void set_algorithmic_state(const Eigen::VectorXd& vdot, const Eigen::VectorXd& a) {
+    vdot_base_ = vdot;
+    a_base_ = a;
+  }
+
  private:
   bool attempt(State& state, double h, const TimeData& data, StepStatus& status);
   void update_kinematics(State& state, double h);  // from base_, vdot_ -> q, v, vdot
@@ -71,6 +94,12 @@ class GeneralizedAlpha {
   bool factor_valid_ = false;
   double factor_h_ = 0.0;
   int last_iterations_ = 0;  // Newton iterations of the last converged attempt
+  double last_h_ = 0.0;      // the last step()'s size and sub-step count (its transition)
+  int last_substeps_ = 0;
+  // The transition's work (sized on first use, then reused: Floquet calls it every step).
+  SparseMatrix K_, C_, M_;
+  Eigen::MatrixXd Xq_, Xv_, Xa_, F_, du_;
+  Eigen::PartialPivLU<Eigen::MatrixXd> transition_lu_;
   State base_;                  // state at t_n
   State start_;                 // state at the start of step(), for step cutting
   Eigen::VectorXd a_, a_base_;  // algorithmic accelerations at t_{n+1}, t_n

@@ -1,0 +1,298 @@
+// The generalized-alpha step transition (GeneralizedAlpha::last_step_transition, what
+// Floquet analysis multiplies over a period):
+// - against central differences of the step itself, on a rotating cantilever in a large
+//   free vibration (rotations of the step away from zero, so the exponential map's tangent
+//   matters: with the identity in its place the error is 1.7e-3), for rho_inf 0.8 and 1
+//   (measured 6.0e-9, 5.4e-9), and on a blade on flap and lag hinges with a lag spring and
+//   damper (joint multipliers: algebraic scalars; 5.3e-7);
+// - about the equilibrium of the rotating cantilever at rho_inf = 1 (where the scheme is
+//   the trapezoidal rule on the linearized first-order system), its eigenvalues contain the
+//   Cayley transform (1 + s h/2)/(1 - s h/2) of every root s of the eigen analysis (the six
+//   lowest, measured within 7e-11).
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <complex>
+#include <cstdio>
+
+#include "beam_cases.hpp"
+#include "hover_cases.hpp"
+#include "math/rotation.hpp"
+#include "solve/generalized_alpha.hpp"
+
+using namespace colibri;
+
+namespace {
+
+test::UniformBeam wright_beam(int elements) {
+  test::UniformBeam b;  // Wright et al. (1982): sqrt(m L^4 / EI) = 1 s
+  b.length = 31.623;
+  b.mass = 100.0;
+  b.EI_flap = b.EI_lag = 1e8;
+  b.EA = b.GA = 1e11;
+  b.GJ = 1e8;
+  b.inertia_polar = 2.0;
+  b.inertia_flap = b.inertia_lag = 1.0;
+  b.elements = elements;
+  return b;
+}
+
+TimeData constant_speed(const RotorModel& rotor, double omega) {
+  TimeData d;
+  d.frame = [&rotor, omega](double) { return hub_motion(rotor, omega); };
+  d.load_factor = [](double) { return 0.0; };
+  return d;
+}
+
+// The integrator state y = (q, v, vdot, a) as the transition orders it; q is not stored
+// (it lives on the manifold): differences of states are taken by state_difference.
+Eigen::VectorXd velocity_part(const Model& model, const State& s) {
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(model.dof_count());
+  for (size_t i = 0; i < model.nodes().size(); ++i) {
+    const int k = model.first_dof(static_cast<int>(i));
+    if (k < 0) continue;
+    v.segment<3>(k) = s.nodes[i].v;
+    v.segment<3>(k + 3) = s.nodes[i].w;
+  }
+  for (size_t i = 0; i < s.scalars.size(); ++i)
+    v[model.scalar_dof(static_cast<int>(i))] = s.scalars[i].v;
+  return v;
+}
+
+// y(b) - y(a) in the tangent space: positions, left rotation differences, scalar values,
+// then the vectors.
+Eigen::VectorXd state_difference(const Model& model, const State& a, const State& b,
+                                 const GeneralizedAlpha& ia, const GeneralizedAlpha& ib) {
+  const Eigen::Index n = model.dof_count();
+  Eigen::VectorXd d(4 * n);
+  for (size_t i = 0; i < model.nodes().size(); ++i) {
+    const int k = model.first_dof(static_cast<int>(i));
+    if (k < 0) continue;
+    d.segment<3>(k) = b.nodes[i].x - a.nodes[i].x;
+    d.segment<3>(k + 3) = difference(a.nodes[i].R, b.nodes[i].R);
+  }
+  for (size_t i = 0; i < a.scalars.size(); ++i)
+    d[model.scalar_dof(static_cast<int>(i))] = b.scalars[i].q - a.scalars[i].q;
+  d.segment(n, n) = velocity_part(model, b) - velocity_part(model, a);
+  d.segment(2 * n, n) = ib.accelerations() - ia.accelerations();
+  d.segment(3 * n, n) = ib.algorithmic_accelerations() - ia.algorithmic_accelerations();
+  return d;
+}
+
+// y_n + e_j eps applied to (state, vdot, a).
+void perturb(const Model& model, State& s, Eigen::VectorXd& vdot, Eigen::VectorXd& a,
+             Eigen::Index j, double eps) {
+  const Eigen::Index n = model.dof_count();
+  const Eigen::Index block = j / n, d = j % n;
+  if (block == 2) {
+    vdot[d] += eps;
+    return;
+  }
+  if (block == 3) {
+    a[d] += eps;
+    return;
+  }
+  for (size_t i = 0; i < model.nodes().size(); ++i) {
+    const int k = model.first_dof(static_cast<int>(i));
+    if (k < 0 || d < k || d >= k + 6) continue;
+    Vec3 e = Vec3::Zero();
+    e[(d - k) % 3] = eps;
+    NodeState& node = s.nodes[i];
+    if (block == 0) {
+      if (d - k < 3) node.x += e;
+      else node.R = retract(node.R, e);
+    } else {
+      if (d - k < 3) node.v += e;
+      else node.w += e;
+    }
+    return;
+  }
+  for (size_t i = 0; i < s.scalars.size(); ++i)
+    if (model.scalar_dof(static_cast<int>(i)) == d) (block == 0 ? s.scalars[i].q : s.scalars[i].v) += eps;
+}
+
+// Central differences of one step of size h from (start, vdot, a) against the transition;
+// returns the largest column error relative to the largest entry of the transition.
+double transition_error(const Model& model, const TimeData& data, const State& start,
+                        const Eigen::VectorXd& vdot, const Eigen::VectorXd& a, double h,
+                        const GeneralizedAlphaOptions& opt, double eps) {
+  GeneralizedAlpha integrator(model, opt);
+  integrator.set_algorithmic_state(vdot, a);
+  State end = start;
+  const StepStatus status = integrator.step(end, h, data);
+  EXPECT_TRUE(status.converged) << status.message;
+  Eigen::MatrixXd Phi;
+  EXPECT_TRUE(integrator.last_step_transition(end, Phi));
+  const Eigen::Index n = model.dof_count(), m = 4 * n;
+  Eigen::MatrixXd Phi_fd(m, m);
+  for (Eigen::Index j = 0; j < m; ++j) {
+    State sp = start, sm = start;
+    Eigen::VectorXd vp = vdot, vm = vdot, ap = a, am = a;
+    perturb(model, sp, vp, ap, j, eps);
+    perturb(model, sm, vm, am, j, -eps);
+    GeneralizedAlpha ip(model, opt), im(model, opt);
+    ip.set_algorithmic_state(vp, ap);
+    im.set_algorithmic_state(vm, am);
+    const StepStatus stp = ip.step(sp, h, data), stm = im.step(sm, h, data);
+    EXPECT_TRUE(stp.converged && stm.converged);
+    EXPECT_EQ(stp.substeps + stm.substeps, 2) << "column " << j << ": a step was cut";
+    Phi_fd.col(j) = state_difference(model, sm, sp, im, ip) / (2.0 * eps);
+  }
+  // Each row block (q, v, vdot, a), node and scalar rows apart, relative to its own
+  // largest entry (joint reactions are 1e7 N where positions move by metres).
+  double worst = 0.0;
+  const Eigen::Index nodes = model.node_dof_count();
+  for (int b = 0; b < 4; ++b)
+    for (int part = 0; part < 2; ++part) {
+      const Eigen::Index first = b * n + (part == 0 ? 0 : nodes);
+      const Eigen::Index rows = part == 0 ? nodes : n - nodes;
+      if (rows == 0) continue;
+      const double scale = Phi.middleRows(first, rows).lpNorm<Eigen::Infinity>();
+      if (scale == 0.0) continue;
+      worst = std::max(
+          worst, (Phi_fd - Phi).middleRows(first, rows).lpNorm<Eigen::Infinity>() / scale);
+    }
+  return worst;
+}
+
+}  // namespace
+
+TEST(StepTransition, MatchesCentralDifferencesOfTheStep) {
+  const double omega = 6.0;
+  test::UniformBeam beam = wright_beam(3);
+  beam.EA = beam.GA = 1e9;  // EA L^2 / EI = 1e4: Newton converges to 1e-13 at rho_inf 1 too
+  test::Solved s = test::solve(test::uniform_case(beam), omega, 0);
+  ASSERT_TRUE(s.status.converged);
+  const Model& model = s.rotor->model;
+  const TimeData data = constant_speed(*s.rotor, omega);
+  for (double rho : {0.8, 1.0}) {
+    // A large free vibration: tip flap velocity 10 m/s with some lag and twist; marched a
+    // few steps so that vdot and a are the scheme's own.
+    State state = s.state;
+    for (size_t i = 0; i < state.nodes.size(); ++i) {
+      const double xi = state.nodes[i].x.x() / 31.623;
+      state.nodes[i].v = Vec3(0.0, 3.0 * xi * xi, 10.0 * xi * xi);
+      state.nodes[i].w = Vec3(0.2 * xi, -0.6 * xi, 0.2 * xi);
+    }
+    GeneralizedAlphaOptions opt;
+    opt.rho_inf = rho;
+    opt.tolerance = 1e-13;
+    opt.max_iterations = 60;  // to that tolerance with the matrix reused, without cutting
+    GeneralizedAlpha integrator(model, opt);
+    ASSERT_TRUE(integrator.initialize(state, data));
+    const double h = 0.01;
+    for (int k = 0; k < 5; ++k) ASSERT_TRUE(integrator.step(state, h, data).converged);
+    const double error = transition_error(model, data, state, integrator.accelerations(),
+                                          integrator.algorithmic_accelerations(), h, opt, 1e-6);
+    std::printf("rho_inf %.1f: transition against central differences %.3e\n", rho, error);
+    EXPECT_LT(error, 1e-6);
+  }
+}
+
+TEST(StepTransition, EigenvaluesAboutEquilibriumAreCayleyOfTheRoots) {
+  const double omega = 6.0;
+  test::Solved s = test::solve(test::uniform_case(wright_beam(4)), omega, 6);
+  ASSERT_TRUE(s.status.converged);
+  ASSERT_GE(s.modes.size(), 6u);
+  const Model& model = s.rotor->model;
+  const TimeData data = constant_speed(*s.rotor, omega);
+  GeneralizedAlphaOptions opt;
+  opt.rho_inf = 1.0;
+  opt.tolerance = 1e-14;
+  GeneralizedAlpha integrator(model, opt);
+  State state = s.state;
+  ASSERT_TRUE(integrator.initialize(state, data));
+  const double h = 2.0 * M_PI / s.modes[0].frequency / 40.0;
+  ASSERT_TRUE(integrator.step(state, h, data).converged);
+  Eigen::MatrixXd Phi;
+  ASSERT_TRUE(integrator.last_step_transition(state, Phi));
+  const Eigen::VectorXcd mu = Eigen::EigenSolver<Eigen::MatrixXd>(Phi, false).eigenvalues();
+  for (const Mode& mode : s.modes) {
+    const std::complex<double> root(mode.real, mode.imag);
+    const std::complex<double> cayley = (1.0 + 0.5 * h * root) / (1.0 - 0.5 * h * root);
+    double nearest = 1e300;
+    for (Eigen::Index i = 0; i < mu.size(); ++i) nearest = std::min(nearest, std::abs(mu[i] - cayley));
+    std::printf("%-8s s = %.6f %+.6fi: |mu - cayley| = %.3e\n", mode.label.c_str(), mode.real,
+                mode.imag, nearest);
+    EXPECT_LT(nearest, 1e-9);
+  }
+}
+
+// With joints: a blade on flap and lag hinges (revolute joints: their multipliers are
+// algebraic scalars, the Newton unknown their value) with a lag spring and damper.
+TEST(StepTransition, MatchesCentralDifferencesWithHinges) {
+  const double omega = 6.0;
+  test::UniformBeam beam = wright_beam(2);
+  beam.EA = beam.GA = 1e9;
+  CaseSpec spec = test::uniform_case(beam);
+  HingeSpec flap, lag;
+  flap.type = "flap";
+  lag.type = "lag";
+  lag.spring = 1e6;
+  lag.damper = 2e5;
+  spec.rotor.blade.hinges = {flap, lag};
+  test::Solved s = test::solve(spec, omega, 0);
+  ASSERT_TRUE(s.status.converged) << s.status.message;
+  const Model& model = s.rotor->model;
+  ASSERT_GT(model.scalars().size(), 0u);
+  const TimeData data = constant_speed(*s.rotor, omega);
+  State state = s.state;
+  for (size_t i = 0; i < state.nodes.size(); ++i) {
+    const double xi = state.nodes[i].x.x() / 31.623;
+    state.nodes[i].v = Vec3(0.0, 2.0 * xi, 5.0 * xi);
+    state.nodes[i].w = Vec3(0.0, -5.0 / 31.623, 2.0 / 31.623);
+  }
+  GeneralizedAlphaOptions opt;
+  opt.rho_inf = 0.8;
+  // Tighter tolerances stall at the rounding of the 1e7 N reactions (and the step is cut).
+  opt.tolerance = 1e-11;
+  opt.max_iterations = 60;
+  GeneralizedAlpha integrator(model, opt);
+  ASSERT_TRUE(integrator.initialize(state, data));
+  const double h = 0.01;
+  for (int k = 0; k < 5; ++k) ASSERT_TRUE(integrator.step(state, h, data).converged);
+  const double error = transition_error(model, data, state, integrator.accelerations(),
+                                        integrator.algorithmic_accelerations(), h, opt, 1e-5);
+  std::printf("hinged blade (%zu joint multipliers), rho_inf 0.8: transition against central "
+              "differences %.3e\n", model.scalars().size(), error);
+  EXPECT_LT(error, 1e-6);
+}
+
+// With first-order scalars: a hovering rotor (stiff blades) with strip aerodynamics and
+// Pitt-Peters inflow (three inflow states, integrated by the trapezoidal rule inside the
+// step). Measured 9.2e-7: the inflow rows agree within 4e-10 of their scale; the worst entry
+// is a blade rotation's response to a position, 4e-7 in a block whose largest entry is
+// 0.018, where the Newton tolerance on the stiff blade (5e-12 m) over 2 eps is 2.5e-7.
+TEST(StepTransition, MatchesCentralDifferencesWithInflowStates) {
+  test::HoverRotor h;
+  h.blades = 2;
+  h.elements = 2;
+  h.stations = 2;
+  h.collective = 0.1;
+  h.inflow = "pitt_peters";
+  const CaseSpec spec = test::hover_case(h);
+  test::Solved s = test::solve(spec, h.omega, 0);
+  ASSERT_TRUE(s.status.converged) << s.status.message;
+  const Model& model = s.rotor->model;
+  ASSERT_EQ(model.scalars().size(), 3u);
+  const TimeData data = constant_speed(*s.rotor, h.omega);
+  State state = s.state;
+  for (size_t i = 0; i < state.nodes.size(); ++i) {
+    const double xi = state.nodes[i].x.norm() / h.radius;
+    state.nodes[i].v = state.nodes[i].R * Vec3(0.0, 0.5 * xi, 2.0 * xi);
+  }
+  GeneralizedAlphaOptions opt;
+  opt.rho_inf = 0.8;
+  opt.tolerance = 1e-12;
+  opt.max_iterations = 60;
+  GeneralizedAlpha integrator(model, opt);
+  ASSERT_TRUE(integrator.initialize(state, data));
+  const double step = 0.002;
+  for (int k = 0; k < 5; ++k) ASSERT_TRUE(integrator.step(state, step, data).converged);
+  const double error = transition_error(model, data, state, integrator.accelerations(),
+                                        integrator.algorithmic_accelerations(), step, opt, 1e-5);
+  std::printf("hover with Pitt-Peters inflow, rho_inf 0.8: transition against central "
+              "differences %.3e\n", error);
+  EXPECT_LT(error, 5e-6);
+}
