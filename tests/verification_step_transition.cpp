@@ -4,7 +4,8 @@
 //   free vibration (rotations of the step away from zero, so the exponential map's tangent
 //   matters: with the identity in its place the error is 1.7e-3), for rho_inf 0.8 and 1
 //   (measured 6.0e-9, 5.4e-9), and on a blade on flap and lag hinges with a lag spring and
-//   damper (joint multipliers: algebraic scalars; 5.3e-7);
+//   damper (joint multipliers: algebraic scalars; 5.3e-7), and on a hover with Pitt-Peters
+//   inflow (first-order scalars; 1.1e-6);
 // - about the equilibrium of the rotating cantilever at rho_inf = 1 (where the scheme is
 //   the trapezoidal rule on the linearized first-order system), its eigenvalues contain the
 //   Cayley transform (1 + s h/2)/(1 - s h/2) of every root s of the eigen analysis (the six
@@ -261,9 +262,8 @@ TEST(StepTransition, MatchesCentralDifferencesWithHinges) {
 
 // With first-order scalars: a hovering rotor (stiff blades) with strip aerodynamics and
 // Pitt-Peters inflow (three inflow states, integrated by the trapezoidal rule inside the
-// step). Measured 9.2e-7: the inflow rows agree within 4e-10 of their scale; the worst entry
-// is a blade rotation's response to a position, 4e-7 in a block whose largest entry is
-// 0.018, where the Newton tolerance on the stiff blade (5e-12 m) over 2 eps is 2.5e-7.
+// step), the aerodynamic loads on. Measured 1.1e-6 at eps 1e-5 (5.4e-7 at 1e-4, 1.4e-6 at
+// 1e-6: the floor of the differences on the stiff blade, whose Newton tolerance is 5e-12 m).
 TEST(StepTransition, MatchesCentralDifferencesWithInflowStates) {
   test::HoverRotor h;
   h.blades = 2;
@@ -276,7 +276,8 @@ TEST(StepTransition, MatchesCentralDifferencesWithInflowStates) {
   ASSERT_TRUE(s.status.converged) << s.status.message;
   const Model& model = s.rotor->model;
   ASSERT_EQ(model.scalars().size(), 3u);
-  const TimeData data = constant_speed(*s.rotor, h.omega);
+  TimeData data = constant_speed(*s.rotor, h.omega);
+  data.load_factor = [](double) { return 1.0; };  // the aerodynamic loads on
   State state = s.state;
   for (size_t i = 0; i < state.nodes.size(); ++i) {
     const double xi = state.nodes[i].x.norm() / h.radius;
