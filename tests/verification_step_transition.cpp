@@ -205,8 +205,9 @@ TEST(StepTransition, EigenvaluesAboutEquilibriumAreCayleyOfTheRoots) {
   State state = s.state;
   ASSERT_TRUE(integrator.initialize(state, data));
   const double h = 2.0 * M_PI / s.modes[0].frequency / 40.0;
-  ASSERT_TRUE(integrator.step(state, h, data).converged);
   Eigen::MatrixXd Phi;
+  EXPECT_FALSE(integrator.last_step_transition(state, Phi));  // no step taken yet
+  ASSERT_TRUE(integrator.step(state, h, data).converged);
   ASSERT_TRUE(integrator.last_step_transition(state, Phi));
   const Eigen::VectorXcd mu = Eigen::EigenSolver<Eigen::MatrixXd>(Phi, false).eigenvalues();
   for (const Mode& mode : s.modes) {

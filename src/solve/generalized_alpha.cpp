@@ -47,6 +47,7 @@ GeneralizedAlpha::GeneralizedAlpha(const Model& model, const GeneralizedAlphaOpt
 }
 
 bool GeneralizedAlpha::initialize(State& state, const TimeData& data) {
+  last_substeps_ = 0;
   state.frame = data.frame(state.time);
   state.load_factor = data.load_factor(state.time);
   for (auto& n : state.nodes) n.a = n.wd = Vec3::Zero();
@@ -228,6 +229,7 @@ bool GeneralizedAlpha::attempt(State& state, double h, const TimeData& data, Ste
 
 StepStatus GeneralizedAlpha::step(State& state, double h, const TimeData& data) {
   StepStatus status;
+  last_substeps_ = 0;  // no transition until this step is accepted
   start_.time = state.time;
   start_.nodes = state.nodes;
   start_.scalars = state.scalars;
