@@ -67,19 +67,19 @@ void run(int blades) {
   opt.rho_inf = 1.0;
   opt.tolerance = 1e-12;
   GeneralizedAlpha integrator(model, opt);
-  integrator.initialize(state, data);
   const double h = 2.0 * M_PI / omega / 360.0;
-  auto t0 = std::chrono::steady_clock::now();
-  const int steps = 20;
-  for (int k = 0; k < steps; ++k) integrator.step(state, h, data);
-  const double step_cost = seconds_since(t0) / steps;
   Eigen::MatrixXd Phi;
-  t0 = std::chrono::steady_clock::now();
-  const int calls = 5;
-  bool ok = true;
-  for (int k = 0; k < calls; ++k) ok = ok && integrator.last_step_transition(state, Phi);
-  const double transition_cost = seconds_since(t0) / calls;
-  const Eigen::VectorXcd mu = Eigen::EigenSolver<Eigen::MatrixXd>(Phi, false).eigenvalues();
+  // Accuracy: the transition of the first step from the equilibrium.
+  bool ok = integrator.initialize(state, data) && integrator.step(state, h, data).converged &&
+            integrator.last_step_transition(state, Phi);
+  // Eigenvalues of the transition scaled to like units (v by h, vdot and a by h^2): its
+  // blocks differ by up to 1e7, and unscaled the dense eigensolver loses accuracy.
+  const Eigen::Index m = Phi.rows() / 4;
+  Eigen::VectorXd units(4 * m);
+  units << Eigen::VectorXd::Ones(m), Eigen::VectorXd::Constant(m, h),
+      Eigen::VectorXd::Constant(2 * m, h * h);
+  const Eigen::MatrixXd scaled = units.asDiagonal() * Phi * units.cwiseInverse().asDiagonal();
+  const Eigen::VectorXcd mu = Eigen::EigenSolver<Eigen::MatrixXd>(scaled, false).eigenvalues();
   double worst = 0.0;
   for (const Mode& m : modes) {
     const std::complex<double> root(m.real, m.imag);
@@ -88,6 +88,15 @@ void run(int blades) {
     for (Eigen::Index i = 0; i < mu.size(); ++i) nearest = std::min(nearest, std::abs(mu[i] - cayley));
     worst = std::max(worst, nearest);
   }
+  // Cost: steps and transitions (the latter after the last step).
+  auto t0 = std::chrono::steady_clock::now();
+  const int steps = 20;
+  for (int k = 0; k < steps; ++k) ok = ok && integrator.step(state, h, data).converged;
+  const double step_cost = seconds_since(t0) / steps;
+  t0 = std::chrono::steady_clock::now();
+  const int calls = 5;
+  for (int k = 0; k < calls; ++k) ok = ok && integrator.last_step_transition(state, Phi);
+  const double transition_cost = seconds_since(t0) / calls;
   rusage ru;
   getrusage(RUSAGE_SELF, &ru);
   std::printf("%d blade(s) x 10 elements (%d dofs, transition %ld x %ld)%s:\n", blades,

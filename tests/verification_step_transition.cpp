@@ -4,7 +4,7 @@
 //   free vibration (rotations of the step away from zero, so the exponential map's tangent
 //   matters: with the identity in its place the error is 1.7e-3), for rho_inf 0.8 and 1
 //   (measured 6.0e-9, 5.4e-9), and on a blade on flap and lag hinges with a lag spring and
-//   damper (joint multipliers: algebraic scalars; 5.3e-7), and on a hover with Pitt-Peters
+//   damper (joint multipliers: algebraic scalars; 6.1e-10), and on a hover with Pitt-Peters
 //   inflow (first-order scalars; 1.1e-6);
 // - about the equilibrium of the rotating cantilever at rho_inf = 1 (where the scheme is
 //   the trapezoidal rule on the linearized first-order system), its eigenvalues contain the
@@ -149,8 +149,9 @@ double transition_error(const Model& model, const TimeData& data, const State& s
       const Eigen::Index first = b * n + (part == 0 ? 0 : nodes);
       const Eigen::Index rows = part == 0 ? nodes : n - nodes;
       if (rows == 0) continue;
-      const double scale = Phi.middleRows(first, rows).lpNorm<Eigen::Infinity>();
-      if (scale == 0.0) continue;
+      const double scale = std::max(Phi.middleRows(first, rows).lpNorm<Eigen::Infinity>(),
+                                    Phi_fd.middleRows(first, rows).lpNorm<Eigen::Infinity>());
+      if (scale == 0.0) continue;  // both zero: nothing to compare
       worst = std::max(
           worst, (Phi_fd - Phi).middleRows(first, rows).lpNorm<Eigen::Infinity>() / scale);
     }
@@ -209,7 +210,14 @@ TEST(StepTransition, EigenvaluesAboutEquilibriumAreCayleyOfTheRoots) {
   EXPECT_FALSE(integrator.last_step_transition(state, Phi));  // no step taken yet
   ASSERT_TRUE(integrator.step(state, h, data).converged);
   ASSERT_TRUE(integrator.last_step_transition(state, Phi));
-  const Eigen::VectorXcd mu = Eigen::EigenSolver<Eigen::MatrixXd>(Phi, false).eigenvalues();
+  // Eigenvalues of the transition scaled to like units (v by h, vdot and a by h^2): its
+  // blocks differ by up to 1e7, and unscaled the dense eigensolver loses accuracy.
+  const Eigen::Index m = Phi.rows() / 4;
+  Eigen::VectorXd units(4 * m);
+  units << Eigen::VectorXd::Ones(m), Eigen::VectorXd::Constant(m, h),
+      Eigen::VectorXd::Constant(2 * m, h * h);
+  const Eigen::MatrixXd scaled = units.asDiagonal() * Phi * units.cwiseInverse().asDiagonal();
+  const Eigen::VectorXcd mu = Eigen::EigenSolver<Eigen::MatrixXd>(scaled, false).eigenvalues();
   for (const Mode& mode : s.modes) {
     const std::complex<double> root(mode.real, mode.imag);
     const std::complex<double> cayley = (1.0 + 0.5 * h * root) / (1.0 - 0.5 * h * root);

@@ -84,9 +84,13 @@ bool GeneralizedAlpha::last_step_transition(const State& end, Eigen::MatrixXd& P
     Xv(d, U + d) = 2.0 / h;
   }
 
-  // K, C, M at the end of the step (constraint rows unscaled: row scaling cancels in du/dy).
+  // K, C, M at the end of the step. The constraint rows (they enter K only) are scaled as
+  // in the step, by 1 / (h^2 beta'), so that dF/du stays well conditioned as h shrinks; a
+  // row scaling cancels in du/dy.
   if (K_.nonZeros() == 0) K_ = C_ = M_ = assembler_.pattern();
-  assembler_.assemble(end, JacobianCoefficients{1.0, 0.0, 0.0}, r_, &K_);
+  JacobianCoefficients k_only{1.0, 0.0, 0.0};
+  k_only.constraint_scale = 1.0 / (h * h * beta_ * s);
+  assembler_.assemble(end, k_only, r_, &K_);
   assembler_.assemble(end, JacobianCoefficients{0.0, 1.0, 0.0}, r_, &C_);
   assembler_.assemble(end, JacobianCoefficients{0.0, 0.0, 1.0}, r_, &M_);
   // dvdot_{n+1}/du: the identity on node and second-order columns; M has no other columns.
