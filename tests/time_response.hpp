@@ -5,9 +5,32 @@
 #include <string>
 #include <vector>
 
+#include "beam_cases.hpp"
 #include "solve/generalized_alpha.hpp"
 
 namespace colibri::test {
+
+// The uniform rotating cantilever of Wright et al. (1982): sqrt(m L^4 / EI) = 1 s.
+inline UniformBeam wright_beam(int elements) {
+  UniformBeam b;
+  b.length = 31.623;
+  b.mass = 100.0;
+  b.EI_flap = b.EI_lag = 1e8;
+  b.EA = b.GA = 1e11;
+  b.GJ = 1e8;
+  b.inertia_polar = 2.0;
+  b.inertia_flap = b.inertia_lag = 1.0;
+  b.elements = elements;
+  return b;
+}
+
+// The hub spinning at a constant omega, applied loads off.
+inline TimeData constant_speed(const RotorModel& rotor, double omega) {
+  TimeData d;
+  d.frame = [&rotor, omega](double) { return hub_motion(rotor, omega); };
+  d.load_factor = [](double) { return 0.0; };
+  return d;
+}
 
 struct CrossingFrequency {
   bool ok = false;

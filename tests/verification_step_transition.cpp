@@ -19,32 +19,13 @@
 
 #include "beam_cases.hpp"
 #include "hover_cases.hpp"
+#include "time_response.hpp"
 #include "math/rotation.hpp"
 #include "solve/generalized_alpha.hpp"
 
 using namespace colibri;
 
 namespace {
-
-test::UniformBeam wright_beam(int elements) {
-  test::UniformBeam b;  // Wright et al. (1982): sqrt(m L^4 / EI) = 1 s
-  b.length = 31.623;
-  b.mass = 100.0;
-  b.EI_flap = b.EI_lag = 1e8;
-  b.EA = b.GA = 1e11;
-  b.GJ = 1e8;
-  b.inertia_polar = 2.0;
-  b.inertia_flap = b.inertia_lag = 1.0;
-  b.elements = elements;
-  return b;
-}
-
-TimeData constant_speed(const RotorModel& rotor, double omega) {
-  TimeData d;
-  d.frame = [&rotor, omega](double) { return hub_motion(rotor, omega); };
-  d.load_factor = [](double) { return 0.0; };
-  return d;
-}
 
 // The integrator state y = (q, v, vdot, a) as the transition orders it; q is not stored
 // (it lives on the manifold): differences of states are taken by state_difference.
@@ -158,16 +139,27 @@ double transition_error(const Model& model, const TimeData& data, const State& s
   return worst;
 }
 
+// Marches 5 steps of h from `state` (so that vdot and a are the scheme's own), then checks
+// the next step's transition by transition_error.
+double marched_transition_error(const Model& model, const TimeData& data, State state,
+                                const GeneralizedAlphaOptions& opt, double h, double eps) {
+  GeneralizedAlpha integrator(model, opt);
+  EXPECT_TRUE(integrator.initialize(state, data));
+  for (int k = 0; k < 5; ++k) EXPECT_TRUE(integrator.step(state, h, data).converged);
+  return transition_error(model, data, state, integrator.accelerations(),
+                          integrator.algorithmic_accelerations(), h, opt, eps);
+}
+
 }  // namespace
 
 TEST(StepTransition, MatchesCentralDifferencesOfTheStep) {
   const double omega = 6.0;
-  test::UniformBeam beam = wright_beam(3);
+  test::UniformBeam beam = test::wright_beam(3);
   beam.EA = beam.GA = 1e9;  // EA L^2 / EI = 1e4: Newton converges to 1e-13 at rho_inf 1 too
   test::Solved s = test::solve(test::uniform_case(beam), omega, 0);
   ASSERT_TRUE(s.status.converged);
   const Model& model = s.rotor->model;
-  const TimeData data = constant_speed(*s.rotor, omega);
+  const TimeData data = test::constant_speed(*s.rotor, omega);
   for (double rho : {0.8, 1.0}) {
     // A large free vibration: tip flap velocity 10 m/s with some lag and twist; marched a
     // few steps so that vdot and a are the scheme's own.
@@ -181,12 +173,7 @@ TEST(StepTransition, MatchesCentralDifferencesOfTheStep) {
     opt.rho_inf = rho;
     opt.tolerance = 1e-13;
     opt.max_iterations = 60;  // to that tolerance with the matrix reused, without cutting
-    GeneralizedAlpha integrator(model, opt);
-    ASSERT_TRUE(integrator.initialize(state, data));
-    const double h = 0.01;
-    for (int k = 0; k < 5; ++k) ASSERT_TRUE(integrator.step(state, h, data).converged);
-    const double error = transition_error(model, data, state, integrator.accelerations(),
-                                          integrator.algorithmic_accelerations(), h, opt, 1e-6);
+    const double error = marched_transition_error(model, data, state, opt, 0.01, 1e-6);
     std::printf("rho_inf %.1f: transition against central differences %.3e\n", rho, error);
     EXPECT_LT(error, 1e-6);
   }
@@ -194,11 +181,11 @@ TEST(StepTransition, MatchesCentralDifferencesOfTheStep) {
 
 TEST(StepTransition, EigenvaluesAboutEquilibriumAreCayleyOfTheRoots) {
   const double omega = 6.0;
-  test::Solved s = test::solve(test::uniform_case(wright_beam(4)), omega, 6);
+  test::Solved s = test::solve(test::uniform_case(test::wright_beam(4)), omega, 6);
   ASSERT_TRUE(s.status.converged);
   ASSERT_GE(s.modes.size(), 6u);
   const Model& model = s.rotor->model;
-  const TimeData data = constant_speed(*s.rotor, omega);
+  const TimeData data = test::constant_speed(*s.rotor, omega);
   GeneralizedAlphaOptions opt;
   opt.rho_inf = 1.0;
   opt.tolerance = 1e-14;
@@ -233,7 +220,7 @@ TEST(StepTransition, EigenvaluesAboutEquilibriumAreCayleyOfTheRoots) {
 // algebraic scalars, the Newton unknown their value) with a lag spring and damper.
 TEST(StepTransition, MatchesCentralDifferencesWithHinges) {
   const double omega = 6.0;
-  test::UniformBeam beam = wright_beam(2);
+  test::UniformBeam beam = test::wright_beam(2);
   beam.EA = beam.GA = 1e9;
   CaseSpec spec = test::uniform_case(beam);
   HingeSpec flap, lag;
@@ -246,7 +233,7 @@ TEST(StepTransition, MatchesCentralDifferencesWithHinges) {
   ASSERT_TRUE(s.status.converged) << s.status.message;
   const Model& model = s.rotor->model;
   ASSERT_GT(model.scalars().size(), 0u);
-  const TimeData data = constant_speed(*s.rotor, omega);
+  const TimeData data = test::constant_speed(*s.rotor, omega);
   State state = s.state;
   for (size_t i = 0; i < state.nodes.size(); ++i) {
     const double xi = state.nodes[i].x.x() / 31.623;
@@ -258,12 +245,7 @@ TEST(StepTransition, MatchesCentralDifferencesWithHinges) {
   // Tighter tolerances stall at the rounding of the 1e7 N reactions (and the step is cut).
   opt.tolerance = 1e-11;
   opt.max_iterations = 60;
-  GeneralizedAlpha integrator(model, opt);
-  ASSERT_TRUE(integrator.initialize(state, data));
-  const double h = 0.01;
-  for (int k = 0; k < 5; ++k) ASSERT_TRUE(integrator.step(state, h, data).converged);
-  const double error = transition_error(model, data, state, integrator.accelerations(),
-                                        integrator.algorithmic_accelerations(), h, opt, 1e-5);
+  const double error = marched_transition_error(model, data, state, opt, 0.01, 1e-5);
   std::printf("hinged blade (%zu joint multipliers), rho_inf 0.8: transition against central "
               "differences %.3e\n", model.scalars().size(), error);
   EXPECT_LT(error, 1e-6);
@@ -285,7 +267,7 @@ TEST(StepTransition, MatchesCentralDifferencesWithInflowStates) {
   ASSERT_TRUE(s.status.converged) << s.status.message;
   const Model& model = s.rotor->model;
   ASSERT_EQ(model.scalars().size(), 3u);
-  TimeData data = constant_speed(*s.rotor, h.omega);
+  TimeData data = test::constant_speed(*s.rotor, h.omega);
   data.load_factor = [](double) { return 1.0; };  // the aerodynamic loads on
   State state = s.state;
   for (size_t i = 0; i < state.nodes.size(); ++i) {
@@ -296,12 +278,7 @@ TEST(StepTransition, MatchesCentralDifferencesWithInflowStates) {
   opt.rho_inf = 0.8;
   opt.tolerance = 1e-12;
   opt.max_iterations = 60;
-  GeneralizedAlpha integrator(model, opt);
-  ASSERT_TRUE(integrator.initialize(state, data));
-  const double step = 0.002;
-  for (int k = 0; k < 5; ++k) ASSERT_TRUE(integrator.step(state, step, data).converged);
-  const double error = transition_error(model, data, state, integrator.accelerations(),
-                                        integrator.algorithmic_accelerations(), step, opt, 1e-5);
+  const double error = marched_transition_error(model, data, state, opt, 0.002, 1e-5);
   std::printf("hover with Pitt-Peters inflow, rho_inf 0.8: transition against central "
               "differences %.3e\n", error);
   EXPECT_LT(error, 5e-6);

@@ -21,26 +21,6 @@ using namespace colibri;
 
 namespace {
 
-test::UniformBeam wright_beam(int elements) {
-  test::UniformBeam b;  // Wright et al. (1982): sqrt(m L^4 / EI) = 1 s
-  b.length = 31.623;
-  b.mass = 100.0;
-  b.EI_flap = b.EI_lag = 1e8;
-  b.EA = b.GA = 1e11;
-  b.GJ = 1e8;
-  b.inertia_polar = 2.0;
-  b.inertia_flap = b.inertia_lag = 1.0;
-  b.elements = elements;
-  return b;
-}
-
-TimeData constant_speed(const RotorModel& rotor, double omega) {
-  TimeData d;
-  d.frame = [&rotor, omega](double) { return hub_motion(rotor, omega); };
-  d.load_factor = [](double) { return 0.0; };
-  return d;
-}
-
 // The real, phase-aligned tangent vector of a mode, scaled to `tip_amplitude` in flap at the tip.
 Eigen::VectorXd mode_vector(const Model& model, const Mode& mode, int tip, double tip_amplitude) {
   const std::complex<double> phase(mode.shape_real(tip, 2), mode.shape_imag(tip, 2));
@@ -61,7 +41,7 @@ Eigen::VectorXd mode_vector(const Model& model, const Mode& mode, int tip, doubl
 
 TEST(GeneralizedAlpha, SmallFreeVibrationMatchesEigenFrequency) {
   const double omega = 6.0;
-  const CaseSpec spec = test::uniform_case(wright_beam(8));
+  const CaseSpec spec = test::uniform_case(test::wright_beam(8));
   test::Solved s = test::solve(spec, omega, 4);
   ASSERT_TRUE(s.status.converged);
   const Mode* flap = test::first_mode(s.modes, "flap");
@@ -76,7 +56,7 @@ TEST(GeneralizedAlpha, SmallFreeVibrationMatchesEigenFrequency) {
   GeneralizedAlphaOptions opt;
   opt.rho_inf = 1.0;
   GeneralizedAlpha integrator(model, opt);
-  const TimeData data = constant_speed(*s.rotor, omega);
+  const TimeData data = test::constant_speed(*s.rotor, omega);
   ASSERT_TRUE(integrator.initialize(state, data));
   const double period = 2.0 * M_PI / flap->frequency;
   const double h = period / 400.0;
@@ -95,7 +75,7 @@ TEST(GeneralizedAlpha, SecondOrderInDisplacementForNonlinearFreeVibration) {
   // amplitude of about 4 % of the span): smooth data, so the error is the scheme's own and
   // not that of unresolved axial or shear modes a released point load would excite.
   const double omega = 6.0;
-  test::Solved s = test::solve(test::uniform_case(wright_beam(4)), omega, 4);
+  test::Solved s = test::solve(test::uniform_case(test::wright_beam(4)), omega, 4);
   ASSERT_TRUE(s.status.converged) << s.status.message;
   const Mode* flap = test::first_mode(s.modes, "flap");
   ASSERT_NE(flap, nullptr);
@@ -112,7 +92,7 @@ TEST(GeneralizedAlpha, SecondOrderInDisplacementForNonlinearFreeVibration) {
   // Reference: SUNDIALS IDA (variable order and step) at tight tolerances.
   Eigen::VectorXd reference(16);
   {
-    IdaIntegrator ida(model, constant_speed(*s.rotor, omega), 1e-11, 1e-12);
+    IdaIntegrator ida(model, test::constant_speed(*s.rotor, omega), 1e-11, 1e-12);
     ASSERT_TRUE(ida.initialize(start)) << ida.message();
     State out = start;
     for (int k = 0; k < 16; ++k) {
@@ -135,7 +115,7 @@ TEST(GeneralizedAlpha, SecondOrderInDisplacementForNonlinearFreeVibration) {
       opt.rho_inf = rho;
       opt.tolerance = 1e-13;
       GeneralizedAlpha integrator(model, opt);
-      const TimeData data = constant_speed(*s.rotor, omega);
+      const TimeData data = test::constant_speed(*s.rotor, omega);
       EXPECT_TRUE(integrator.initialize(state, data));
       const int per_sample = static_cast<int>(std::lround(0.04 / h));
       Eigen::VectorXd z(16);
