@@ -97,6 +97,12 @@ void run(int blades) {
   const int calls = 5;
   for (int k = 0; k < calls; ++k) ok = ok && integrator.last_step_transition(state, Phi);
   const double transition_cost = seconds_since(t0) / calls;
+  // Applied to a reduced basis of 16 columns (what a reduced Floquet analysis would pay).
+  const Eigen::MatrixXd Y = Eigen::MatrixXd::Random(Phi.cols(), 16);
+  Eigen::MatrixXd PhiY;
+  t0 = std::chrono::steady_clock::now();
+  for (int k = 0; k < calls; ++k) ok = ok && integrator.apply_last_step_transition(state, Y, PhiY);
+  const double applied_cost = seconds_since(t0) / calls;
   rusage ru;
   getrusage(RUSAGE_SELF, &ru);
   std::printf("%d blade(s) x 10 elements (%d dofs, transition %ld x %ld)%s:\n", blades,
@@ -107,6 +113,8 @@ void run(int blades) {
               "of 360 steps %.1f s; peak RSS %.1f MB\n",
               1e3 * step_cost, 1e3 * transition_cost, transition_cost / step_cost,
               360.0 * transition_cost, ru.ru_maxrss / 1024.0);
+  std::printf("  applied to 16 columns %.2f ms (%.1f steps' worth; %.2f s per revolution)\n",
+              1e3 * applied_cost, applied_cost / step_cost, 360.0 * applied_cost);
 }
 
 }  // namespace

@@ -9,7 +9,8 @@
 // - about the equilibrium of the rotating cantilever at rho_inf = 1 (where the scheme is
 //   the trapezoidal rule on the linearized first-order system), its eigenvalues contain the
 //   Cayley transform (1 + s h/2)/(1 - s h/2) of every root s of the eigen analysis (the six
-//   lowest, measured within 7e-11).
+//   lowest, measured within 8e-11); applied to a few columns without forming it, it gives
+//   the same products.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -197,6 +198,11 @@ TEST(StepTransition, EigenvaluesAboutEquilibriumAreCayleyOfTheRoots) {
   EXPECT_FALSE(integrator.last_step_transition(state, Phi));  // no step taken yet
   ASSERT_TRUE(integrator.step(state, h, data).converged);
   ASSERT_TRUE(integrator.last_step_transition(state, Phi));
+  // Applied to a few columns without forming it: the same numbers.
+  const Eigen::MatrixXd Y = Eigen::MatrixXd::Random(Phi.cols(), 7);
+  Eigen::MatrixXd PhiY;
+  ASSERT_TRUE(integrator.apply_last_step_transition(state, Y, PhiY));
+  EXPECT_LT((PhiY - Phi * Y).norm(), 1e-10 * (Phi * Y).norm());  // rounding: measured 6e-12
   // Eigenvalues of the transition scaled to like units (v by h, vdot and a by h^2): its
   // blocks differ by up to 1e7, and unscaled the dense eigensolver loses accuracy.
   const Eigen::Index m = Phi.rows() / 4;

@@ -44,6 +44,13 @@ GeneralizedAlpha::GeneralizedAlpha(const Model& model, const GeneralizedAlphaOpt
   const Eigen::Index n = model.dof_count();
   a_ = a_base_ = vdot_ = vdot_base_ = v_base_ = r_ = dv_ = Eigen::VectorXd::Zero(n);
   scratch_ = a_start_ = vdot_start_ = Eigen::VectorXd::Zero(n);
+  dof_node_.assign(static_cast<size_t>(model.node_dof_count()), -1);
+  for (size_t i = 0; i < model.nodes().size(); ++i) {
+    const int k = model.first_dof(static_cast<int>(i));
+    if (k >= 0)
+      for (int j = 0; j < 6; ++j) dof_node_[static_cast<size_t>(k + j)] = static_cast<int>(i);
+  }
+  tangent_.assign(model.nodes().size(), Mat3::Identity());
 }
 
 bool GeneralizedAlpha::initialize(State& state, const TimeData& data) {

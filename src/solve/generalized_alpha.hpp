@@ -19,8 +19,7 @@
 
 #include <functional>
 #include <string>
-
-#include <Eigen/LU>
+#include <vector>
 
 #include "model/assembly.hpp"
 #include "solve/sparse_lu.hpp"
@@ -66,11 +65,16 @@ class GeneralizedAlpha {
   // perturbation of the orientations) and scalar values, v velocities and rates, vdot
   // accelerations (for first-order and algebraic scalars, their value again: the Newton
   // unknown), a the algorithmic accelerations. Exact for the scheme (the exponential map's
-  // tangent included): one assembly of K, C and M at the end of the step, one dense
+  // tangent included): one assembly of K, C and M at the end of the step, one sparse
   // factorization, 4 dof_count() solves. `end` is the state step() returned. False when
   // that step was cut (its transition is a product over the sub-steps) or the matrix is
   // singular.
   bool last_step_transition(const State& end, Eigen::MatrixXd& Phi);
+  // The transition applied to the columns of Y (4 dof_count() rows): PhiY = Phi Y, without
+  // forming Phi. Its cost is one sparse factorization and Y.cols() sparse solves, so a
+  // Floquet analysis on a reduced basis of k columns pays O(k) solves per step.
+  bool apply_last_step_transition(const State& end, const Eigen::MatrixXd& Y,
+                                  Eigen::MatrixXd& PhiY);
   // The algorithmic state (vdot, a) the next step starts from, and a way to set it (with a
   // state whose q and v it belongs to): finite-difference checks of the transition.
   const Eigen::VectorXd& accelerations() const { return vdot_base_; }
@@ -97,9 +101,11 @@ class GeneralizedAlpha {
   double last_h_ = 0.0;      // the last step()'s size and sub-step count (its transition)
   int last_substeps_ = 0;
   // The transition's work (sized on first use, then reused: Floquet calls it every step).
-  SparseMatrix K_, C_, M_;
-  Eigen::MatrixXd Xq_, Xv_, Xa_, F_, du_;
-  Eigen::PartialPivLU<Eigen::MatrixXd> transition_lu_;
+  SparseMatrix K_, C_, M_, Fu_;
+  SparseLU transition_lu_;
+  Eigen::MatrixXd Zq_, Zv_, rhs_;
+  std::vector<int> dof_node_;  // node of each node dof
+  std::vector<Mat3> tangent_;  // T(psi) of each node's rotation in the last step
   State base_;                  // state at t_n
   State start_;                 // state at the start of step(), for step cutting
   Eigen::VectorXd a_, a_base_;  // algorithmic accelerations at t_{n+1}, t_n

@@ -71,6 +71,13 @@ void SparseLU::solve(Eigen::VectorXd& b) const {
   klu_solve(s.symbolic, s.numeric, static_cast<int>(s.rows), 1, b.data(), &s.common);
 }
 
+void SparseLU::solve(Eigen::MatrixXd& B) const {
+  Impl& s = *impl_;
+  if (B.cols() == 0) return;
+  klu_solve(s.symbolic, s.numeric, static_cast<int>(s.rows), static_cast<int>(B.cols()), B.data(),
+            &s.common);
+}
+
 const std::string& SparseLU::message() const { return impl_->message; }
 
 }  // namespace colibri

@@ -18,6 +18,8 @@ class SparseLU {
   bool factorize(const SparseMatrix& A);
   // Solves A x = b in place, with the last factorization.
   void solve(Eigen::VectorXd& b) const;
+  // Solves A X = B in place for every column of B (one pass through the factors).
+  void solve(Eigen::MatrixXd& B) const;
   const std::string& message() const;
 
  private:

@@ -13,107 +13,125 @@
 //   x1 = x_n + h dq_x,   dphi1 = exp(h dq_phi) dphi_n + T(h dq_phi) h d(dq_phi)
 // (R_{n+1} = exp(h dq_phi) R_n perturbed on the left on both sides; T the left Jacobian of
 // exp, which the Newton matrix approximates by the identity but the transition must not).
-// First-order and algebraic scalars: q1 = u, v1 = 2 (u - q_n)/h - v_n.
-#include <Eigen/LU>
-
+// Second-order scalars as the node translations; first-order and algebraic scalars:
+// q1 = u, v1 = 2 (u - q_n)/h - v_n. These maps are diagonal per dof except the 3 x 3 blocks
+// exp(psi) and T(psi) of each node's rotation, so dF/du keeps the model's sparsity pattern
+// (the columns of a node share their rows) and is factored sparse; dF/dy_n Y is K and C
+// times a few scaled copies of the rows of Y.
 #include "math/rotation.hpp"
 #include "solve/generalized_alpha.hpp"
 
 namespace colibri {
 
 bool GeneralizedAlpha::last_step_transition(const State& end, Eigen::MatrixXd& Phi) {
-  if (last_substeps_ != 1) return false;
-  const Eigen::Index n = model_.dof_count();
-  const double h = last_h_;
-  const double am = alpha_m_, af = alpha_f_;
-  const double s = (1.0 - af) / (1.0 - am);
-  const double a_vd = af / (1.0 - am), a_a = -am / (1.0 - am);  // da1/dvdot_n, da1/da_n
+  const Eigen::Index m = 4 * model_.dof_count();
+  return apply_last_step_transition(end, Eigen::MatrixXd::Identity(m, m), Phi);
+}
 
-  // Kinematic maps: X_q = dq_{n+1}/d(y_n, u), X_v = dv_{n+1}/d(y_n, u), X_a = da_{n+1}/d(.);
-  // columns [Q | V | D | A | u], each block n wide.
-  const Eigen::Index Q = 0, V = n, D = 2 * n, A = 3 * n, U = 4 * n;
-  Xq_.setZero(n, 5 * n);  // allocates on the first call only
-  Xv_.setZero(n, 5 * n);
-  Xa_.setZero(n, 5 * n);
-  Eigen::MatrixXd &Xq = Xq_, &Xv = Xv_, &Xa = Xa_;
-  for (Eigen::Index d = 0; d < n; ++d) {  // a1 alike for every dof (update_kinematics)
-    Xa(d, D + d) = a_vd;
-    Xa(d, A + d) = a_a;
-    Xa(d, U + d) = s;
-  }
-  // Newmark (node translations and second-order scalars: `block` the identity; node
-  // rotations: E on q_n and h T on the rate terms).
-  auto newmark = [&](Eigen::Index d, int size, const Mat3& E, const Mat3& T) {
-    for (int i = 0; i < size; ++i)
-      for (int j = 0; j < size; ++j) {
-        const double e = size == 3 ? E(i, j) : 1.0, t = size == 3 ? T(i, j) : 1.0;
-        const Eigen::Index r = d + i, c = d + j;
-        Xq(r, Q + c) = e;
-        Xq(r, V + c) = h * t;
-        Xq(r, D + c) = h * h * beta_ * a_vd * t;
-        Xq(r, A + c) = (h * h * (0.5 - beta_) + h * h * beta_ * a_a) * t;
-        Xq(r, U + c) = h * h * beta_ * s * t;
-      }
-    for (int i = 0; i < size; ++i) {
-      const Eigen::Index r = d + i;
-      Xv(r, V + r) = 1.0;
-      Xv(r, D + r) = h * gamma_ * a_vd;
-      Xv(r, A + r) = h * (1.0 - gamma_) + h * gamma_ * a_a;
-      Xv(r, U + r) = h * gamma_ * s;
-    }
-  };
-  const Mat3 I = Mat3::Identity();
+bool GeneralizedAlpha::apply_last_step_transition(const State& end, const Eigen::MatrixXd& Y,
+                                                  Eigen::MatrixXd& PhiY) {
+  const Eigen::Index n = model_.dof_count(), k = Y.cols();
+  if (last_substeps_ != 1 || Y.rows() != 4 * n) return false;
+  const double h = last_h_;
+  const double s = (1.0 - alpha_f_) / (1.0 - alpha_m_);
+  const double a_vd = alpha_f_ / (1.0 - alpha_m_), a_a = -alpha_m_ / (1.0 - alpha_m_);
+  // Newmark coefficients of q1 and v1 on (v_n, vdot_n, a_n, u) (rotations: times T).
+  const double q_v = h, q_d = h * h * beta_ * a_vd, q_a = h * h * (0.5 - beta_) + h * h * beta_ * a_a,
+               q_u = h * h * beta_ * s;
+  const double v_d = h * gamma_ * a_vd, v_a = h * (1.0 - gamma_) + h * gamma_ * a_a,
+               v_u = h * gamma_ * s;
+  const auto YQ = Y.topRows(n), YV = Y.middleRows(n, n), YD = Y.middleRows(2 * n, n),
+             YA = Y.bottomRows(n);
+
+  // Zq = dq1/dy_n Y, Zv = dv1/dy_n Y (the parts through y_n at fixed u).
+  Zq_.resize(n, k);
+  Zv_.resize(n, k);
+  Zq_.noalias() = q_v * YV + q_d * YD + q_a * YA;  // the rate terms, before T
+  Zv_.noalias() = YV + v_d * YD + v_a * YA;
+  // Node rotations: exp(psi) on Q, T(psi) on the rate terms; psi = h dq_phi of the step.
+  std::vector<Mat3>& T = tangent_;
   for (size_t i = 0; i < model_.nodes().size(); ++i) {
-    const int k = model_.first_dof(static_cast<int>(i));
-    if (k < 0) continue;
-    // h dq_phi, the rotation of the step, from the start and end algorithmic states.
-    const Vec3 psi = h * (v_base_.segment<3>(k + 3) + h * (0.5 - beta_) * a_start_.segment<3>(k + 3) +
-                          h * beta_ * a_.segment<3>(k + 3));
-    newmark(k, 3, I, I);
-    newmark(k + 3, 3, exp_so3(psi), tangent_so3(psi));
+    const int d = model_.first_dof(static_cast<int>(i));
+    if (d < 0) continue;
+    const Vec3 psi = h * (v_base_.segment<3>(d + 3) + h * (0.5 - beta_) * a_start_.segment<3>(d + 3) +
+                          h * beta_ * a_.segment<3>(d + 3));
+    T[i] = tangent_so3(psi);
+    Zq_.middleRows<3>(d) += YQ.middleRows<3>(d);
+    Zq_.middleRows<3>(d + 3) = exp_so3(psi) * YQ.middleRows<3>(d + 3) + T[i] * Zq_.middleRows<3>(d + 3);
   }
   for (size_t i = 0; i < model_.scalars().size(); ++i) {
     const Eigen::Index d = model_.scalar_dof(static_cast<int>(i));
     if (model_.scalars()[i].second_order) {
-      newmark(d, 1, I, I);
-      continue;
+      Zq_.row(d) += YQ.row(d);
+    } else {  // q1 = u; v1 = 2 (u - q_n)/h - v_n
+      Zq_.row(d).setZero();
+      Zv_.row(d) = -2.0 / h * YQ.row(d) - YV.row(d);
     }
-    Xq(d, U + d) = 1.0;
-    Xv(d, Q + d) = -2.0 / h;
-    Xv(d, V + d) = -1.0;
-    Xv(d, U + d) = 2.0 / h;
   }
 
   // K, C, M at the end of the step. The constraint rows (they enter K only) are scaled as
   // in the step, by 1 / (h^2 beta'), so that dF/du stays well conditioned as h shrinks; a
   // row scaling cancels in du/dy.
-  if (K_.nonZeros() == 0) K_ = C_ = M_ = assembler_.pattern();
+  if (K_.nonZeros() == 0) K_ = C_ = M_ = Fu_ = assembler_.pattern();
   JacobianCoefficients k_only{1.0, 0.0, 0.0};
-  k_only.constraint_scale = 1.0 / (h * h * beta_ * s);
+  k_only.constraint_scale = 1.0 / q_u;
   assembler_.assemble(end, k_only, r_, &K_);
   assembler_.assemble(end, JacobianCoefficients{0.0, 1.0, 0.0}, r_, &C_);
   assembler_.assemble(end, JacobianCoefficients{0.0, 0.0, 1.0}, r_, &M_);
-  // dvdot_{n+1}/du: the identity on node and second-order columns; M has no other columns.
-  F_.resize(n, 5 * n);  // [dF/dy_n | dF/du - M]
-  F_.noalias() = K_ * Xq;
-  F_.noalias() += C_ * Xv;
-  for (int k = 0; k < M_.outerSize(); ++k)
-    for (SparseMatrix::InnerIterator it(M_, k); it; ++it) F_(it.row(), U + it.col()) += it.value();
-  transition_lu_.compute(F_.rightCols(n));
-  if (!(transition_lu_.rcond() > 1e-14)) return false;
-  du_.resize(n, 4 * n);
-  du_.noalias() = transition_lu_.solve(F_.leftCols(4 * n));
-  du_ = -du_;  // du/dy_n, n x 4n
 
-  Phi.resize(4 * n, 4 * n);
-  Phi.topRows(n) = Xq.leftCols(4 * n);
-  Phi.topRows(n).noalias() += Xq.rightCols(n) * du_;
-  Phi.middleRows(n, n) = Xv.leftCols(4 * n);
-  Phi.middleRows(n, n).noalias() += Xv.rightCols(n) * du_;
-  Phi.middleRows(2 * n, n) = du_;
-  Phi.bottomRows(n) = Xa.leftCols(4 * n);
-  Phi.bottomRows(n).noalias() += Xa.rightCols(n) * du_;
-  return Phi.allFinite();
+  // dF/du = K dq1/du + C dv1/du + M, in the same pattern: column j takes K's columns of its
+  // own 3 x 3 block (node rotations: q_u T(:, b)) or its own (q_u; first-order: 1).
+  const int* outer = Fu_.outerIndexPtr();
+  const double *Kv = K_.valuePtr(), *Cv = C_.valuePtr(), *Mv = M_.valuePtr();
+  double* Fv = Fu_.valuePtr();
+  for (Eigen::Index j = 0; j < n; ++j) {
+    const int begin = outer[j], rows = outer[j + 1] - outer[j];
+    double cv = v_u, cq = q_u;
+    if (j >= model_.node_dof_count() &&
+        !model_.scalars()[static_cast<size_t>(j - model_.node_dof_count())].second_order) {
+      cq = 1.0;
+      cv = 2.0 / h;
+    }
+    for (int e = 0; e < rows; ++e) Fv[begin + e] = cv * Cv[begin + e] + Mv[begin + e];
+    const int node = j < model_.node_dof_count() ? dof_node_[static_cast<size_t>(j)] : -1;
+    const int local = node >= 0 ? static_cast<int>(j) - model_.first_dof(node) : 0;
+    if (node < 0 || local < 3) {
+      for (int e = 0; e < rows; ++e) Fv[begin + e] += cq * Kv[begin + e];
+      continue;
+    }
+    const int first = model_.first_dof(node) + 3;  // the rotation columns share rows
+    for (int a = 0; a < 3; ++a) {
+      const double c = q_u * T[static_cast<size_t>(node)](a, local - 3);
+      const int source = outer[first + a];
+      for (int e = 0; e < rows; ++e) Fv[begin + e] += c * Kv[source + e];
+    }
+  }
+  if (!transition_lu_.factorize(Fu_)) return false;
+
+  // du = -(dF/du)^-1 (K Zq + C Zv); then the end state's rows.
+  rhs_.resize(n, k);
+  rhs_.noalias() = K_ * Zq_;
+  rhs_.noalias() += C_ * Zv_;
+  rhs_ = -rhs_;
+  transition_lu_.solve(rhs_);  // now du
+  const Eigen::MatrixXd& du = rhs_;
+  PhiY.resize(4 * n, k);
+  PhiY.topRows(n) = Zq_;
+  PhiY.middleRows(n, n) = Zv_;
+  PhiY.middleRows(2 * n, n) = du;
+  PhiY.bottomRows(n) = a_vd * YD + a_a * YA + s * du;
+  for (Eigen::Index d = 0; d < n; ++d) {  // the u terms of q1 and v1
+    const bool first_order = d >= model_.node_dof_count() &&
+        !model_.scalars()[static_cast<size_t>(d - model_.node_dof_count())].second_order;
+    PhiY.row(d) += (first_order ? 1.0 : q_u) * du.row(d);
+    PhiY.row(n + d) += (first_order ? 2.0 / h : v_u) * du.row(d);
+  }
+  for (size_t i = 0; i < model_.nodes().size(); ++i) {  // rotations: q_u T du, not q_u du
+    const int d = model_.first_dof(static_cast<int>(i));
+    if (d < 0) continue;
+    PhiY.middleRows<3>(d + 3) += q_u * (T[i] - Mat3::Identity()) * du.middleRows<3>(d + 3);
+  }
+  return PhiY.allFinite();
 }
 
 }  // namespace colibri
