@@ -72,7 +72,8 @@ class GeneralizedAlpha {
   bool last_step_transition(const State& end, Eigen::MatrixXd& Phi);
   // The transition applied to the columns of Y (4 dof_count() rows): PhiY = Phi Y, without
   // forming Phi. Its cost is one sparse factorization and Y.cols() sparse solves, so a
-  // Floquet analysis on a reduced basis of k columns pays O(k) solves per step.
+  // Floquet analysis on a reduced basis of k columns pays O(k) solves per step. Y and PhiY
+  // must be different matrices (false otherwise). False too when dF/du is near singular.
   bool apply_last_step_transition(const State& end, const Eigen::MatrixXd& Y,
                                   Eigen::MatrixXd& PhiY);
   // The algorithmic state (vdot, a) the next step starts from, and a way to set it (with a

@@ -78,6 +78,12 @@ void SparseLU::solve(Eigen::MatrixXd& B) const {
             &s.common);
 }
 
+double SparseLU::rcond() const {
+  Impl& s = *impl_;
+  if (!s.numeric || !klu_rcond(s.symbolic, s.numeric, &s.common)) return 0.0;
+  return s.common.rcond;
+}
+
 const std::string& SparseLU::message() const { return impl_->message; }
 
 }  // namespace colibri

@@ -21,6 +21,8 @@ class SparseLU {
   // Solves A X = B in place for every column of B (one pass through the factors).
   void solve(Eigen::MatrixXd& B) const;
   const std::string& message() const;
+  // KLU's cheap reciprocal condition estimate of the last factorization (min/max |U_ii|).
+  double rcond() const;
 
  private:
   struct Impl;

@@ -31,7 +31,7 @@ bool GeneralizedAlpha::last_step_transition(const State& end, Eigen::MatrixXd& P
 bool GeneralizedAlpha::apply_last_step_transition(const State& end, const Eigen::MatrixXd& Y,
                                                   Eigen::MatrixXd& PhiY) {
   const Eigen::Index n = model_.dof_count(), k = Y.cols();
-  if (last_substeps_ != 1 || Y.rows() != 4 * n) return false;
+  if (last_substeps_ != 1 || Y.rows() != 4 * n || &Y == &PhiY) return false;
   const double h = last_h_;
   const double s = (1.0 - alpha_f_) / (1.0 - alpha_m_);
   const double a_vd = alpha_f_ / (1.0 - alpha_m_), a_a = -alpha_m_ / (1.0 - alpha_m_);
@@ -106,7 +106,7 @@ bool GeneralizedAlpha::apply_last_step_transition(const State& end, const Eigen:
       for (int e = 0; e < rows; ++e) Fv[begin + e] += c * Kv[source + e];
     }
   }
-  if (!transition_lu_.factorize(Fu_)) return false;
+  if (!transition_lu_.factorize(Fu_) || !(transition_lu_.rcond() > 1e-14)) return false;
 
   // du = -(dF/du)^-1 (K Zq + C Zv); then the end state's rows.
   rhs_.resize(n, k);
@@ -129,7 +129,7 @@ bool GeneralizedAlpha::apply_last_step_transition(const State& end, const Eigen:
   for (size_t i = 0; i < model_.nodes().size(); ++i) {  // rotations: q_u T du, not q_u du
     const int d = model_.first_dof(static_cast<int>(i));
     if (d < 0) continue;
-    PhiY.middleRows<3>(d + 3) += q_u * (T[i] - Mat3::Identity()) * du.middleRows<3>(d + 3);
+    PhiY.middleRows<3>(d + 3).noalias() += q_u * (T[i] - Mat3::Identity()) * du.middleRows<3>(d + 3);
   }
   return PhiY.allFinite();
 }
