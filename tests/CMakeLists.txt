@@ -50,3 +50,17 @@ if(COLIBRI_MPIRUN)
       PASS_REGULAR_EXPRESSION "agree \\(every number within 1e-09 relative\\)")
   endforeach()
 endif()
+
+# Every case keeps the summary recorded before the operating-point refactor (issue 17):
+# tests/data/summaries, every number within 1e-7 relative or 1e-9 absolute.
+file(GLOB COLIBRI_CASES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/cases/*.yaml)
+foreach(case_file ${COLIBRI_CASES})
+  get_filename_component(case ${case_file} NAME_WE)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/data/summaries/${case}.json)
+    add_test(NAME cli_case_summary_${case}
+      COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/case_summary.sh $<TARGET_FILE:colibri>
+              ${CMAKE_SOURCE_DIR} ${case} ${CMAKE_CURRENT_BINARY_DIR}/case_summaries)
+    set_tests_properties(cli_case_summary_${case} PROPERTIES LABELS cli
+      PASS_REGULAR_EXPRESSION "agree \\(every number within 1e-07 relative or 1e-09 absolute\\)")
+  endif()
+endforeach()

@@ -1,9 +1,9 @@
 #!/usr/bin/python3
 """Compare two colibri JSON summaries: every number within a relative tolerance.
 
-usage: compare_summaries.py A.json B.json [--rtol 1e-9] [--ignore KEY ...]
+usage: compare_summaries.py A.json B.json [--rtol 1e-9] [--atol 0] [--ignore KEY ...]
 
-Strings and the structure must match exactly; numbers |a - b| <= rtol * max(|a|, |b|, 1e-300)
+Strings and the structure must match exactly; numbers |a - b| <= max(rtol * max(|a|, |b|), atol)
 (or both zero). Keys given with --ignore (e.g. seconds, the wall time of a point) are skipped.
 Exit status 0 when they agree, 1 with the first differences listed otherwise.
 """
@@ -12,25 +12,25 @@ import json
 import sys
 
 
-def walk(a, b, path, rtol, ignore, out):
+def walk(a, b, path, rtol, atol, ignore, out):
     if isinstance(a, dict) and isinstance(b, dict):
-        if set(a) != set(b):
-            out.append(f"{path}: keys differ: {sorted(set(a) ^ set(b))}")
+        if set(a) - ignore != set(b) - ignore:
+            out.append(f"{path}: keys differ: {sorted((set(a) ^ set(b)) - ignore)}")
             return
         for k in a:
             if k not in ignore:
-                walk(a[k], b[k], f"{path}.{k}", rtol, ignore, out)
+                walk(a[k], b[k], f"{path}.{k}", rtol, atol, ignore, out)
     elif isinstance(a, list) and isinstance(b, list):
         if len(a) != len(b):
             out.append(f"{path}: lengths {len(a)} and {len(b)}")
             return
         for i, (x, y) in enumerate(zip(a, b)):
-            walk(x, y, f"{path}[{i}]", rtol, ignore, out)
+            walk(x, y, f"{path}[{i}]", rtol, atol, ignore, out)
     elif isinstance(a, bool) or isinstance(b, bool) or isinstance(a, str) or a is None:
         if a != b:
             out.append(f"{path}: {a!r} and {b!r}")
     elif isinstance(a, (int, float)) and isinstance(b, (int, float)):
-        if abs(a - b) > rtol * max(abs(a), abs(b), 1e-300) and not (a == 0 and b == 0):
+        if abs(a - b) > max(rtol * max(abs(a), abs(b), 1e-300), atol) and not (a == 0 and b == 0):
             out.append(f"{path}: {a!r} and {b!r} (relative {abs(a - b) / max(abs(a), abs(b)):.2e})")
     elif a != b:
         out.append(f"{path}: {a!r} and {b!r}")
@@ -41,6 +41,7 @@ def main():
     p.add_argument("a")
     p.add_argument("b")
     p.add_argument("--rtol", type=float, default=1e-9)
+    p.add_argument("--atol", type=float, default=0.0)
     p.add_argument("--ignore", nargs="*", default=[])
     args = p.parse_args()
     with open(args.a) as f:
@@ -48,13 +49,14 @@ def main():
     with open(args.b) as f:
         b = json.load(f)
     out = []
-    walk(a, b, "", args.rtol, set(args.ignore), out)
+    walk(a, b, "", args.rtol, args.atol, set(args.ignore), out)
     if out:
         print(f"{len(out)} differences between {args.a} and {args.b}:")
         for line in out[:20]:
             print("  " + line)
         return 1
-    print(f"{args.a} and {args.b} agree (every number within {args.rtol:g} relative)")
+    tol = f"{args.rtol:g} relative" + (f" or {args.atol:g} absolute" if args.atol > 0 else "")
+    print(f"{args.a} and {args.b} agree (every number within {tol})")
     return 0
 
 

@@ -1,0 +1,14 @@
+#!/bin/sh
+# A case gives the summary recorded in tests/data/summaries before the operating-point
+# refactor (issue 17): every number within 1e-7 relative or 1e-9 absolute, the wall times
+# and the version excepted. usage: case_summary.sh COLIBRI SOURCE_DIR CASE_NAME WORKDIR
+set -eu
+colibri=$1
+source_dir=$2
+name=$3
+work=$4
+mkdir -p "$work"
+cd "$source_dir"
+"$colibri" run "cases/$name.yaml" --quiet --output "$work/$name.h5" --summary "$work/$name.json" >/dev/null
+exec /usr/bin/python3 tests/compare_summaries.py "tests/data/summaries/$name.json" "$work/$name.json" \
+  --rtol 1e-7 --atol 1e-9 --ignore seconds colibri_version
