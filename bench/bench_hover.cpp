@@ -16,6 +16,7 @@
 #include "analysis/equilibrium.hpp"
 #include "analysis/time_march.hpp"
 #include "io/case_reader.hpp"
+#include "rotor/operating_point.hpp"
 #include "rotor/rotor_model.hpp"
 
 using namespace colibri;
@@ -33,7 +34,7 @@ HoverPoint hover(CaseSpec spec, int elements, int stations) {
   const auto t0 = std::chrono::steady_clock::now();
   const auto rotor = build_rotor_model(spec);
   NewtonSolver newton(rotor->model);
-  State state = rotor->model.reference_state();
+  State state = operating_state(*rotor, rotor->case_point);
   const ContinuationStatus st =
       continue_equilibrium(*rotor, newton, state, 0.0, spec.omega, 0.0, 1.0, spec.equilibrium);
   HoverPoint p;

@@ -60,7 +60,7 @@ void run(int blades) {
   const std::vector<Mode> modes =
       eigen_modes(*rotor, state, linearize(newton.assembler(), state), e);
 
-  TimeData data;
+  FunctionSchedule data;
   data.frame = [&rotor, omega](double) { return hub_motion(*rotor, omega); };
   data.load_factor = [](double) { return 0.0; };
   GeneralizedAlphaOptions opt;

@@ -17,6 +17,7 @@
 #include <functional>
 #include <string>
 
+#include "rotor/operating_point.hpp"
 #include "analysis/eigen_analysis.hpp"
 #include "analysis/equilibrium.hpp"
 #include "analysis/rotor_speed.hpp"
@@ -33,7 +34,7 @@ struct Problem {
   std::string name;
   std::unique_ptr<RotorModel> rotor;
   State start;
-  TimeData data;
+  FunctionSchedule data;
   std::vector<double> samples;
   int component = 2;  // tip displacement component (B frame): 1 lag, 2 flap
 };
@@ -95,7 +96,7 @@ Problem vibration() {
   p.rotor = build_rotor_model(spec);
   const double omega = 6.0;
   NewtonSolver newton(p.rotor->model);
-  p.start = p.rotor->model.reference_state();
+  p.start = operating_state(*p.rotor, p.rotor->case_point);
   continue_equilibrium(*p.rotor, newton, p.start, 0.0, omega, 0.0, 1.0, spec.equilibrium);
   EigenSpec e;
   e.modes = 4;
@@ -132,7 +133,7 @@ Problem spin_up() {
   p.name = "spin_up";
   const CaseSpec spec = read_case("cases/spin_up_simo_vu_quoc.yaml");
   p.rotor = build_rotor_model(spec);
-  p.start = p.rotor->model.reference_state();
+  p.start = operating_state(*p.rotor, p.rotor->case_point);
   const RotorSpeed speed(spec.speed);
   const Vec3 axis = p.rotor->shaft_axis;
   p.data.frame = [speed, axis](double t) {

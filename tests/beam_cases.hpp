@@ -6,6 +6,7 @@
 #include "analysis/eigen_analysis.hpp"
 #include "analysis/equilibrium.hpp"
 #include "io/case_spec.hpp"
+#include "rotor/operating_point.hpp"
 #include "rotor/rotor_model.hpp"
 #include "structure/section_law.hpp"
 
@@ -69,7 +70,7 @@ inline Solved solve(const CaseSpec& spec, double omega, int modes, double target
   Solved out;
   out.rotor = build_rotor_model(spec);
   NewtonSolver newton(out.rotor->model);
-  out.state = out.rotor->model.reference_state();
+  out.state = operating_state(*out.rotor, out.rotor->case_point);
   out.status =
       continue_equilibrium(*out.rotor, newton, out.state, 0.0, omega, 0.0, 1.0, spec.equilibrium);
   if (modes > 0) {

@@ -36,6 +36,31 @@ def walk(a, b, path, rtol, atol, ignore, out):
         out.append(f"{path}: {a!r} and {b!r}")
 
 
+def degenerate(modes, rel=1e-6):
+    """Indices of the modes that share their root with another mode of the same point
+    (repeated roots of identical blades): their eigenvectors are any basis of the shared
+    space, so their MAC, track and energy shares are decided by rounding, not physics."""
+    out = set()
+    for i, a in enumerate(modes):
+        for j, b in enumerate(modes):
+            if i == j:
+                continue
+            size = max(abs(a.get("frequency_rad_s", 0.0)), abs(b.get("frequency_rad_s", 0.0)), 1e-300)
+            if (abs(a.get("imag", 0.0) - b.get("imag", 0.0)) <= rel * size
+                    and abs(a.get("real", 0.0) - b.get("real", 0.0)) <= rel * size):
+                out.add(i)
+    return out
+
+
+def drop_basis_dependent(summary):
+    """With --repeated-roots: remove mac, track and share of the modes in repeated roots."""
+    for point in summary.get("points", []) if isinstance(summary, dict) else []:
+        modes = point.get("modes", [])
+        for i in degenerate(modes):
+            for key in ("mac", "track", "share"):
+                modes[i].pop(key, None)
+
+
 def main():
     p = argparse.ArgumentParser()
     p.add_argument("a")
@@ -43,11 +68,16 @@ def main():
     p.add_argument("--rtol", type=float, default=1e-9)
     p.add_argument("--atol", type=float, default=0.0)
     p.add_argument("--ignore", nargs="*", default=[])
+    p.add_argument("--repeated-roots", action="store_true",
+                   help="skip mac, track and share of modes whose root another mode shares")
     args = p.parse_args()
     with open(args.a) as f:
         a = json.load(f)
     with open(args.b) as f:
         b = json.load(f)
+    if args.repeated_roots:
+        drop_basis_dependent(a)
+        drop_basis_dependent(b)
     out = []
     walk(a, b, "", args.rtol, args.atol, set(args.ignore), out)
     if out:

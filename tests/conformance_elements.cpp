@@ -197,8 +197,7 @@ struct JointFixture {
       p.spring_knee = 0.2;
       p.spring_post_knee = 7.0;
     }
-    p.command_cos = 0.2;
-    p.command_sin = -0.1;
+    p.follows_controls = true;
     p.command_azimuth = 0.5;
     auto e = std::make_unique<Joint>("joint", na, nb, xa, Ra, xb, Rb, p, lambda);
     joint = e.get();
@@ -219,6 +218,7 @@ struct JointFixture {
     for (auto& sc : s.scalars) sc.q = test::random_vec(g, 5.0).x();
     s.frame.azimuth = 1.3;
     s.frame.omega = Vec3(0.0, 0.0, 2.0);
+    s.controls = Controls{0.05, 0.2, -0.1};
     return s;
   }
 };
@@ -302,6 +302,7 @@ TEST(Joint, ReferenceStateSatisfiesTheConstraintsAndConstraintRowsScale) {
     State s = f.model.reference_state();
     EXPECT_NEAR(f.joint->angle(s), 0.0, 1e-14);
     s.frame.azimuth = -0.5;  // command theta_c = 0.2 at psi + psi_k = 0
+    s.controls = Controls{0.0, 0.2, -0.1};
     const Eigen::VectorXd r = test::local_residual(*f.joint, s);
     const int m = Joint::equations(kind);
     // Position-level rows vanish except the prescribed angle row, l (0 - theta_c).

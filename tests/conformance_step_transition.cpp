@@ -97,7 +97,7 @@ void perturb(const Model& model, State& s, Eigen::VectorXd& vdot, Eigen::VectorX
 
 // Central differences of one step of size h from (start, vdot, a) against the transition;
 // returns the largest column error relative to the largest entry of the transition.
-double transition_error(const Model& model, const TimeData& data, const State& start,
+double transition_error(const Model& model, const FunctionSchedule& data, const State& start,
                         const Eigen::VectorXd& vdot, const Eigen::VectorXd& a, double h,
                         const GeneralizedAlphaOptions& opt, double eps) {
   GeneralizedAlpha integrator(model, opt);
@@ -142,7 +142,7 @@ double transition_error(const Model& model, const TimeData& data, const State& s
 
 // Marches 5 steps of h from `state` (so that vdot and a are the scheme's own), then checks
 // the next step's transition by transition_error.
-double marched_transition_error(const Model& model, const TimeData& data, State state,
+double marched_transition_error(const Model& model, const FunctionSchedule& data, State state,
                                 const GeneralizedAlphaOptions& opt, double h, double eps) {
   GeneralizedAlpha integrator(model, opt);
   EXPECT_TRUE(integrator.initialize(state, data));
@@ -160,7 +160,7 @@ TEST(StepTransition, MatchesCentralDifferencesOfTheStep) {
   test::Solved s = test::solve(test::uniform_case(beam), omega, 0);
   ASSERT_TRUE(s.status.converged);
   const Model& model = s.rotor->model;
-  const TimeData data = test::constant_speed(*s.rotor, omega);
+  const FunctionSchedule data = test::constant_speed(*s.rotor, omega);
   for (double rho : {0.8, 1.0}) {
     // A large free vibration: tip flap velocity 10 m/s with some lag and twist; marched a
     // few steps so that vdot and a are the scheme's own.
@@ -186,7 +186,7 @@ TEST(StepTransition, EigenvaluesAboutEquilibriumAreCayleyOfTheRoots) {
   ASSERT_TRUE(s.status.converged);
   ASSERT_GE(s.modes.size(), 6u);
   const Model& model = s.rotor->model;
-  const TimeData data = test::constant_speed(*s.rotor, omega);
+  const FunctionSchedule data = test::constant_speed(*s.rotor, omega);
   GeneralizedAlphaOptions opt;
   opt.rho_inf = 1.0;
   opt.tolerance = 1e-14;
@@ -239,7 +239,7 @@ TEST(StepTransition, MatchesCentralDifferencesWithHinges) {
   ASSERT_TRUE(s.status.converged) << s.status.message;
   const Model& model = s.rotor->model;
   ASSERT_GT(model.scalars().size(), 0u);
-  const TimeData data = test::constant_speed(*s.rotor, omega);
+  const FunctionSchedule data = test::constant_speed(*s.rotor, omega);
   State state = s.state;
   for (size_t i = 0; i < state.nodes.size(); ++i) {
     const double xi = state.nodes[i].x.x() / 31.623;
@@ -273,7 +273,7 @@ TEST(StepTransition, MatchesCentralDifferencesWithInflowStates) {
   ASSERT_TRUE(s.status.converged) << s.status.message;
   const Model& model = s.rotor->model;
   ASSERT_EQ(model.scalars().size(), 3u);
-  TimeData data = test::constant_speed(*s.rotor, h.omega);
+  FunctionSchedule data = test::constant_speed(*s.rotor, h.omega);
   data.load_factor = [](double) { return 1.0; };  // the aerodynamic loads on
   State state = s.state;
   for (size_t i = 0; i < state.nodes.size(); ++i) {

@@ -25,8 +25,8 @@ inline UniformBeam wright_beam(int elements) {
 }
 
 // The hub spinning at a constant omega, applied loads off.
-inline TimeData constant_speed(const RotorModel& rotor, double omega) {
-  TimeData d;
+inline FunctionSchedule constant_speed(const RotorModel& rotor, double omega) {
+  FunctionSchedule d;
   d.frame = [&rotor, omega](double) { return hub_motion(rotor, omega); };
   d.load_factor = [](double) { return 0.0; };
   return d;
@@ -43,7 +43,7 @@ struct CrossingFrequency {
 // interpolation within a step).
 template <class Signal>
 CrossingFrequency crossing_frequency(GeneralizedAlpha& integrator, State& state,
-                                     const TimeData& data, double h, int steps, Signal signal) {
+                                     const FunctionSchedule& data, double h, int steps, Signal signal) {
   CrossingFrequency out;
   std::vector<double> crossings;
   double prev = signal(state), t_prev = state.time;

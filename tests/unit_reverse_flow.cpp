@@ -13,6 +13,7 @@
 //   F_H = 1/2 rho U^2 c (cd y - cl z) per unit span.
 #include <gtest/gtest.h>
 
+#include "rotor/operating_point.hpp"
 #include "aero/strip_aerodynamics.hpp"
 #include "aero_support.hpp"
 #include "rotor/rotor_model.hpp"
@@ -49,9 +50,9 @@ TEST(ReverseFlow, RetreatingSectionAtMu08SeesTheHandComputedAngleAndLoads) {
   const StripAerodynamics& e = *strip;
   rotor.model.add_element(std::move(strip));
   rotor.model.finalize();
-  rotor.air_velocity_F = Vec3(mu * Omega * R, 0.0, 0.0);
+  rotor.case_point.flight.forward_velocity = mu * Omega * R;
 
-  State s = rotor.model.reference_state();
+  State s = operating_state(rotor, rotor.case_point);
   s.frame = hub_motion(rotor, Omega, 1.5 * M_PI);  // azimuth 270 deg
   EXPECT_NEAR(s.frame.air_velocity.y(), 80.0, 1e-12);
 

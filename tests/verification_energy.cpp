@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "rotor/operating_point.hpp"
 #include "beam_cases.hpp"
 #include "math/rotation.hpp"
 #include "solve/generalized_alpha.hpp"
@@ -67,8 +68,8 @@ State tumbling_start(const Model& model, double length) {
   return start;
 }
 
-TimeData still_frame() {
-  TimeData data;
+FunctionSchedule still_frame() {
+  FunctionSchedule data;
   data.frame = [](double) { return HubFrameMotion{}; };
   data.load_factor = [](double) { return 0.0; };
   return data;
@@ -82,7 +83,7 @@ TEST(Energy, TumblingFreeBeam) {
   const auto rotor = build_rotor_model(spec);
   const Model& model = rotor->model;
   const State start = tumbling_start(model, beam.length);
-  const TimeData data = still_frame();
+  const FunctionSchedule data = still_frame();
   for (double rho : {1.0, 0.8, 0.5}) {
     State state = start;
     GeneralizedAlphaOptions opt;
@@ -143,7 +144,7 @@ std::array<double, 2> small_vibration(const Model& model, double length, double 
       n.w = amplitude * Vec3(std::cos(M_PI * s), 0.0, 0.0) / length;
     }
   }
-  const TimeData data = still_frame();
+  const FunctionSchedule data = still_frame();
   GeneralizedAlphaOptions opt;
   opt.rho_inf = rho;
   opt.tolerance = 1e-12;
@@ -209,7 +210,7 @@ TEST(Energy, FiniteVolumeBendingStiffnessIsNotSymmetric) {
     for (const auto& e : rotor->model.elements())
       if (e->node_count() == 3) element = e.get();
     ASSERT_NE(element, nullptr);
-    const State s = rotor->model.reference_state();
+    const State s = operating_state(*rotor, rotor->case_point);
     Eigen::VectorXd r = Eigen::VectorXd::Zero(18);
     Eigen::MatrixXd K = Eigen::MatrixXd::Zero(18, 18);
     Eigen::Ref<Eigen::MatrixXd> K_ref(K);

@@ -21,6 +21,7 @@
 #include "analysis/run_case.hpp"
 #include "ground_resonance_reference.hpp"
 #include "io/case_reader.hpp"
+#include "rotor/operating_point.hpp"
 #include "rotor/rotor_model.hpp"
 #include "structure/hinged_rigid_blade.hpp"
 #include "test_support.hpp"
@@ -63,7 +64,7 @@ struct GroundResonanceRotor {
 
   // All roots of M s^2 + G s + K about the rest state at Omega (dense: 6 dofs).
   std::vector<std::complex<double>> roots(double omega) const {
-    State s = rotor.model.reference_state();
+    State s = operating_state(rotor, rotor.case_point);
     s.frame = hub_motion(rotor, omega);
     Assembler assembler(rotor.model);
     const LinearizedSystem sys = linearize(assembler, s);
@@ -160,7 +161,7 @@ TEST(GroundResonance, CouplingJacobiansMatchFiniteDifferences) {
   gr::Params p = issue_rotor(true);
   p.lag_spring = 2e4;
   const GroundResonanceRotor r(p);
-  State s = r.rotor.model.reference_state();
+  State s = operating_state(r.rotor, r.rotor.case_point);
   const double q[6][3] = {{0.01, -0.02, 0.3}, {-0.015, 0.01, -0.2}, {0.2, -0.4, 1.1},
                           {-0.1, 0.3, -0.7},  {0.05, 0.2, 0.4},     {-0.25, -0.1, 0.9}};
   for (size_t i = 0; i < s.scalars.size(); ++i)

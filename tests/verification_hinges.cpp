@@ -171,7 +171,7 @@ TEST(PitchBearing, PrescribedPitchFollowsTheSwashplateInAMarch) {
   ASSERT_TRUE(s.status.converged) << s.status.message;
   GeneralizedAlphaOptions opt;
   GeneralizedAlpha integrator(s.rotor->model, opt);
-  TimeData data;
+  FunctionSchedule data;
   const RotorModel& rotor = *s.rotor;
   data.frame = [&rotor](double t) { return hub_motion(rotor, kOmega, kOmega * t); };
   data.load_factor = [](double) { return 1.0; };
@@ -214,7 +214,7 @@ TEST(ArticulatedBlade, FreeFlapVibrationInAMarchHasTheEigenFrequency) {
   GeneralizedAlphaOptions opt;
   opt.rho_inf = 1.0;
   GeneralizedAlpha integrator(model, opt);
-  TimeData data;
+  FunctionSchedule data;
   const RotorModel& rotor = *s.rotor;
   data.frame = [&rotor](double) { return hub_motion(rotor, kOmega); };
   data.load_factor = [](double) { return 0.0; };

@@ -25,6 +25,7 @@
 #include "ground_resonance_reference.hpp"
 #include "io/case_reader.hpp"
 #include "io/input_error.hpp"
+#include "rotor/operating_point.hpp"
 #include "rotor/rotor_model.hpp"
 #include "test_support.hpp"
 
@@ -76,7 +77,7 @@ TEST(Multiblade, HammondEveryRootMatchesTheReference) {
     double worst = 0.0;
     for (double omega = 0.0; omega <= 40.0 + 1e-9; omega += 2.0) {
       const std::vector<Mode> modes =
-          multiblade_modes(*rotor, assembler, rotor->model.reference_state(), omega, spec.eigen);
+          multiblade_modes(*rotor, assembler, operating_state(*rotor, rotor->case_point), omega, spec.eigen);
       ASSERT_GE(modes.size(), 6u);
       const std::vector<std::complex<double>> ours = roots(modes);
       for (const std::complex<double>& s : gr::eigenvalues(p, omega)) {
@@ -154,12 +155,12 @@ TEST(Multiblade, TwoRoutesOneAnswer) {
   const std::unique_ptr<RotorModel> b = build_rotor_model(fixed);
   Assembler assembler_a(a->model), assembler_b(b->model);
   for (double omega : {5.0, 13.0, 18.0, 22.67, 30.0}) {
-    State sa = a->model.reference_state();
+    State sa = operating_state(*a, a->case_point);
     sa.frame = hub_motion(*a, omega);
     const std::vector<Mode> ma =
         eigen_modes(*a, sa, linearize(assembler_a, sa), rotating.eigen);
     const std::vector<Mode> mb =
-        multiblade_modes(*b, assembler_b, b->model.reference_state(), omega, fixed.eigen);
+        multiblade_modes(*b, assembler_b, operating_state(*b, b->case_point), omega, fixed.eigen);
     const Mode *wa = nullptr, *wb = nullptr;
     unstable(ma, &wa);
     unstable(mb, &wb);
@@ -217,14 +218,14 @@ TEST(Multiblade, DissimilarBladesAreRefused) {
   const std::unique_ptr<RotorModel> rotor = build_rotor_model(spec);
   Assembler assembler(rotor->model);
   EXPECT_THROW(
-      multiblade_modes(*rotor, assembler, rotor->model.reference_state(), 20.0, spec.eigen),
+      multiblade_modes(*rotor, assembler, operating_state(*rotor, rotor->case_point), 20.0, spec.eigen),
       std::runtime_error);
   // Identical blades pass the same check.
   spec.rotor.blade_changes.clear();
   const std::unique_ptr<RotorModel> same = build_rotor_model(spec);
   Assembler assembler_same(same->model);
   EXPECT_NO_THROW(
-      multiblade_modes(*same, assembler_same, same->model.reference_state(), 20.0, spec.eigen));
+      multiblade_modes(*same, assembler_same, operating_state(*same, same->case_point), 20.0, spec.eigen));
 }
 
 // The transform itself: T(psi) z reproduces each blade's coordinate, and the derivatives
@@ -261,7 +262,7 @@ TEST(Multiblade, FixedFrameHubJacobiansMatchFiniteDifferences) {
   CaseSpec spec = read_case("cases/hammond1974_ground_resonance.yaml");
   spec.rotor.rigid_blade.spring = 3e4;
   const std::unique_ptr<RotorModel> rotor = build_rotor_model(spec);
-  State s = rotor->model.reference_state();
+  State s = operating_state(*rotor, rotor->case_point);
   const double q[6][3] = {{0.01, -0.02, 0.3}, {-0.015, 0.01, -0.2}, {0.2, -0.4, 1.1},
                           {-0.1, 0.3, -0.7},  {0.05, 0.2, 0.4},     {-0.25, -0.1, 0.9}};
   for (size_t i = 0; i < s.scalars.size(); ++i)

@@ -76,7 +76,7 @@ TEST(PittPeters, StepInCollectiveRelaxesWithTheApparentMassTimeConstants) {
   state.scalars[1].q = 0.05 * v0;
   state.scalars[2].q = -0.03 * v0;
   for (auto& q : state.scalars) q.v = 0.0;
-  TimeData data;
+  FunctionSchedule data;
   data.frame = [&rotor, &h](double t) { return hub_motion(rotor, h.omega, h.omega * t); };
   data.load_factor = [](double) { return 1.0; };
   GeneralizedAlphaOptions opt;

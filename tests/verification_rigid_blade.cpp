@@ -12,6 +12,7 @@
 
 #include "analysis/eigen_analysis.hpp"
 #include "io/reference_table.hpp"
+#include "rotor/operating_point.hpp"
 #include "rotor/rotor_model.hpp"
 #include "solve/generalized_alpha.hpp"
 #include "structure/hinged_rigid_blade.hpp"
@@ -44,7 +45,7 @@ struct RigidRotor {
   }
   // Eigen analysis about beta = 0 at Omega: the |s| / Omega of the first mode.
   double frequency_per_rev() const {
-    State s = rotor.model.reference_state();
+    State s = operating_state(rotor, rotor.case_point);
     s.frame = hub_motion(rotor, kOmega);
     Assembler assembler(rotor.model);
     EigenSpec e;
@@ -83,7 +84,7 @@ TEST(RigidBlade, JacobianMatchesFiniteDifferences) {
   for (HingedRigidBlade::Hinge hinge :
        {HingedRigidBlade::Hinge::flap, HingedRigidBlade::Hinge::lag}) {
     const RigidRotor r(0.07, hinge, 1234.0, 56.0);
-    State s = r.rotor.model.reference_state();
+    State s = operating_state(r.rotor, r.rotor.case_point);
     s.scalars[0] = ScalarState{0.31, -0.7, 2.1};
     s.frame.omega = Vec3(0.2, -0.1, 9.0);
     s.frame.omega_dot = Vec3(0.05, 0.3, -1.2);
@@ -102,9 +103,9 @@ TEST(RigidBlade, JacobianMatchesFiniteDifferences) {
 TEST(RigidBlade, FreeFlapOscillationMarchesAtTheEigenFrequency) {
   const RigidRotor r(0.05, HingedRigidBlade::Hinge::flap);
   const double nu = r.frequency_per_rev(), period = 2.0 * M_PI / (nu * kOmega);
-  State s = r.rotor.model.reference_state();
+  State s = operating_state(r.rotor, r.rotor.case_point);
   s.scalars[0].v = 0.01;  // a small flap rate
-  TimeData data;
+  FunctionSchedule data;
   data.frame = [&r](double t) { return hub_motion(r.rotor, kOmega, kOmega * t); };
   data.load_factor = [](double) { return 1.0; };
   GeneralizedAlphaOptions opt;

@@ -24,6 +24,7 @@
 #include "hover_cases.hpp"
 #include "io/case_reader.hpp"
 #include "io/reference_table.hpp"
+#include "rotor/operating_point.hpp"
 #include "rotor/rotor_model.hpp"
 #include "test_support.hpp"
 
@@ -100,7 +101,7 @@ TEST(RigidBladeAero, JacobianMatchesFiniteDifferences) {
     spec.aero.forward_velocity = 25.0;
     spec.aero.shaft_tilt = 0.05;
     const std::unique_ptr<RotorModel> rotor = build_rotor_model(spec);
-    State s = rotor->model.reference_state();
+    State s = operating_state(*rotor, rotor->case_point);
     for (size_t i = 0; i < s.scalars.size(); ++i)
       s.scalars[i] = ScalarState{0.05 - 0.03 * static_cast<double>(i), 0.4 - 0.2 * i, 0.0};
     s.scalars[static_cast<size_t>(rotor->inflow_state)].q = 6.0;

@@ -21,6 +21,7 @@
 #include "analysis/run_case.hpp"
 #include "analysis/time_march.hpp"
 #include "io/case_reader.hpp"
+#include "rotor/operating_point.hpp"
 #include "rotor/rotor_model.hpp"
 #include "solve/generalized_alpha.hpp"
 #include "structure/hinged_rigid_blade.hpp"
@@ -85,12 +86,12 @@ int scalar_index(const RotorModel& rotor, const std::string& label) {
 // state on one mode: q = Re(eps q_mode), q' = Re(eps s q_mode), recording coordinate watch.
 History march_mode(const RotorModel& rotor, double omega, const Eigen::VectorXcd& q_mode,
                    const Eigen::VectorXcd& v_mode, double t_end, double dt, int watch) {
-  State s = rotor.model.reference_state();
+  State s = operating_state(rotor, rotor.case_point);
   for (size_t i = 0; i < s.scalars.size(); ++i) {
     s.scalars[i].q = 1e-6 * q_mode[static_cast<Eigen::Index>(i)].real();
     s.scalars[i].v = 1e-6 * v_mode[static_cast<Eigen::Index>(i)].real();
   }
-  TimeData data;
+  FunctionSchedule data;
   data.frame = [&rotor, omega](double t) { return hub_motion(rotor, omega, omega * t); };
   data.load_factor = [](double) { return 1.0; };
   s.frame = data.frame(0.0);
@@ -123,7 +124,7 @@ TEST(RigidMarch, HammondGrowthMatchesTheMultibladeRoot) {
   EigenSpec eigen = spec.eigen;
   eigen.modes = 12;
   const std::vector<Mode> modes =
-      multiblade_modes(*rotor, assembler, rotor->model.reference_state(), omega, eigen);
+      multiblade_modes(*rotor, assembler, operating_state(*rotor, rotor->case_point), omega, eigen);
   const Mode* worst = nullptr;
   ASSERT_TRUE(unstable(modes, &worst));
   Eigen::MatrixXd T, T1, T2;
@@ -146,7 +147,7 @@ TEST(RigidMarch, IsotropicDecayMatchesTheRotatingFrameRoot) {
   const double omega = 30.0;
   const std::unique_ptr<RotorModel> rotor = build_rotor_model(spec);
   Assembler assembler(rotor->model);
-  State s = rotor->model.reference_state();
+  State s = operating_state(*rotor, rotor->case_point);
   s.frame = hub_motion(*rotor, omega);
   EigenSpec eigen = spec.eigen;
   eigen.modes = 12;
@@ -189,7 +190,7 @@ TEST(RigidMarch, ReliefValveDamperSmallDecaysLargeGrows) {
   EXPECT_GT(rl, 0.01);   // grows
   // The small one decays at the rate of the linear law's eigen analysis.
   Assembler assembler(rotor->model);
-  State s = rotor->model.reference_state();
+  State s = operating_state(*rotor, rotor->case_point);
   s.frame = hub_motion(*rotor, 18.0);
   EigenSpec eigen = spec.eigen;
   eigen.modes = 12;
@@ -202,7 +203,7 @@ TEST(RigidMarch, PiecewiseDamperJacobianOnBothSidesOfTheKnee) {
   const CaseSpec spec = relief_valve_rotor();
   const std::unique_ptr<RotorModel> rotor = build_rotor_model(spec);
   for (double rate : {0.005, -0.012, 0.05, -0.3}) {  // below and above the knee
-    State s = rotor->model.reference_state();
+    State s = operating_state(*rotor, rotor->case_point);
     for (size_t i = 0; i < s.scalars.size(); ++i)
       s.scalars[i] = ScalarState{0.01 * static_cast<double>(i), rate, 0.2};
     s.frame = hub_motion(*rotor, 18.0);

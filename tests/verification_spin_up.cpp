@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "rotor/operating_point.hpp"
 #include "analysis/time_march.hpp"
 #include "beam_cases.hpp"
 #include "io/case_reader.hpp"
@@ -79,7 +80,7 @@ TEST(SpinUp, WithoutGeometricStiffeningTheBladeDiverges) {
   // softening without the stiffening of the tension, omega_lag^2 ~ omega_0^2 - Omega^2 < 0.
   auto rotor = build_rotor_model(spec);
   Assembler assembler(rotor->model);
-  State free_state = rotor->model.reference_state();
+  State free_state = operating_state(*rotor, rotor->case_point);
   free_state.frame = hub_motion(*rotor, omega);
   EigenSpec e;
   e.modes = 6;

@@ -56,7 +56,7 @@ TEST(GeneralizedAlpha, SmallFreeVibrationMatchesEigenFrequency) {
   GeneralizedAlphaOptions opt;
   opt.rho_inf = 1.0;
   GeneralizedAlpha integrator(model, opt);
-  const TimeData data = test::constant_speed(*s.rotor, omega);
+  const FunctionSchedule data = test::constant_speed(*s.rotor, omega);
   ASSERT_TRUE(integrator.initialize(state, data));
   const double period = 2.0 * M_PI / flap->frequency;
   const double h = period / 400.0;
@@ -92,7 +92,8 @@ TEST(GeneralizedAlpha, SecondOrderInDisplacementForNonlinearFreeVibration) {
   // Reference: SUNDIALS IDA (variable order and step) at tight tolerances.
   Eigen::VectorXd reference(16);
   {
-    IdaIntegrator ida(model, test::constant_speed(*s.rotor, omega), 1e-11, 1e-12);
+    const FunctionSchedule inputs = test::constant_speed(*s.rotor, omega);
+    IdaIntegrator ida(model, inputs, 1e-11, 1e-12);
     ASSERT_TRUE(ida.initialize(start)) << ida.message();
     State out = start;
     for (int k = 0; k < 16; ++k) {
@@ -115,7 +116,7 @@ TEST(GeneralizedAlpha, SecondOrderInDisplacementForNonlinearFreeVibration) {
       opt.rho_inf = rho;
       opt.tolerance = 1e-13;
       GeneralizedAlpha integrator(model, opt);
-      const TimeData data = test::constant_speed(*s.rotor, omega);
+      const FunctionSchedule data = test::constant_speed(*s.rotor, omega);
       EXPECT_TRUE(integrator.initialize(state, data));
       const int per_sample = static_cast<int>(std::lround(0.04 / h));
       Eigen::VectorXd z(16);

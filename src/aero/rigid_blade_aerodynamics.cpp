@@ -18,8 +18,7 @@ struct StationForce {
 }  // namespace
 
 RigidBladeAerodynamics::RigidBladeAerodynamics(std::string label, int coordinate, double azimuth,
-                                               Hinge hinge, double hinge_offset, double collective,
-                                               double cyclic_cos, double cyclic_sin,
+                                               Hinge hinge, double hinge_offset,
                                                std::vector<RigidBladeStation> stations,
                                                std::shared_ptr<const RotorAeroEnvironment> environment,
                                                int inflow_state)
@@ -29,9 +28,6 @@ RigidBladeAerodynamics::RigidBladeAerodynamics(std::string label, int coordinate
       hinge_(hinge),
       azimuth_(azimuth),
       e_(hinge_offset),
-      theta0_(collective),
-      theta1c_(cyclic_cos),
-      theta1s_(cyclic_sin),
       stations_(std::move(stations)),
       env_(std::move(environment)) {
   r_hat_ = Vec3(std::cos(azimuth), std::sin(azimuth), 0.0);
@@ -39,13 +35,10 @@ RigidBladeAerodynamics::RigidBladeAerodynamics(std::string label, int coordinate
 }
 
 double RigidBladeAerodynamics::pitch(const State& state) const {
-  const double psi = state.frame.azimuth + azimuth_;
-  return theta0_ + theta1c_ * std::cos(psi) + theta1s_ * std::sin(psi);
+  return state.controls.pitch(state.frame.azimuth + azimuth_);
 }
 
-void RigidBladeAerodynamics::add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
-                                 Eigen::Ref<Eigen::MatrixXd>* J,
-                                 const JacobianCoefficients& c) const {
+RigidBladeAerodynamics::Sums RigidBladeAerodynamics::evaluate(const State& state) const {
   const ScalarState& q = state.scalars[static_cast<size_t>(coordinate_)];
   const double v0 = inflow_state_ >= 0 ? state.scalars[static_cast<size_t>(inflow_state_)].q : 0.0;
   const HubFrameMotion& fr = state.frame;
@@ -70,8 +63,7 @@ void RigidBladeAerodynamics::add(const State& state, Eigen::Ref<Eigen::VectorXd>
   const Vec3 m = -st_ * t + ct * n, dm = -st_ * dt + ct * dn;
   const double rho = env_->density, a_sound = env_->speed_of_sound;
 
-  double Q = 0.0, dQ_beta = 0.0, dQ_rate = 0.0, dQ_inflow = 0.0;
-  double T = 0.0, dT_beta = 0.0, dT_rate = 0.0, dT_inflow = 0.0;
+  Sums sum;
   for (const RigidBladeStation& st : stations_) {
     const double s = st.s;
     const Vec3 p = e_ * r_hat_ + s * u;
@@ -108,16 +100,29 @@ void RigidBladeAerodynamics::add(const State& state, Eigen::Ref<Eigen::VectorXd>
     sf.d_beta = chain(dw_beta, dch.dot(w), dm.dot(w)) + f2 * dch + f3 * dm;
     sf.d_rate = chain(dw_rate, 0.0, 0.0);
     sf.d_inflow = chain(dw_inflow, 0.0, 0.0);
+    // The pitch turns the section axes: d ch / d theta = m, d m / d theta = -ch.
+    const Vec3 d_pitch = chain(Vec3::Zero(), u3, -u2) + f2 * m - f3 * ch;
     const double ws = st.weight * s;
-    Q += ws * du.dot(sf.f);
-    dQ_beta += ws * (ddu.dot(sf.f) + du.dot(sf.d_beta));
-    dQ_rate += ws * du.dot(sf.d_rate);
-    dQ_inflow += ws * du.dot(sf.d_inflow);
-    T += st.weight * z.dot(sf.f);
-    dT_beta += st.weight * z.dot(sf.d_beta);
-    dT_rate += st.weight * z.dot(sf.d_rate);
-    dT_inflow += st.weight * z.dot(sf.d_inflow);
+    sum.Q += ws * du.dot(sf.f);
+    sum.dQ_beta += ws * (ddu.dot(sf.f) + du.dot(sf.d_beta));
+    sum.dQ_rate += ws * du.dot(sf.d_rate);
+    sum.dQ_inflow += ws * du.dot(sf.d_inflow);
+    sum.dQ_pitch += ws * du.dot(d_pitch);
+    sum.T += st.weight * z.dot(sf.f);
+    sum.dT_beta += st.weight * z.dot(sf.d_beta);
+    sum.dT_rate += st.weight * z.dot(sf.d_rate);
+    sum.dT_inflow += st.weight * z.dot(sf.d_inflow);
+    sum.dT_pitch += st.weight * z.dot(d_pitch);
   }
+  return sum;
+}
+
+void RigidBladeAerodynamics::add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
+                                 Eigen::Ref<Eigen::MatrixXd>* J,
+                                 const JacobianCoefficients& c) const {
+  const Sums sum = evaluate(state);
+  const double Q = sum.Q, dQ_beta = sum.dQ_beta, dQ_rate = sum.dQ_rate, dQ_inflow = sum.dQ_inflow;
+  const double T = sum.T, dT_beta = sum.dT_beta, dT_rate = sum.dT_rate, dT_inflow = sum.dT_inflow;
   // Aerodynamic loads are applied loads: they scale with the load factor (continuation).
   const double lf = state.load_factor;
   r[0] -= lf * Q;
@@ -128,6 +133,13 @@ void RigidBladeAerodynamics::add(const State& state, Eigen::Ref<Eigen::VectorXd>
   (*J)(0, 1) -= lf * c.scalar_value() * dQ_inflow;
   (*J)(1, 0) -= lf * (c.stiffness * dT_beta + c.damping * dT_rate);
   (*J)(1, 1) -= lf * c.scalar_value() * dT_inflow;
+}
+
+void RigidBladeAerodynamics::add_pitch_derivative(const State& state, double scale,
+                                                  Eigen::Ref<Eigen::VectorXd> column) const {
+  const Sums sum = evaluate(state);
+  column[0] -= scale * state.load_factor * sum.dQ_pitch;
+  if (inflow_state_ >= 0) column[1] -= scale * state.load_factor * sum.dT_pitch;
 }
 
 void RigidBladeAerodynamics::loads(const State& state, double& thrust, double& torque) const {

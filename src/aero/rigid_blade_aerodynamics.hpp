@@ -7,7 +7,7 @@
 // p = e r_hat + s u, u = exp(beta a) r_hat, moving with V = Omega x p + s beta' u' (u' = a x u)
 // in the hub frame H. Its section frame: span u, lead t and normal n (flap hinge: t = z x
 // r_hat fixed, n = u x t; lag hinge: t = u', n = z), turned by the pitch theta about u,
-// theta = theta_0 + theta_1c cos(psi_b) + theta_1s sin(psi_b) (swashplate controls; psi_b
+// theta = theta_0 + theta_1c cos(psi_b) + theta_1s sin(psi_b) (the state's controls; psi_b
 // the blade's azimuth from downstream, frame azimuth plus its place in H):
 // chord c = cos(theta) t + sin(theta) n, normal m = -sin(theta) t + cos(theta) n. The air
 // relative to the section, w = A + i - V (freestream A, induced i = -v_0 z), gives
@@ -39,9 +39,7 @@ class RigidBladeAerodynamics final : public Element {
   enum class Hinge { flap, lag };
   // coordinate: model scalar of the hinge angle; inflow_state: v_0 (uniform inflow) or -1.
   RigidBladeAerodynamics(std::string label, int coordinate, double azimuth, Hinge hinge,
-                         double hinge_offset, double collective, double cyclic_cos,
-                         double cyclic_sin,
-                         std::vector<RigidBladeStation> stations,
+                         double hinge_offset, std::vector<RigidBladeStation> stations,
                          std::shared_ptr<const RotorAeroEnvironment> environment,
                          int inflow_state);
 
@@ -53,6 +51,12 @@ class RigidBladeAerodynamics final : public Element {
   void add(const State& state, Eigen::Ref<Eigen::VectorXd> r, Eigen::Ref<Eigen::MatrixXd>* J,
            const JacobianCoefficients& c) const override;
 
+  // d r / d theta (local rows) added times `scale`, theta the blade's pitch: the controls'
+  // columns of the residual (rotor/control_derivative.hpp), analytic.
+  void add_pitch_derivative(const State& state, double scale,
+                            Eigen::Ref<Eigen::VectorXd> column) const;
+  double azimuth() const { return azimuth_; }
+
   // Thrust (along the shaft) and the torque about it that the blade's air loads make [N, N m].
   void loads(const State& state, double& thrust, double& torque) const;
 
@@ -61,9 +65,15 @@ class RigidBladeAerodynamics final : public Element {
   int coordinate_, inflow_state_;
   Vec3 r_hat_, axis_;
   Hinge hinge_;
-  double azimuth_, e_, theta0_, theta1c_, theta1s_;
-  // The blade's pitch at the frame azimuth of `state`.
+  double azimuth_, e_;
+  // The blade's pitch at the frame azimuth of `state` (its controls).
   double pitch(const State& state) const;
+  // The generalized force Q and the thrust T with their derivatives.
+  struct Sums {
+    double Q = 0.0, dQ_beta = 0.0, dQ_rate = 0.0, dQ_inflow = 0.0, dQ_pitch = 0.0;
+    double T = 0.0, dT_beta = 0.0, dT_rate = 0.0, dT_inflow = 0.0, dT_pitch = 0.0;
+  };
+  Sums evaluate(const State& state) const;
   std::vector<RigidBladeStation> stations_;
   std::shared_ptr<const RotorAeroEnvironment> env_;
 };

@@ -6,6 +6,7 @@
 
 #include "aero/rotor_performance.hpp"
 #include "analysis/constraint_reduction.hpp"
+#include "rotor/operating_point.hpp"
 
 namespace colibri {
 
@@ -31,8 +32,11 @@ ContinuationStatus continue_equilibrium(const RotorModel& rotor, NewtonSolver& n
   // Force scale: the residual of the reference configuration under the target loads.
   double force_scale = 0.0;
   {
-    State probe = model.reference_state();
-    probe.frame = hub_motion(rotor, omega_to);
+    OperatingPoint op;
+    op.omega = omega_to;
+    op.controls = state.controls;
+    op.flight = state.flight;
+    State probe = operating_state(rotor, op);
     probe.load_factor = load_to;
     Eigen::VectorXd r(model.dof_count());
     newton.assembler().assemble(probe, JacobianCoefficients{0.0, 0.0, 0.0}, r, nullptr);
@@ -62,7 +66,7 @@ ContinuationStatus continue_equilibrium(const RotorModel& rotor, NewtonSolver& n
       return status;
     }
     const double t_next = std::min(1.0, t + dt);
-    state.frame = hub_motion(rotor, omega_from + t_next * (omega_to - omega_from));
+    state.frame = hub_motion(state.flight, omega_from + t_next * (omega_to - omega_from));
     state.load_factor = load_from + t_next * (load_to - load_from);
     saved.nodes = state.nodes;
     saved.scalars = state.scalars;
@@ -139,8 +143,10 @@ Equilibrium record_equilibrium(const RotorModel& rotor, const State& state, doub
     const BladeNodes& b = rotor.blades[0];
     const size_t tip = static_cast<size_t>(b.nodes.back());
     const size_t root = static_cast<size_t>(b.nodes.front());
-    const Mat3 Bt = b.root_frame.transpose();
-    eq.tip_deflection = Bt * (state.nodes[tip].x - rotor.model.nodes()[tip].x0);
+    const double theta0 = state.controls.theta0;
+    const Mat3 Bt = pitched_root_frame(b, theta0).transpose();
+    eq.tip_deflection =
+        Bt * (state.nodes[tip].x - pitched_reference(rotor, b, theta0, static_cast<int>(tip)));
     const Vec3 span = Bt * (state.nodes[tip].x - state.nodes[root].x);
     eq.coning = std::atan2(span.z(), span.x());
   }

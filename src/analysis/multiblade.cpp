@@ -190,11 +190,11 @@ std::vector<Mode> multiblade_modes(const RotorModel& rotor, Assembler& assembler
                                    const State& state, double omega, const EigenSpec& options) {
   const MultibladeCoordinates mbc = rigid_rotor_multiblade(rotor);
   State s = state;
-  s.frame = hub_motion(rotor, omega, 0.0);
+  s.frame = hub_motion(s.flight, omega, 0.0);
   const LinearizedSystem z = to_multiblade(mbc, linearize(assembler, s), omega, 0.0);
   // A second azimuth, away from the blades' symmetry angles.
   const double psi = 0.37 + M_PI / mbc.blades;
-  s.frame = hub_motion(rotor, omega, psi);
+  s.frame = hub_motion(s.flight, omega, psi);
   const LinearizedSystem z2 = to_multiblade(mbc, linearize(assembler, s), omega, psi);
   int row = -1;
   const double d = periodicity(z, z2, omega, row);

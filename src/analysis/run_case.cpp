@@ -12,6 +12,7 @@
 #include "analysis/multiblade.hpp"
 #include "analysis/sweep_ranks.hpp"
 #include "io/sweep_parameter.hpp"
+#include "rotor/operating_point.hpp"
 #include "rotor/rotor_model.hpp"
 
 namespace colibri {
@@ -110,39 +111,52 @@ double display_value(const CaseSpec& spec, double si) {
   return p ? si / p->to_si : si;
 }
 
-// One point of a collective or parameter sweep: the model with the value applied, its
-// equilibrium at spec.omega continued from rest, the modes about it. Throws PointFailure
-// when the equilibrium does not converge.
-SweepPoint independent_point(const CaseSpec& spec, double value, std::ostringstream& where) {
+// The parameter a collective or parameter sweep varies.
+const SweepParameter& swept_parameter(const CaseSpec& spec) {
+  return *find_sweep_parameter(spec.analysis == "collective_sweep" ? "rotor.collective_deg"
+                                                                   : spec.sweep_parameter);
+}
+
+// One point of a collective or parameter sweep: the value applied, the equilibrium at
+// spec.omega continued from rest, the modes about it. A parameter of the operating point
+// (controls, flight condition) is an input of the shared model `rotor`; any other changes
+// the model, which is then built for the point. Throws PointFailure when the equilibrium
+// does not converge.
+SweepPoint independent_point(const CaseSpec& spec, double value, const RotorModel& rotor,
+                             NewtonSolver& newton, std::ostringstream& where) {
+  const SweepParameter& parameter = swept_parameter(spec);
   CaseSpec point_spec = spec;
-  if (spec.analysis == "collective_sweep")
-    point_spec.rotor.collective = value;
-  else
-    find_sweep_parameter(spec.sweep_parameter)->apply(point_spec, value);
-  const std::unique_ptr<RotorModel> model = build_rotor_model(point_spec);
-  NewtonSolver newton(model->model);
-  State s = model->model.reference_state();
+  parameter.apply(point_spec, value);
+  std::unique_ptr<RotorModel> own;
+  std::unique_ptr<NewtonSolver> own_newton;
+  if (!parameter.operating_point) {
+    own = build_rotor_model(point_spec);
+    own_newton = std::make_unique<NewtonSolver>(own->model);
+  }
+  const RotorModel& model = own ? *own : rotor;
+  NewtonSolver& solver = own ? *own_newton : newton;
+  State s = operating_state(model, case_operating_point(point_spec));
   SweepPoint point;
   point.omega = spec.omega;
   point.collective = point_spec.rotor.collective;
   point.parameter = value;
   const ContinuationStatus status =
-      continue_equilibrium(*model, newton, s, 0.0, spec.omega, 0.0, 1.0, spec.equilibrium);
-  point.equilibrium = record_equilibrium(*model, s, spec.omega, status);
-  where << "equilibrium at " << (spec.analysis == "collective_sweep" ? "rotor.collective_deg"
-                                                                     : spec.sweep_parameter)
-        << " = " << display_value(spec, value);
+      continue_equilibrium(model, solver, s, 0.0, spec.omega, 0.0, 1.0, spec.equilibrium);
+  point.equilibrium = record_equilibrium(model, s, spec.omega, status);
+  where << "equilibrium at " << parameter.name << " = " << display_value(spec, value);
   if (!status.converged) {
     where << " did not converge: " << status.message;
     throw PointFailure(where.str());
   }
-  point.modes = stability_modes(point_spec, *model, newton, s, spec.omega);
+  point.modes = stability_modes(point_spec, model, solver, s, spec.omega);
   return point;
 }
 
 // Bisection of each change of stability of a parameter sweep between its points p and
 // p + 1, for the p this rank computed; each trial is an independent point.
-std::vector<StabilityBoundary> locate_parameter_boundaries(const CaseSpec& spec, int begin,
+std::vector<StabilityBoundary> locate_parameter_boundaries(const CaseSpec& spec,
+                                                           const RotorModel& rotor,
+                                                           NewtonSolver& newton, int begin,
                                                            int end,
                                                            const std::vector<SweepPoint>& points) {
   std::vector<StabilityBoundary> boundaries;
@@ -160,7 +174,7 @@ std::vector<StabilityBoundary> locate_parameter_boundaries(const CaseSpec& spec,
       std::ostringstream where;
       SweepPoint trial;
       try {
-        trial = independent_point(spec, mid, where);
+        trial = independent_point(spec, mid, rotor, newton, where);
       } catch (const PointFailure&) {
         break;  // keep the bracket found so far
       }
@@ -216,23 +230,20 @@ Results run_case(const CaseSpec& spec, const PointObserver& observer) {
   const int begin = std::min(count, first_chain * chain);
   const int end = std::min(count, end_chain * chain);
 
-  // A collective sweep builds each point's own model (the blade root frames turn) and
-  // starts it from rest.
-  std::unique_ptr<RotorModel> rotor;
-  std::unique_ptr<NewtonSolver> newton;
-  State state;
-  if (!independent) {
-    rotor = build_rotor_model(spec);
-    newton = std::make_unique<NewtonSolver>(rotor->model);
-    state = rotor->model.reference_state();
-  }
+  // One model for the case: a sweep over the operating point (speed, controls, flight
+  // condition) sets it as inputs; a parameter sweep over a model property builds each
+  // point's own model besides (independent_point). Built before the first point, so that
+  // bad input in what it reads (an airfoil table) is an input error, not a failed point.
+  const std::unique_ptr<RotorModel> rotor = build_rotor_model(spec);
+  const auto newton = std::make_unique<NewtonSolver>(rotor->model);
+  State state = operating_state(*rotor, rotor->case_point);
   std::vector<State> states;  // each point's equilibrium (starts of the bisections)
   RankSweep mine;
   int next_track = 0;
   double omega_prev = 0.0, load_prev = 0.0;
   for (int p = begin; p < end; ++p) {
-    if ((p - begin) % chain == 0 && rotor) {  // a chain starts from rest
-      state = rotor->model.reference_state();
+    if ((p - begin) % chain == 0 && !independent) {  // a chain starts from rest
+      state = operating_state(*rotor, rotor->case_point);
       omega_prev = 0.0;
       load_prev = 0.0;
     }
@@ -242,7 +253,7 @@ Results run_case(const CaseSpec& spec, const PointObserver& observer) {
       std::ostringstream where;
       if (independent) {
         const double value = values[static_cast<size_t>(p)];
-        point = independent_point(spec, value, where);
+        point = independent_point(spec, value, *rotor, *newton, where);
       } else {
         point.omega = omegas[static_cast<size_t>(p)];
         point.collective = spec.rotor.collective;
@@ -321,7 +332,8 @@ Results run_case(const CaseSpec& spec, const PointObserver& observer) {
     try {
       boundaries = spec.analysis == "fan_plot"
                        ? locate_boundaries(spec, *rotor, *newton, states, begin, results.points)
-                       : locate_parameter_boundaries(spec, begin, end, results.points);
+                       : locate_parameter_boundaries(spec, *rotor, *newton, begin, end,
+                                                     results.points);
     } catch (const std::exception& e) {
       error = std::string("locating the stability boundaries: ") + e.what();
     }

@@ -12,6 +12,7 @@
 #include "analysis/equilibrium.hpp"
 #include "analysis/rotor_speed.hpp"
 #include "math/rotation.hpp"
+#include "rotor/operating_point.hpp"
 #include "rotor/rotor_model.hpp"
 #include "solve/generalized_alpha.hpp"
 #include "structure/joint.hpp"
@@ -19,6 +20,26 @@
 namespace colibri {
 
 namespace {
+
+// The march's inputs: the rotor speed history, the case's controls and flight condition,
+// the loads on.
+class MarchSchedule final : public InputSchedule {
+ public:
+  MarchSchedule(const RotorModel& rotor, const RotorSpeed& speed, const OperatingPoint& op)
+      : rotor_(rotor), speed_(speed), op_(op) {}
+  void set(double t, State& state) const override {
+    state.frame = hub_motion(op_.flight, speed_.omega(t), speed_.azimuth(t));
+    state.frame.omega_dot = speed_.omega_dot(t) * Vec3::UnitZ();
+    state.flight = op_.flight;
+    state.load_factor = 1.0;
+    set_controls(rotor_, op_.controls, state);
+  }
+
+ private:
+  const RotorModel& rotor_;
+  const RotorSpeed& speed_;
+  OperatingPoint op_;
+};
 
 // Root loads: the residual at a blade's (clamped) root node is the load its support exerts
 // on the blade (r = inertia - internal - applied = support load; on hinges, the root hinge's
@@ -54,7 +75,7 @@ class RootLoads {
       el.add(state, r, nullptr, JacobianCoefficients{});
       load += r.segment<6>(6 * a);
     }
-    const Mat3 Bt = rotor_.blades[blade].root_frame.transpose();
+    const Mat3 Bt = pitched_root_frame(rotor_.blades[blade], state.controls.theta0).transpose();
     load.head<3>() = Bt * load.head<3>();
     load.tail<3>() = Bt * load.tail<3>();
     return load;
@@ -113,10 +134,11 @@ void fill_record(const RotorModel& rotor, const State& state, const RotorSpeed& 
     return;
   }
   for (size_t b = 0; b < nb; ++b) {
-    const int tip = rotor.blades[b].nodes.back();
-    const Vec3 d =
-        rotor.blades[b].root_frame.transpose() * (state.nodes[static_cast<size_t>(tip)].x -
-                                                  rotor.model.nodes()[static_cast<size_t>(tip)].x0);
+    const BladeNodes& bn = rotor.blades[b];
+    const int tip = bn.nodes.back();
+    const double theta0 = state.controls.theta0;
+    const Vec3 d = pitched_root_frame(bn, theta0).transpose() *
+                   (state.nodes[static_cast<size_t>(tip)].x - pitched_reference(rotor, bn, theta0, tip));
     rec.tip_deflection.row(static_cast<Eigen::Index>(b)) = d.transpose();
     rec.root_loads.row(static_cast<Eigen::Index>(b)) = root_loads(state, b).transpose();
   }
@@ -150,17 +172,11 @@ MarchSummary run_march(const CaseSpec& spec, const MarchStart& on_start,
     for (const Joint* j : bn.hinges) summary.coordinate_labels.push_back(j->label() + ".angle");
   if (on_start) on_start(summary.blade_nodes, summary.coordinate_labels);
   const RotorSpeed speed(spec.speed);
-  const Vec3 axis = rotor->shaft_axis;
-  TimeData data;
-  const RotorModel& rotor_ref = *rotor;
-  data.frame = [&speed, axis, &rotor_ref](double t) {
-    HubFrameMotion m = hub_motion(rotor_ref, speed.omega(t), speed.azimuth(t));
-    m.omega_dot = speed.omega_dot(t) * axis;
-    return m;
-  };
-  data.load_factor = [](double) { return 1.0; };
+  OperatingPoint op = rotor->case_point;
+  op.omega = speed.omega(0.0);
+  const MarchSchedule data(*rotor, speed, op);
 
-  State state = rotor->model.reference_state();
+  State state = operating_state(*rotor, op);
   state.time = 0.0;
   if (spec.march.start == "equilibrium") {
     NewtonSolver newton(rotor->model);

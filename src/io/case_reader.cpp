@@ -1338,12 +1338,38 @@ CaseSpec read_case(const std::string& path) {
   if (m.has("equilibrium")) c.equilibrium = read_equilibrium(m.at("equilibrium"));
   if (m.has("eigen")) c.eigen = read_eigen(m.at("eigen"));
   resolve_stability_frame(m, c);
+  // Hinged elastic blades with no pitch bearing have their collective built in.
+  const bool built_in_pitch = !c.rotor.rigid_blade.enabled && !c.rotor.blade.hinges.empty() &&
+                              !c.rotor.blade.has_pitch_hinge();
+  const bool collective_varies =
+      c.analysis == "collective_sweep" ||
+      (c.analysis == "parameter_sweep" && c.sweep_parameter == "rotor.collective_deg");
+  if (built_in_pitch && collective_varies)
+    MapReader(m.at("rotor"), kRotorKeys)
+        .at("blade")
+        .fail("a collective sweep needs a pitch bearing on blades with hinges (without one the "
+              "collective is built into the blade outboard of its hinges); expected a blade "
+              "hinge of type pitch (control: prescribed for rigid controls)");
   if (c.analysis == "parameter_sweep") {
     const SweepParameter& p = *find_sweep_parameter(c.sweep_parameter);
     if (!p.applies(c))
       MapReader(m.at("sweep"), kParameterSweepKeys)
           .at("parameter")
           .fail("found parameter " + p.name + "; it needs " + p.needs + " in the case");
+    // Every point's modes need a time-invariant rotor: no edgewise freestream at any value.
+    for (const double v : c.sweep_values) {
+      CaseSpec point = c;
+      p.apply(point, v);
+      if (point.aero.forward_velocity * std::cos(point.aero.shaft_tilt) > 1e-9)
+        MapReader(m.at("sweep"), kParameterSweepKeys)
+            .at("parameter")
+            .fail("found parameter " + p.name + " reaching edgewise flight (forward velocity " +
+                  format(point.aero.forward_velocity) + " m/s at shaft tilt " +
+                  format(point.aero.shaft_tilt / kDegree) +
+                  " deg): its modes are periodic and a frozen azimuth would give wrong numbers; "
+                  "Floquet analysis is not there yet; expected values with no edgewise component "
+                  "(shaft_tilt_deg 90 or -90, or forward_velocity 0)");
+    }
   }
   if (m.has("output")) c.output = MapReader(m.at("output"), kOutputKeys).text("file", "");
   return c;

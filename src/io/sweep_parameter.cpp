@@ -12,14 +12,25 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 bool rigid(const CaseSpec& c) { return c.rotor.rigid_blade.enabled; }
 bool hub(const CaseSpec& c) { return c.rotor.hub.enabled; }
 bool any(const CaseSpec&) { return true; }
+bool aero(const CaseSpec& c) { return c.aero.enabled; }
 
 }  // namespace
 
 const std::vector<SweepParameter>& sweep_parameters() {
   static const std::vector<SweepParameter> list = {
       {"rotor.collective_deg", "deg", M_PI / 180.0, -90.0, 90.0, false,
-       "blade root pitch (rigid blades: of the aerodynamic sections)", "", any,
-       [](CaseSpec& c, double v) { c.rotor.collective = v; }},
+       "collective pitch theta_0 (through the pitch bearing, or at the blade root)", "", any,
+       [](CaseSpec& c, double v) { c.rotor.collective = v; }, true},
+      {"aerodynamics.flight.climb_velocity", "m/s", 1.0, -kInf, kInf, false,
+       "climb velocity along the shaft", "an aerodynamics section", aero,
+       [](CaseSpec& c, double v) { c.aero.climb_velocity = v; }, true},
+      {"aerodynamics.flight.forward_velocity", "m/s", 1.0, 0.0, kInf, false,
+       "flight speed (in the shaft plane, less the shaft tilt; edgewise flight needs a march: "
+       "its modes are periodic)", "an aerodynamics section", aero,
+       [](CaseSpec& c, double v) { c.aero.forward_velocity = v; }, true},
+      {"aerodynamics.flight.shaft_tilt_deg", "deg", M_PI / 180.0, -90.0, 90.0, false,
+       "forward tilt of the shaft into the flight velocity", "an aerodynamics section", aero,
+       [](CaseSpec& c, double v) { c.aero.shaft_tilt = v; }, true},
       {"rotor.rigid_blade.damper", "N m s/rad", 1.0, 0.0, kInf, false,
        "hinge (lag) damper of every blade", "a rigid_blade rotor", rigid,
        [](CaseSpec& c, double v) { c.rotor.rigid_blade.damper = v; }},

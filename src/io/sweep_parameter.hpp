@@ -20,6 +20,9 @@ struct SweepParameter {
   std::string needs;                          // what the case must have ("" = anything)
   bool (*applies)(const CaseSpec&) = nullptr;  // whether the case has it
   void (*apply)(CaseSpec&, double si) = nullptr;
+  // An input of the operating point (controls, flight condition): one built model serves
+  // every value. Otherwise the value changes the model, which is built for each point.
+  bool operating_point = false;
 };
 
 const std::vector<SweepParameter>& sweep_parameters();

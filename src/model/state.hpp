@@ -41,10 +41,35 @@ struct ScalarState {
   double a = 0.0;  // second-order coordinates only
 };
 
+// The swashplate controls [rad]: blade k at azimuth psi_k (frame azimuth plus its place in
+// H) is pitched to theta_0 + theta_1c cos(psi_k) + theta_1s sin(psi_k) about its pitch
+// bearing (or its root, for a blade with none). Inputs of the state, never constants of the
+// model: a trim iterates on them, a collective sweep changes them on one model.
+struct Controls {
+  double theta0 = 0.0;   // collective
+  double theta1c = 0.0;  // lateral cyclic (cosine)
+  double theta1s = 0.0;  // longitudinal cyclic (sine)
+  double pitch(double psi) const;  // model/state.cpp
+};
+
+// The flight condition, in the non-rotating shaft frame F (x downstream, z up the shaft):
+// the air moves past the hub at (V cos(alpha_s), 0, -V sin(alpha_s) - V_climb) [m/s].
+// The hub frame's air velocity (HubFrameMotion::air_velocity) follows from it at an azimuth.
+struct FlightCondition {
+  double forward_velocity = 0.0;  // V [m/s]
+  double shaft_tilt = 0.0;        // alpha_s [rad], positive forward (disc tilted into the flow)
+  double climb_velocity = 0.0;    // [m/s]
+  Vec3 air_velocity_F() const;    // model/state.cpp
+};
+
 struct State {
   double time = 0.0;
   double load_factor = 1.0;  // scales applied loads (load continuation)
   HubFrameMotion frame;
+  // Inputs an analysis sets (with the frame and the load factor): elements read the controls;
+  // the frame's air velocity is made from the flight condition.
+  Controls controls;
+  FlightCondition flight;
   std::vector<NodeState> nodes;
   std::vector<ScalarState> scalars;
 };

@@ -3,12 +3,14 @@
 #include <gsl/gsl_integration.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <string>
 
 #include "aero/inflow.hpp"
 #include "io/input_error.hpp"
 #include "math/rotation.hpp"
+#include "rotor/operating_point.hpp"
 #include "structure/finite_volume_beam.hpp"
 #include "structure/hinged_rigid_blade.hpp"
 #include "structure/hub_node.hpp"
@@ -104,8 +106,6 @@ class AeroBuilder {
       }
       tables_.push_back(table.get());
     }
-    rotor.air_velocity_F = Vec3(a_.forward_velocity * std::cos(a_.shaft_tilt), 0.0,
-                                -a_.forward_velocity * std::sin(a_.shaft_tilt) - a_.climb_velocity);
     if (env->inflow == InflowModel::uniform || env->inflow == InflowModel::linear ||
         env->inflow == InflowModel::pitt_peters) {
       // Starting guess: hover momentum and blade-element theory with a = 2 pi at 0.75 R
@@ -119,6 +119,10 @@ class AeroBuilder {
       const double theta =
           std::max(0.0, spec.rotor.collective + sections.at(0.75 * spec.rotor.blade.length).twist);
       const double sa = sigma * 2.0 * M_PI;
+      rotor.inflow_guess.omega = omega;
+      rotor.inflow_guess.solidity_slope = sa;
+      rotor.inflow_guess.tip_radius = R;
+      rotor.inflow_guess.twist_75 = sections.at(0.75 * spec.rotor.blade.length).twist;
       const double lambda = sa / 16.0 * (std::sqrt(1.0 + 32.0 * theta / (3.0 * sa)) - 1.0);
       Scalar s;
       s.label = "rotor.inflow";
@@ -226,8 +230,6 @@ void add_rigid_blade_aerodynamics(const CaseSpec& spec, RotorModel& rotor) {
   env->tip_radius = rb.hinge_offset + rb.length;
   env->inflow = a.inflow == "none" ? InflowModel::none : InflowModel::uniform;
   rotor.aero = env;
-  rotor.air_velocity_F = Vec3(a.forward_velocity * std::cos(a.shaft_tilt), 0.0,
-                              -a.forward_velocity * std::sin(a.shaft_tilt) - a.climb_velocity);
   std::vector<const AirfoilTable*> tables;
   std::vector<std::string> files;
   for (const AeroSectionSpec& sec : a.sections) {
@@ -268,6 +270,9 @@ void add_rigid_blade_aerodynamics(const CaseSpec& spec, RotorModel& rotor) {
     for (const AeroSectionSpec& sec : a.sections) chord += sec.chord / a.sections.size();
     const double sa = spec.rotor.blades * chord / (M_PI * R) * 2.0 * M_PI;
     const double theta = std::max(0.0, spec.rotor.collective);
+    rotor.inflow_guess.omega = omega;
+    rotor.inflow_guess.solidity_slope = sa;
+    rotor.inflow_guess.tip_radius = R;
     Scalar v0;
     v0.label = "rotor.inflow";
     v0.unit = "m/s";
@@ -285,8 +290,7 @@ void add_rigid_blade_aerodynamics(const CaseSpec& spec, RotorModel& rotor) {
         "blade" + std::to_string(k + 1) + ".aero", rotor.blades[static_cast<size_t>(k)].coordinate,
         2.0 * M_PI * k / nb,
         rb.hinge == "flap" ? RigidBladeAerodynamics::Hinge::flap : RigidBladeAerodynamics::Hinge::lag,
-        rb.hinge_offset, spec.rotor.collective, spec.rotor.cyclic_cos, spec.rotor.cyclic_sin,
-        stations, env, rotor.inflow_state);
+        rb.hinge_offset, stations, env, rotor.inflow_state);
     rotor.rigid_strips.push_back(element.get());
     rotor.model.add_element(std::move(element));
   }
@@ -401,7 +405,7 @@ std::array<int, 6> add_multipliers(RotorModel& rotor, const std::string& name, J
 // positive), pitch about the span axis x (nose up positive).
 int add_hinge(const CaseSpec& spec, const HingeSpec& hinge, int k, double azimuth,
               const Mat3& F_L, const Vec3& x0, const Mat3& R0, int parent, int child,
-              RotorModel& rotor, BladeNodes& bn) {
+              RotorModel& rotor, BladeNodes& bn, bool listed = true) {
   JointProperties p;
   p.kind = hinge.type == "pitch" && hinge.control == "prescribed" ? JointKind::prescribed
            : hinge.type == "spherical"                            ? JointKind::spherical
@@ -431,41 +435,69 @@ int add_hinge(const CaseSpec& spec, const HingeSpec& hinge, int k, double azimut
         p.damper_piecewise = false;
       }
     }
-  if (hinge.type == "pitch" || hinge.type == "spherical") {
-    // The collective is in the blade's reference geometry; the controls add the cyclic.
-    p.command_cos = spec.rotor.cyclic_cos;
-    p.command_sin = spec.rotor.cyclic_sin;
+  const bool pitch = hinge.type == "pitch" || hinge.type == "spherical";
+  if (pitch) {  // the pitch bearing follows the swashplate (the state's controls)
+    p.follows_controls = true;
     p.command_azimuth = azimuth;
   }
   const std::string name = "blade" + std::to_string(k + 1) + "." + hinge.type + "_hinge";
   const std::array<int, 6> lambda = add_multipliers(rotor, name, p.kind, reaction_scale(spec));
   auto joint = std::make_unique<Joint>(name, parent, child, x0, R0, x0, R0, p, lambda);
-  bn.hinges.push_back(joint.get());
-  bn.hinge_types.push_back(hinge.type);
+  if (pitch) {
+    bn.pitch_joint = joint.get();
+    bn.pitched_from = child;
+    bn.pitch_point = x0;
+    bn.pitch_axis = p.axis;
+  }
+  if (listed) {  // (the implicit pitch bearing of a hinged blade is not a listed hinge)
+    bn.hinges.push_back(joint.get());
+    bn.hinge_types.push_back(hinge.type);
+  }
   rotor.model.add_element(std::move(joint));
   return child;
 }
 
-// Welds node `child` to node `parent` (a prescribed joint with no command: all six relative
-// motions fixed as in the reference), at the child's reference position.
-void add_weld(const CaseSpec& spec, const std::string& name, int parent, int child,
-              const Node& parent_node, const Node& child_node, RotorModel& rotor) {
+// Welds node `child` to node `parent` (a prescribed joint: all six relative motions fixed
+// as in the reference, or turned about the child's span axis by the controls at blade
+// azimuth `pitch_azimuth` when that is given: the root of a blade on a hub with no pitch
+// bearing), at the child's reference position. Returns the joint.
+const Joint* add_weld(const CaseSpec& spec, const std::string& name, int parent, int child,
+                      const Node& parent_node, const Node& child_node, RotorModel& rotor,
+                      const double* pitch_azimuth = nullptr) {
   JointProperties p;
   p.kind = JointKind::prescribed;
   p.point = child_node.x0;
   p.axis = child_node.R0.col(0);
   p.length = std::max(0.1 * spec.rotor.blade.length, 1e-3);
+  if (pitch_azimuth) {
+    p.follows_controls = true;
+    p.command_azimuth = *pitch_azimuth;
+  }
   const std::array<int, 6> lambda = add_multipliers(rotor, name, p.kind, reaction_scale(spec));
-  rotor.model.add_element(std::make_unique<Joint>(name, parent, child, parent_node.x0,
-                                                  parent_node.R0, child_node.x0, child_node.R0,
-                                                  p, lambda));
+  auto joint = std::make_unique<Joint>(name, parent, child, parent_node.x0, parent_node.R0,
+                                       child_node.x0, child_node.R0, p, lambda);
+  const Joint* weld = joint.get();
+  rotor.model.add_element(std::move(joint));
+  return weld;
 }
 
 }  // namespace
 
+namespace {
+std::atomic<int> builds{0};
+}  // namespace
+
+int rotor_model_builds() { return builds.load(); }
+
 std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
-  if (spec.rotor.rigid_blade.enabled) return build_rigid_rotor(spec);
+  ++builds;
+  if (spec.rotor.rigid_blade.enabled) {
+    std::unique_ptr<RotorModel> rigid = build_rigid_rotor(spec);
+    rigid->case_point = case_operating_point(spec);
+    return rigid;
+  }
   auto rotor = std::make_unique<RotorModel>();
+  rotor->case_point = case_operating_point(spec);
   const BladeSpec& blade = spec.rotor.blade;
   const int ne = blade.elements;
   const double L = blade.length;
@@ -524,9 +556,9 @@ std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
   for (int k = 0; k < nb; ++k) {
     BladeNodes bn;
     const double azimuth = 2.0 * M_PI * k / nb;
-    bn.root_frame = exp_so3(azimuth * Vec3::UnitZ()) *
-                    exp_so3(-spec.rotor.precone * Vec3::UnitY()) *
-                    exp_so3(spec.rotor.collective * Vec3::UnitX());
+    bn.azimuth = azimuth;
+    bn.root_frame =
+        exp_so3(azimuth * Vec3::UnitZ()) * exp_so3(-spec.rotor.precone * Vec3::UnitY());
     const Vec3 root = exp_so3(azimuth * Vec3::UnitZ()) * Vec3(spec.rotor.hub_radius, 0.0, 0.0);
     const Mat3& RB = bn.root_frame;
     std::vector<Vec3> x_B;
@@ -535,23 +567,47 @@ std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
     // one coincident node per hinge, each joined to the previous one; the outboard part
     // starts on node_out[i].
     std::vector<int> node_in, node_out;
-    const Mat3 R_unpitched =
-        exp_so3(azimuth * Vec3::UnitZ()) * exp_so3(-spec.rotor.precone * Vec3::UnitY());
+    // Where the controls pitch the blade: through its pitch bearing; with neither a bearing
+    // nor hinges, at its root. A blade on hinges with no pitch bearing has its collective
+    // built into its geometry (outboard of the hinge axes, which stay in the hub's plane):
+    // the case's collective, fixed (RotorModel::fixed_pitch).
+    bool pitch_bearing = false;
+    for (const HingeSpec& hinge : blade.hinges)
+      pitch_bearing = pitch_bearing || hinge.type == "pitch" || hinge.type == "spherical";
+    const bool root_pitch = !pitch_bearing && blade.hinges.empty();
+    const Mat3 R_unpitched = RB;
+    if (!pitch_bearing && !root_pitch) {
+      bn.built_in_pitch = spec.rotor.collective;
+      bn.root_frame = RB * exp_so3(spec.rotor.collective * Vec3::UnitX());
+      rotor->fixed_pitch = true;
+    }
     for (int i = 0; i <= 2 * ne; ++i) {
       const double s = i * h;
       x_B.push_back(ref.position(s));
       R_B.push_back(ref.line_frame(s) * twist_frame(sections.at(s).twist));
       Node node;
       node.label = "blade" + std::to_string(k + 1) + ".node" + std::to_string(i);
-      node.x0 = root + RB * x_B.back();
-      node.R0 = RB * R_B.back();
+      node.x0 = root + bn.root_frame * x_B.back();
+      node.R0 = bn.root_frame * R_B.back();
       node.clamped = (i == 0 && blade.root == "clamped");
       if (i == 0 && hub >= 0) node.clamped = false;  // welded to the hub below
       node_in.push_back(rotor->model.add_node(node));
-      if (i == 0) bn.root_node = node_in.back();
-      if (i == 0 && hub >= 0)
-        add_weld(spec, "blade" + std::to_string(k + 1) + ".root", hub, node_in.back(),
-                 rotor->model.nodes()[static_cast<size_t>(hub)], node, *rotor);
+      if (i == 0) {
+        bn.root_node = node_in.back();
+        if (root_pitch) {  // the controls pitch the whole blade at its root
+          bn.pitched_from = bn.root_node;
+          bn.pitch_point = node.x0;
+          bn.pitch_axis = RB.col(0);
+          if (node.clamped) bn.driven_root = bn.root_node;
+        }
+      }
+      if (i == 0 && hub >= 0) {
+        const Joint* weld =
+            add_weld(spec, "blade" + std::to_string(k + 1) + ".root", hub, node_in.back(),
+                     rotor->model.nodes()[static_cast<size_t>(hub)], node, *rotor,
+                     root_pitch ? &azimuth : nullptr);
+        if (root_pitch) bn.pitch_joint = weld;
+      }
       int last = node_in.back();
       for (const HingeSpec& hinge : blade.hinges) {
         if (std::lround(hinge.station / h) != i) continue;
@@ -567,7 +623,7 @@ std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
         Node child = node;
         child.label += ".kink";
         child.clamped = false;
-        child.R0 = RB * (ref.line_frame(s, true) * twist_frame(sections.at(s).twist));
+        child.R0 = bn.root_frame * (ref.line_frame(s, true) * twist_frame(sections.at(s).twist));
         const int next = rotor->model.add_node(child);
         add_weld(spec, "blade" + std::to_string(k + 1) + ".kink", last, next,
                  rotor->model.nodes()[static_cast<size_t>(last)], child, *rotor);
@@ -614,7 +670,7 @@ std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
       const double bounds[4] = {(i0)*h, s_a, s_b, (i0 + 2) * h};
       std::array<RigidInertia, 3> inertia;
       // About each node's own reference (at a kink or hinge: the copy of its side), in B.
-      const Mat3 RBt = RB.transpose();
+      const Mat3 RBt = bn.root_frame.transpose();
       for (int j = 0; j < 3; ++j)
         inertia[j] = volume_inertia(sections, ref, bounds[j], bounds[j + 1],
                                     RBt * (x0[j] - root), RBt * R0[j]);
@@ -646,8 +702,9 @@ std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
       history.t_off = load.history.t_off;
       rotor->model.add_element(std::make_unique<PointLoad>(
           "load" + std::to_string(l + 1) + ".blade" + std::to_string(k + 1), bn.nodes[i],
-          RB * load.force, RB * load.moment, history));
+          bn.root_frame * load.force, bn.root_frame * load.moment, history));
     }
+    bn.pitched_to = static_cast<int>(rotor->model.nodes().size()) - 1;
     rotor->blades.push_back(std::move(bn));
   }
   if (aero && rotor->aero->inflow == InflowModel::pitt_peters)

@@ -3,7 +3,9 @@
 // offset (hub radius) and precone, plus the dead loads. Only what the case names is built.
 //
 // Blade root frame B of blade k: R_B = Rz(2 pi k / N) Ry(-precone): x along span, y towards
-// the leading edge (in-plane, lag), z up (flap). The reference line is a circular arc of
+// the leading edge (in-plane, lag), z up (flap). Blades are built at zero pitch: the
+// collective and cyclic are inputs of the state (State::controls), acting through the
+// blade's pitch bearing, or at its root when it has none (rotor/operating_point.hpp). The reference line is a circular arc of
 // constant curvature (curvature_flap, curvature_lag) in B; the section frames carry the
 // pretwist about the span axis.
 #pragma once
@@ -35,6 +37,34 @@ struct BladeNodes {
   // Elastic blade hinges (rotor.blade.hinges), root to tip, and their types.
   std::vector<const Joint*> hinges;
   std::vector<std::string> hinge_types;
+  // The pitch (elastic blades): the controls turn the model nodes pitched_from..pitched_to
+  // (the blade outboard of its pitch bearing, or all of it) about pitch_axis through
+  // pitch_point (H, zero pitch). driven_root: the clamped root node the controls turn (a
+  // blade with no pitch bearing on no hub), or -1; else pitch_joint follows the controls.
+  double azimuth = 0.0;  // psi_k [rad]
+  int pitched_from = -1, pitched_to = -1;
+  Vec3 pitch_point = Vec3::Zero(), pitch_axis = Vec3::UnitX();
+  int driven_root = -1;
+  const Joint* pitch_joint = nullptr;
+  // A blade on hinges with no pitch bearing: the case's collective built into its geometry
+  // (root_frame includes it) [rad]; the controls cannot change it.
+  double built_in_pitch = 0.0;
+};
+
+// The operating point of an analysis: what it may vary on one built model.
+struct OperatingPoint {
+  double omega = 0.0;  // rotor speed [rad/s]
+  Controls controls;
+  FlightCondition flight;
+};
+
+// The inflow's starting guess (hover momentum and blade-element theory, Leishman 3.3) at the
+// speed the case names, for a given collective.
+struct InflowGuess {
+  double omega = 0.0;         // [rad/s]
+  double solidity_slope = 0;  // sigma a, a = 2 pi
+  double tip_radius = 0.0;    // [m]
+  double twist_75 = 0.0;      // pretwist at 0.75 of the span [rad] (0 for rigid blades)
 };
 
 struct RotorModel {
@@ -54,24 +84,35 @@ struct RotorModel {
   // Elastic blades on a hub: the hub's node (moving in H's plane), or -1.
   int hub_node = -1;
   bool hub_frame_fixed = false;
-  // Air velocity relative to the hub in the non-rotating shaft frame F (x downstream) [m/s].
-  Vec3 air_velocity_F = Vec3::Zero();
+  // The case file's operating point: the inputs an analysis starts from unless it varies
+  // them (no element reads it).
+  OperatingPoint case_point;
+  InflowGuess inflow_guess;
+  // Some blade's pitch is built in (BladeNodes::built_in_pitch): the controls are the case's.
+  bool fixed_pitch = false;
 };
 
 // Throws InputError for geometry problems found while building (e.g. coincident nodes).
 std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec);
+// How many rotor models have been built in this process (tests: a sweep over the operating
+// point builds one).
+int rotor_model_builds();
 
-// Hub-frame motion for a rotor speed Omega [rad/s].
 // Hub-frame motion for a rotor speed Omega [rad/s] at rotor azimuth psi [rad] (H turned by
-// psi from F about the shaft): the freestream turns backwards in H.
-inline HubFrameMotion hub_motion(const RotorModel& rotor, double omega, double azimuth = 0.0) {
+// psi from F about the shaft) in a flight condition: the freestream turns backwards in H.
+inline HubFrameMotion hub_motion(const FlightCondition& flight, double omega,
+                                 double azimuth = 0.0) {
   HubFrameMotion m;
-  m.omega = omega * rotor.shaft_axis;
+  m.omega = omega * Vec3::UnitZ();
   const double c = std::cos(azimuth), s = std::sin(azimuth);
-  const Vec3& A = rotor.air_velocity_F;
+  const Vec3 A = flight.air_velocity_F();
   m.air_velocity = Vec3(c * A.x() + s * A.y(), -s * A.x() + c * A.y(), A.z());
   m.azimuth = azimuth;
   return m;
+}
+// The same in the case's flight condition (tests and tools that vary only the speed).
+inline HubFrameMotion hub_motion(const RotorModel& rotor, double omega, double azimuth = 0.0) {
+  return hub_motion(rotor.case_point.flight, omega, azimuth);
 }
 
 }  // namespace colibri

@@ -53,10 +53,9 @@ GeneralizedAlpha::GeneralizedAlpha(const Model& model, const GeneralizedAlphaOpt
   tangent_.assign(model.nodes().size(), Mat3::Identity());
 }
 
-bool GeneralizedAlpha::initialize(State& state, const TimeData& data) {
+bool GeneralizedAlpha::initialize(State& state, const InputSchedule& inputs) {
   last_substeps_ = 0;
-  state.frame = data.frame(state.time);
-  state.load_factor = data.load_factor(state.time);
+  inputs.set(state.time, state);
   for (auto& n : state.nodes) n.a = n.wd = Vec3::Zero();
   for (size_t i = 0; i < state.scalars.size(); ++i) {
     state.scalars[i].a = 0.0;
@@ -156,15 +155,14 @@ void GeneralizedAlpha::update_kinematics(State& state, double h) {
   }
 }
 
-bool GeneralizedAlpha::attempt(State& state, double h, const TimeData& data, StepStatus& status) {
+bool GeneralizedAlpha::attempt(State& state, double h, const InputSchedule& inputs, StepStatus& status) {
   base_.time = state.time;
   base_.nodes = state.nodes;  // same size after the first step: no allocation
   base_.scalars = state.scalars;
   gather(model_, base_, v_base_, scratch_);
   const double t = base_.time + h;
   state.time = t;
-  state.frame = data.frame(t);
-  state.load_factor = data.load_factor(t);
+  inputs.set(t, state);
   // Predictor: the last accelerations. (Extrapolating them from two steps was tried: with
   // lightly damped axial modes rattling at a few steps per period it predicts worse.)
   vdot_ = vdot_base_;
@@ -234,7 +232,7 @@ bool GeneralizedAlpha::attempt(State& state, double h, const TimeData& data, Ste
   return false;
 }
 
-StepStatus GeneralizedAlpha::step(State& state, double h, const TimeData& data) {
+StepStatus GeneralizedAlpha::step(State& state, double h, const InputSchedule& inputs) {
   StepStatus status;
   last_substeps_ = 0;  // no transition until this step is accepted
   start_.time = state.time;
@@ -249,7 +247,7 @@ StepStatus GeneralizedAlpha::step(State& state, double h, const TimeData& data) 
     bool ok = true;
     for (int p = 0; p < pieces && ok; ++p) {
       const double target = p == pieces - 1 ? t_end - state.time : hs;
-      ok = attempt(state, target, data, status);
+      ok = attempt(state, target, inputs, status);
       if (ok) {
         a_base_ = a_;
         vdot_base_ = vdot_;

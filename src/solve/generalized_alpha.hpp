@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "model/assembly.hpp"
+#include "model/input_schedule.hpp"
 #include "solve/sparse_lu.hpp"
 
 namespace colibri {
@@ -41,20 +42,14 @@ struct StepStatus {
   std::string message;  // when it failed: time, and what Newton saw
 };
 
-// Time-dependent data of the problem: the hub-frame motion and the load factor at time t.
-struct TimeData {
-  std::function<HubFrameMotion(double)> frame;
-  std::function<double(double)> load_factor;
-};
-
 class GeneralizedAlpha {
  public:
   GeneralizedAlpha(const Model& model, const GeneralizedAlphaOptions& options);
   // Consistent initial accelerations: solves M vdot_0 = -r(q_0, v_0, 0, t_0) and sets the
   // algorithmic accelerations to them.
-  bool initialize(State& state, const TimeData& data);
+  bool initialize(State& state, const InputSchedule& inputs);
   // Advances state from state.time to state.time + h.
-  StepStatus step(State& state, double h, const TimeData& data);
+  StepStatus step(State& state, double h, const InputSchedule& inputs);
 
   double length_scale() const { return length_scale_; }
 
@@ -86,7 +81,7 @@ class GeneralizedAlpha {
   }
 
  private:
-  bool attempt(State& state, double h, const TimeData& data, StepStatus& status);
+  bool attempt(State& state, double h, const InputSchedule& inputs, StepStatus& status);
   void update_kinematics(State& state, double h);  // from base_, vdot_ -> q, v, vdot
 
   const Model& model_;

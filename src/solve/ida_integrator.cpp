@@ -16,7 +16,7 @@ namespace colibri {
 // y per active node k (12 entries from 12 k): x (3), psi (3), v (3), w (3).
 struct IdaIntegrator::Impl {
   const Model& model;
-  TimeData data;
+  const InputSchedule& inputs;  // the caller keeps it alive
   double rtol, atol;
   Assembler assembler;
   State reference;  // orientations R_0 at the start
@@ -29,8 +29,8 @@ struct IdaIntegrator::Impl {
   void* mem = nullptr;
   std::string message;
 
-  Impl(const Model& m, const TimeData& d, double rt, double at)
-      : model(m), data(d), rtol(rt), atol(at), assembler(m), r(m.dof_count()) {}
+  Impl(const Model& m, const InputSchedule& d, double rt, double at)
+      : model(m), inputs(d), rtol(rt), atol(at), assembler(m), r(m.dof_count()) {}
 
   std::vector<int> active() const {
     std::vector<int> nodes;
@@ -42,8 +42,7 @@ struct IdaIntegrator::Impl {
   // Rebuilds work (positions, orientations, velocities, accelerations) from y and y'.
   void unpack(double t, const double* y, const double* ydot) {
     work.time = t;
-    work.frame = data.frame(t);
-    work.load_factor = data.load_factor(t);
+    inputs.set(t, work);
     for (size_t i = 0; i < model.nodes().size(); ++i) {
       const int k = model.first_dof(static_cast<int>(i));
       if (k < 0) continue;
@@ -91,8 +90,9 @@ struct IdaIntegrator::Impl {
   }
 };
 
-IdaIntegrator::IdaIntegrator(const Model& model, const TimeData& data, double rtol, double atol)
-    : impl_(std::make_unique<Impl>(model, data, rtol, atol)) {}
+IdaIntegrator::IdaIntegrator(const Model& model, const InputSchedule& inputs, double rtol,
+                             double atol)
+    : impl_(std::make_unique<Impl>(model, inputs, rtol, atol)) {}
 
 IdaIntegrator::~IdaIntegrator() = default;
 
@@ -116,8 +116,7 @@ bool IdaIntegrator::initialize(const State& state) {
   double* y = N_VGetArrayPointer(s.yy);
   double* yd = N_VGetArrayPointer(s.yp);
   // Consistent accelerations: M vdot = -r(q, v, 0, t).
-  s.work.frame = s.data.frame(state.time);
-  s.work.load_factor = s.data.load_factor(state.time);
+  s.inputs.set(state.time, s.work);
   for (auto& nd : s.work.nodes) nd.a = nd.wd = Vec3::Zero();
   SparseMatrix M = s.assembler.pattern();
   s.assembler.assemble(s.work, JacobianCoefficients{0.0, 0.0, 1.0}, s.r, &M);

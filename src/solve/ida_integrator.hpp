@@ -25,7 +25,9 @@ struct IdaStatistics {
 class IdaIntegrator {
  public:
   // rtol, atol: IDA's relative and absolute tolerances (atol in the units of x, psi, v, w).
-  IdaIntegrator(const Model& model, const TimeData& data, double rtol, double atol);
+  // `inputs` must outlive the integrator (a temporary is refused at compile time).
+  IdaIntegrator(const Model& model, const InputSchedule& inputs, double rtol, double atol);
+  IdaIntegrator(const Model& model, const InputSchedule&& inputs, double rtol, double atol) = delete;
   ~IdaIntegrator();
   IdaIntegrator(const IdaIntegrator&) = delete;
   IdaIntegrator& operator=(const IdaIntegrator&) = delete;

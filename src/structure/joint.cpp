@@ -179,8 +179,8 @@ Joint::Joint(std::string label, int node_a, int node_b, const Vec3& xa0, const M
 }
 
 double Joint::command(const State& state) const {
-  const double psi = state.frame.azimuth + props_.command_azimuth;
-  return props_.command_cos * std::cos(psi) + props_.command_sin * std::sin(psi);
+  if (!props_.follows_controls) return 0.0;
+  return state.controls.pitch(state.frame.azimuth + props_.command_azimuth);
 }
 
 double Joint::angle(const State& state) const {
@@ -214,8 +214,11 @@ void Joint::add(const State& state, Eigen::Ref<Eigen::VectorXd> r, Eigen::Ref<Ei
   // The command's second time derivative (acceleration-level angle row).
   const double psi = state.frame.azimuth + props_.command_azimuth;
   const double Omega = state.frame.omega.z(), Omega_dot = state.frame.omega_dot.z();
-  const double slope = -props_.command_cos * std::sin(psi) + props_.command_sin * std::cos(psi);
-  const double theta_c_dd = -Omega * Omega * theta_c + Omega_dot * slope;
+  const Controls& u = state.controls;
+  const double cyclic = props_.follows_controls ? theta_c - u.theta0 : 0.0;
+  const double slope =
+      props_.follows_controls ? -u.theta1c * std::sin(psi) + u.theta1s * std::cos(psi) : 0.0;
+  const double theta_c_dd = -Omega * Omega * cyclic + Omega_dot * slope;
 
   Eigen::Matrix<double, 12, 1> vdot;
   vdot << A.a, A.wd, B.a, B.wd;
@@ -296,6 +299,42 @@ void Joint::add(const State& state, Eigen::Ref<Eigen::VectorXd> r, Eigen::Ref<Ei
     Jm.block<3, 3>(9, 9) += k * thetaB * eH.transpose();
     Jm.block<3, 3>(9, 3) -= k * thetaB * eH.transpose();
   }
+}
+
+}  // namespace colibri
+
+namespace colibri {
+
+void Joint::add_command_derivative(const State& state, double scale,
+                                   Eigen::Ref<Eigen::VectorXd> column,
+                                   const JacobianCoefficients& c) const {
+  if (!props_.follows_controls) return;
+  const int m = equations(props_.kind);
+  if (props_.kind == JointKind::prescribed) {
+    // The angle row c.constraint_scale l (theta - theta_c).
+    column[12 + m - 1] -= scale * c.constraint_scale * props_.length;
+    return;
+  }
+  if (props_.spring == 0.0 && !props_.spring_piecewise) return;
+  // The spring moment M_s(theta - theta_c) on the angle's gradients (evaluate_joint):
+  // d/d theta_c = -M_s' (thetaA, thetaB).
+  const NodeState& A = state.nodes[static_cast<size_t>(node_a_)];
+  const NodeState& B = state.nodes[static_cast<size_t>(node_b_)];
+  Configuration<AD> q;
+  for (int i = 0; i < 3; ++i) {
+    q.xA[i] = AD(A.x[i], kDerivatives, i);
+    q.phiA[i] = AD(0.0, kDerivatives, 3 + i);
+    q.xB[i] = AD(B.x[i], kDerivatives, 6 + i);
+    q.phiB[i] = AD(0.0, kDerivatives, 9 + i);
+  }
+  for (int i = 0; i < 6; ++i) q.lambda[static_cast<size_t>(i)] = AD(0.0, kDerivatives, 12 + i);
+  const double theta_c = command(state);
+  const Evaluated<AD> e = evaluate_joint(f_, props_, A, B, q, theta_c);
+  double slope = 0.0;
+  spring_law(props_).value(e.theta.value() - theta_c, slope);
+  const auto& dth = e.theta.derivatives();
+  column.segment<3>(3) -= (scale * slope) * dth.segment<3>(3);
+  column.segment<3>(9) -= (scale * slope) * dth.segment<3>(9);
 }
 
 }  // namespace colibri

@@ -21,8 +21,10 @@
 // theta_dot = e_H . (w_B - w_A), each linear (k, c) or piecewise linear
 // (structure/piecewise_law.hpp): hinge springs and lag dampers, and a pitch bearing with the
 // pitch-link (control system) stiffness k towards the swashplate command
-//   theta_c = theta_1c cos(psi + psi_k) + theta_1s sin(psi + psi_k),
-// psi the rotor azimuth (state.frame), psi_k the blade's.
+//   theta_c = theta_0 + theta_1c cos(psi + psi_k) + theta_1s sin(psi + psi_k),
+// psi the rotor azimuth (state.frame), psi_k the blade's, the controls those of the state
+// (State::controls: inputs, so one model serves every collective and cyclic); a joint that
+// does not follow the controls (a weld, a hinge) has theta_c = 0.
 //
 // The multipliers are algebraic model scalars (reactions, in N: forces of c_1, c_2 and of the
 // angle equation); the residual gets G^T lambda (G = dc/dq), and the constraint rows c
@@ -63,8 +65,7 @@ struct JointProperties {
   bool spring_piecewise = false;
   double spring_knee = 0.0;
   double spring_post_knee = 0.0;
-  double command_cos = 0.0;       // theta_1c [rad]
-  double command_sin = 0.0;       // theta_1s [rad]
+  bool follows_controls = false;  // theta_c from the state's controls (a pitch bearing)
   double command_azimuth = 0.0;   // psi_k: the blade's azimuth offset [rad]
 };
 
@@ -99,6 +100,14 @@ class Joint final : public Element {
   // Hinge angle theta [rad] and the command theta_c at the state's azimuth.
   double angle(const State& state) const;
   double command(const State& state) const;
+  // d r / d theta_c (local rows, size local_dofs()) added times `scale`: a control's column
+  // of the residual (rotor/control_derivative.hpp). Zero for a joint that follows no
+  // controls.
+  void add_command_derivative(const State& state, double scale,
+                              Eigen::Ref<Eigen::VectorXd> column,
+                              const JacobianCoefficients& c) const;
+  bool follows_controls() const { return props_.follows_controls; }
+  double command_azimuth() const { return props_.command_azimuth; }
   // The axis e_H = R_A e_A in H at the state.
   Vec3 axis_in_hub(const State& state) const {
     return state.nodes[static_cast<size_t>(node_a_)].R * f_.eA;
