@@ -64,3 +64,14 @@ foreach(case_file ${COLIBRI_CASES})
       PASS_REGULAR_EXPRESSION "agree \\(every number within 1e-07 relative or 1e-09 absolute\\)")
   endif()
 endforeach()
+
+# Dependencies point one way (docs/architecture.md): every #include under src/ follows the
+# layer order in tests/include_layers.py, and the check fails on a planted back edge.
+# Debian's /usr/bin/python3, as for the summary comparison (tests/case_summary.sh).
+find_program(COLIBRI_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
+add_test(NAME unit_include_layers
+  COMMAND ${COLIBRI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/include_layers.py ${CMAKE_SOURCE_DIR}/src)
+add_test(NAME unit_include_layers_catches_back_edge
+  COMMAND ${COLIBRI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/include_layers_planted.py)
+set_tests_properties(unit_include_layers unit_include_layers_catches_back_edge PROPERTIES
+  LABELS unit)

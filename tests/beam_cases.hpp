@@ -5,8 +5,8 @@
 
 #include "analysis/eigen_analysis.hpp"
 #include "analysis/equilibrium.hpp"
-#include "io/case_spec.hpp"
 #include "rotor/rotor_model.hpp"
+#include "spec/case_spec.hpp"
 #include "structure/section_law.hpp"
 
 namespace colibri::test {

@@ -24,8 +24,8 @@
 #include "aero/airfoil_table.hpp"
 #include "aero/c81.hpp"
 #include "allocation_counter.hpp"
-#include "io/input_error.hpp"
 #include "io/reference_table.hpp"
+#include "spec/input_error.hpp"
 
 #ifndef COLIBRI_SOURCE_DIR
 #define COLIBRI_SOURCE_DIR "."

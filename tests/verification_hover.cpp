@@ -14,11 +14,11 @@
 #include <fstream>
 
 #include "aero/c81.hpp"
-#include "aero/rotor_performance.hpp"
 #include "aero_support.hpp"
 #include "beam_cases.hpp"
 #include "bemt_reference.hpp"
 #include "hover_cases.hpp"
+#include "rotor/rotor_performance.hpp"
 
 using namespace colibri;
 using namespace colibri::test;

@@ -24,8 +24,8 @@
 #include "analysis/time_march.hpp"
 #include "ground_resonance_reference.hpp"
 #include "io/case_reader.hpp"
-#include "io/input_error.hpp"
 #include "rotor/rotor_model.hpp"
+#include "spec/input_error.hpp"
 #include "test_support.hpp"
 
 using namespace colibri;

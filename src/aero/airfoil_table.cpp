@@ -9,7 +9,7 @@
 #include <limits>
 #include <new>
 
-#include "io/input_error.hpp"
+#include "spec/input_error.hpp"
 
 namespace colibri {
 

@@ -10,7 +10,7 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "io/input_error.hpp"
+#include "spec/input_error.hpp"
 
 namespace colibri {
 

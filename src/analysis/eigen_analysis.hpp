@@ -10,9 +10,9 @@
 #include <vector>
 
 #include "analysis/results.hpp"
-#include "io/case_spec.hpp"
 #include "model/assembly.hpp"
 #include "rotor/rotor_model.hpp"
+#include "spec/case_spec.hpp"
 
 namespace colibri {
 

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "aero/rotor_performance.hpp"
 #include "analysis/constraint_reduction.hpp"
+#include "rotor/rotor_performance.hpp"
 
 namespace colibri {
 

@@ -6,9 +6,9 @@
 #include <string>
 
 #include "analysis/results.hpp"
-#include "io/case_spec.hpp"
 #include "rotor/rotor_model.hpp"
 #include "solve/newton.hpp"
+#include "spec/case_spec.hpp"
 
 namespace colibri {
 

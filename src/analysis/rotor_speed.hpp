@@ -6,7 +6,7 @@
 //             (Kane, Ryan and Banerjee, J. Guid. Control Dyn. 10(2), 1987).
 #pragma once
 
-#include "io/case_spec.hpp"
+#include "spec/case_spec.hpp"
 
 namespace colibri {
 

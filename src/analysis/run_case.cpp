@@ -11,8 +11,8 @@
 #include "analysis/mode_tracking.hpp"
 #include "analysis/multiblade.hpp"
 #include "analysis/sweep_ranks.hpp"
-#include "io/sweep_parameter.hpp"
 #include "rotor/rotor_model.hpp"
+#include "spec/sweep_parameter.hpp"
 
 namespace colibri {
 

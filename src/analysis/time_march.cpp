@@ -8,11 +8,11 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "aero/rotor_performance.hpp"
 #include "analysis/equilibrium.hpp"
 #include "analysis/rotor_speed.hpp"
 #include "math/rotation.hpp"
 #include "rotor/rotor_model.hpp"
+#include "rotor/rotor_performance.hpp"
 #include "solve/generalized_alpha.hpp"
 #include "structure/joint.hpp"
 

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "analysis/results.hpp"
-#include "io/case_spec.hpp"
+#include "spec/case_spec.hpp"
 
 namespace colibri {
 

@@ -23,10 +23,10 @@
 #include "analysis/time_march.hpp"
 #include "io/case_reader.hpp"
 #include "io/history_writer.hpp"
-#include "io/input_error.hpp"
 #include "io/results_writer.hpp"
 #include "io/summary.hpp"
-#include "io/sweep_parameter.hpp"
+#include "spec/input_error.hpp"
+#include "spec/sweep_parameter.hpp"
 
 namespace {
 

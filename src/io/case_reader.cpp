@@ -18,7 +18,7 @@
 #include <sstream>
 #include <vector>
 
-#include "io/sweep_parameter.hpp"
+#include "spec/sweep_parameter.hpp"
 #include "structure/section_law.hpp"
 
 namespace colibri {

@@ -10,8 +10,8 @@
 
 #include <string>
 
-#include "io/case_spec.hpp"
-#include "io/input_error.hpp"
+#include "spec/case_spec.hpp"
+#include "spec/input_error.hpp"
 
 namespace colibri {
 

@@ -1,6 +1,6 @@
 #include "io/summary.hpp"
 
-#include "io/sweep_parameter.hpp"
+#include "spec/sweep_parameter.hpp"
 
 #include <algorithm>
 #include <cerrno>

@@ -7,8 +7,8 @@
 #include <string>
 
 #include "aero/inflow.hpp"
-#include "io/input_error.hpp"
 #include "math/rotation.hpp"
+#include "spec/input_error.hpp"
 #include "structure/finite_volume_beam.hpp"
 #include "structure/hinged_rigid_blade.hpp"
 #include "structure/hub_node.hpp"

@@ -15,8 +15,8 @@
 
 #include "aero/rigid_blade_aerodynamics.hpp"
 #include "aero/strip_aerodynamics.hpp"
-#include "io/case_spec.hpp"
 #include "model/model.hpp"
+#include "spec/case_spec.hpp"
 
 namespace colibri {
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "io/input_error.hpp"
+#include "spec/input_error.hpp"
 
 namespace colibri {
 

@@ -4,7 +4,7 @@
 
 #include <vector>
 
-#include "io/case_spec.hpp"
+#include "spec/case_spec.hpp"
 
 namespace colibri {
 

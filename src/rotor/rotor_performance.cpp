@@ -1,4 +1,4 @@
-#include "aero/rotor_performance.hpp"
+#include "rotor/rotor_performance.hpp"
 
 #include <cmath>
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "io/case_spec.hpp"
+#include "spec/case_spec.hpp"
 
 namespace colibri {
 

@@ -1,4 +1,4 @@
-#include "io/sweep_parameter.hpp"
+#include "spec/sweep_parameter.hpp"
 
 #include <cmath>
 #include <limits>
