@@ -24,9 +24,9 @@
 #include "analysis/time_march.hpp"
 #include "ground_resonance_reference.hpp"
 #include "io/case_reader.hpp"
-#include "io/input_error.hpp"
 #include "rotor/operating_point.hpp"
 #include "rotor/rotor_model.hpp"
+#include "spec/input_error.hpp"
 #include "test_support.hpp"
 
 using namespace colibri;

@@ -4,9 +4,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "aero/rotor_performance.hpp"
 #include "analysis/constraint_reduction.hpp"
 #include "rotor/operating_point.hpp"
+#include "rotor/rotor_performance.hpp"
 
 namespace colibri {
 

@@ -11,9 +11,9 @@
 #include "analysis/mode_tracking.hpp"
 #include "analysis/multiblade.hpp"
 #include "analysis/sweep_ranks.hpp"
-#include "io/sweep_parameter.hpp"
 #include "rotor/operating_point.hpp"
 #include "rotor/rotor_model.hpp"
+#include "spec/sweep_parameter.hpp"
 
 namespace colibri {
 

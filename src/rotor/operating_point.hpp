@@ -10,7 +10,7 @@
 // their aerodynamics.
 #pragma once
 
-#include "io/case_spec.hpp"
+#include "spec/case_spec.hpp"
 #include "rotor/rotor_model.hpp"
 
 namespace colibri {
