@@ -82,3 +82,17 @@ endforeach()
 colibri_cli_test(cli_template
   COMMAND $<TARGET_FILE:colibri> template
   EXPECT_RC 0 EXPECT_REGEX "EI_flap" EXPECT_STREAM stdout)
+
+# `colibri schema` prints every section's key table between its markers, and the checked-in
+# docs/case_schema.md is what `colibri schema docs/case_schema.md` prints (issue 17).
+colibri_cli_test(cli_schema
+  COMMAND $<TARGET_FILE:colibri> schema
+  EXPECT_RC 0 EXPECT_REGEX "<!-- schema: rotor\\.blade\\.sections\\[i\\] -->"
+  EXPECT_STREAM stdout)
+add_test(NAME cli_schema_doc_is_current
+  COMMAND ${CMAKE_COMMAND} -DCOLIBRI=$<TARGET_FILE:colibri>
+          -DDOC=${CMAKE_SOURCE_DIR}/docs/case_schema.md
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/case_schema.md
+          -P ${CMAKE_CURRENT_LIST_DIR}/schema_doc_check.cmake)
+set_tests_properties(cli_schema_doc_is_current PROPERTIES LABELS cli
+  ENVIRONMENT "${COLIBRI_CLI_ENVIRONMENT}")

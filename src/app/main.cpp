@@ -3,6 +3,7 @@
 //   mpirun -np K colibri run CASE ...   (sweep points spread over K ranks)
 //   colibri check CASE
 //   colibri template
+//   colibri schema [DOC]
 // Exit status: 0 success, 1 an analysis failed (results so far are kept), 2 bad input.
 #include <mpi.h>
 #include <slepcsys.h>
@@ -15,6 +16,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -22,6 +24,7 @@
 #include "analysis/sweep_ranks.hpp"
 #include "analysis/time_march.hpp"
 #include "io/case_reader.hpp"
+#include "io/case_schema.hpp"
 #include "io/history_writer.hpp"
 #include "io/input_error.hpp"
 #include "io/results_writer.hpp"
@@ -36,6 +39,8 @@ const char* kUsage =
     "usage: colibri run CASE [--output FILE.h5] [--summary FILE.json] [--quiet]\n"
     "       colibri check CASE      validate a case file without running it\n"
     "       colibri template        print every case key with its default, unit and meaning\n"
+    "       colibri schema [DOC]    print the case key tables, or DOC (docs/case_schema.md)\n"
+    "                               with its key tables regenerated\n"
     "       colibri --help | --version\n"
     "Exit status: 0 ok, 1 analysis failed (results so far are kept), 2 bad input.\n";
 
@@ -196,6 +201,19 @@ int main(int argc, char** argv) {
   try {
     if (command == "template") {
       std::cout << colibri::case_template();
+      return 0;
+    }
+    if (command == "schema") {
+      if (argc > 3) return usage_error("schema takes at most one file");
+      if (argc == 2) {
+        std::cout << colibri::schema_tables();
+        return 0;
+      }
+      std::ifstream in(argv[2]);
+      if (!in) return usage_error(std::string("cannot open '") + argv[2] + "'");
+      std::ostringstream doc;
+      doc << in.rdbuf();
+      std::cout << colibri::regenerate_schema_doc(doc.str());
       return 0;
     }
     if (command == "check") {

@@ -5,7 +5,9 @@
 // 6x6 stiffness of every section (symmetric, positive definite), the span stations, the node
 // spacing, and YAML syntax. Every failure is an InputError whose message names the file and
 // line (1-based), the dotted key path (e.g. rotor.blade.sections[2].EA), the value found and
-// what is accepted, with its unit. The schema, key by key: docs/case_schema.md.
+// what is accepted, with its unit. The keys, their types, units, ranges and defaults come from
+// the case schema (io/case_schema.hpp), from which docs/case_schema.md is generated. The specs
+// keep the lines of their keys (SourceLines), for checks made after reading.
 #pragma once
 
 #include <string>
@@ -22,7 +24,8 @@ namespace colibri {
 CaseSpec read_case(const std::string& path);
 
 // The text of a complete, valid case file in which every key appears (alternatives commented
-// out) with its default, unit, accepted range and meaning. Printed by `colibri template`.
+// out) with its default, unit, accepted range and meaning, generated from the case schema.
+// Printed by `colibri template`.
 std::string case_template();
 
 }  // namespace colibri

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "io/source_lines.hpp"
 #include "math/types.hpp"
 
 namespace colibri {
@@ -27,6 +28,7 @@ struct SectionSpec {
       Mat3::Zero();    // rotary inertia per unit length about the centre of mass, frame S [kg m]
   double twist = 0.0;  // pretwist (rotation about axis 1) [rad]
   int line = 0;        // line in the case file, for error messages
+  SourceLines source;  // where its keys are in the case file (io/source_lines.hpp)
 };
 
 // A hinge of an elastic blade (articulated and pitch-bearing blades), at an element
@@ -47,6 +49,7 @@ struct HingeSpec {
   // pitch: "link" (spring towards the swashplate command) or "prescribed" (rigid controls).
   std::string control = "link";
   int line = 0;
+  SourceLines source;  // where its keys are in the case file (io/source_lines.hpp)
 };
 
 // A rigid body on a blade node (a tip weight, a balance mass): mass, centre of mass and
@@ -56,6 +59,7 @@ struct BladeMassSpec {
   double mass = 0.0;                     // [kg]
   Vec3 offset = Vec3::Zero();            // centre of mass from the node, section frame [m]
   Vec3 inertia = Vec3::Zero();           // polar, flap, lag about the centre of mass [kg m^2]
+  SourceLines source;  // where its keys are in the case file (io/source_lines.hpp)
 };
 
 struct BladeSpec {
@@ -76,6 +80,7 @@ struct BladeSpec {
       if (h.type == "pitch" || h.type == "spherical") return true;
     return false;
   }
+  SourceLines source;  // where its keys are in the case file (io/source_lines.hpp)
 };
 
 // A rigid blade on a hinge (instead of an elastic blade): a uniform rod from the hinge
@@ -95,6 +100,7 @@ struct RigidBladeSpec {
   std::string damper_law = "linear";
   double damper_knee_rate = 0.0;  // [rad/s]
   double damper_post_knee = 0.0;  // [N m s/rad]
+  SourceLines source;  // where its keys are in the case file (io/source_lines.hpp)
 };
 
 // One blade made different from the others (a damper failure study): what is given
@@ -107,6 +113,7 @@ struct BladeChangeSpec {
   double damper = 0.0;    // [N m s/rad]
   double spring = 0.0;    // [N m/rad]
   int line = 0;
+  SourceLines source;  // where its keys are in the case file (io/source_lines.hpp)
 };
 
 // The hub on in-plane springs and dampers in the non-rotating frame (x, y values; equal
@@ -127,6 +134,7 @@ struct HubSpec {
   bool isotropic() const {
     return mass_x == mass_y && stiffness_x == stiffness_y && damping_x == damping_y;
   }
+  SourceLines source;  // where its keys are in the case file (io/source_lines.hpp)
 };
 
 struct RotorSpec {
@@ -144,6 +152,7 @@ struct RotorSpec {
   bool identical_blades() const;               // no change makes a blade differ
   // The elastic blade's hinge a change applies to (null for rigid blades).
   const HingeSpec* changed_hinge(const BladeChangeSpec& change) const;
+  SourceLines source;  // where its keys are in the case file (io/source_lines.hpp)
 };
 
 // Aerodynamic section at a span station (linear between stations).
@@ -153,6 +162,7 @@ struct AeroSectionSpec {
   double ac_offset = 0.0;  // aerodynamic centre ahead of the reference line [m]
   std::string airfoil;     // C81 file, resolved against the case file's directory
   int line = 0;
+  SourceLines source;  // where its keys are in the case file (io/source_lines.hpp)
 };
 
 struct AeroSpec {
@@ -169,6 +179,7 @@ struct AeroSpec {
   double kx = 1.2, ky = 0.0;        // linear inflow gradients
   std::vector<AeroSectionSpec> sections;
   int line = 0;
+  SourceLines source;  // where its keys are in the case file (io/source_lines.hpp)
 };
 
 // How a load varies in time (time marches; statics use its value at t = 0).
@@ -186,6 +197,7 @@ struct LoadSpec {
   Vec3 force = Vec3::Zero();   // [N]
   Vec3 moment = Vec3::Zero();  // [N m]
   LoadHistorySpec history;
+  SourceLines source;  // where its keys are in the case file (io/source_lines.hpp)
 };
 
 // Rotor speed history of a time march.
@@ -193,6 +205,7 @@ struct SpeedSpec {
   std::string profile = "constant";  // constant | ramp | spin_up
   double omega = 0.0;                // final (or constant) rotor speed [rad/s]
   double time = 0.0;                 // ramp or spin-up duration T_s [s]
+  SourceLines source;  // where its keys are in the case file (io/source_lines.hpp)
 };
 
 struct MarchSpec {
@@ -207,6 +220,7 @@ struct MarchSpec {
   // and value [rad or m], set after the start state (a disturbance to watch grow or decay).
   std::vector<std::pair<std::string, double>> initial;
   std::vector<int> initial_lines;  // their lines in the case file
+  SourceLines source;  // where its keys are in the case file (io/source_lines.hpp)
 };
 
 struct EquilibriumSpec {
@@ -214,6 +228,7 @@ struct EquilibriumSpec {
   int max_steps = 64;        // give up after this many (cut) steps
   double tolerance = 1e-10;  // Newton tolerance on the scaled residual
   int max_iterations = 30;   // Newton iterations per continuation step
+  SourceLines source;  // where its keys are in the case file (io/source_lines.hpp)
 };
 
 struct EigenSpec {
@@ -228,6 +243,7 @@ struct EigenSpec {
   // below minus it): the finite-volume beam's own spurious damping, O(h^2), where a
   // conservative structure is coupled (swept tips). 0: only rounding is neutral.
   double neutral_damping_ratio = 0.0;
+  SourceLines source;  // where its keys are in the case file (io/source_lines.hpp)
 };
 
 struct CaseSpec {
@@ -249,6 +265,7 @@ struct CaseSpec {
   SpeedSpec speed;     // march only
   MarchSpec march;     // march only
   std::string output;  // HDF5 results file ("" = none)
+  SourceLines source;  // where its keys are in the case file (io/source_lines.hpp)
 };
 
 }  // namespace colibri
