@@ -267,6 +267,7 @@ class MapReader {
   }
 
   const Value& self() const { return self_; }
+  const Key& key(const std::string& key) const { return section_.key(key); }
   bool has(const std::string& key) const {
     assert(section_.find(key));
     return entries_.count(key) > 0;
@@ -422,7 +423,7 @@ SectionSpec read_section(const MapReader& m) {
       }
     }
     const Value& matrix = m.at("stiffness_matrix");
-    s.stiffness = read_matrix6(matrix, schema_section("rotor.blade.sections[i]").key("stiffness_matrix"));
+    s.stiffness = read_matrix6(matrix, m.key("stiffness_matrix"));
     check_section_stiffness(s.stiffness, matrix.where(), matrix.path);
   } else {
     if (std::none_of(kEngineeringKeys.begin(), kEngineeringKeys.end(),
@@ -738,7 +739,7 @@ HubSpec read_hub(const Value& value) {
   hub.enabled = true;
   // Each a number (both in-plane directions) or a list [x, y]; absent: the schema's default.
   auto xy = [&h](const std::string& key, double& x, double& y) {
-    const Key& k = schema_section("rotor.hub").key(key);
+    const Key& k = h.key(key);
     if (!h.has(key)) {
       if (!k.has_default) h.get(key);
       x = y = k.default_number;
@@ -792,7 +793,7 @@ RigidBladeSpec read_rigid_blade(const Value& value) {
     b.first_moment = b.mass * b.length / 2.0;
     b.second_moment = b.mass * b.length * b.length / 3.0;
   } else {
-    const Key& first = schema_section("rotor.rigid_blade").key("first_moment");
+    const Key& first = r.key("first_moment");
     r.get("first_moment",
           expected_number(first.range, first.unit) + " (or give 'length' for a uniform rod)");
     b.first_moment = r.number("first_moment");
@@ -886,7 +887,7 @@ std::vector<double> read_sweep(const Value& value) {
     m.at("omega_range").fail("found both 'omega' and 'omega_range'; expected exactly one of them");
   }
   if (m.has("omega")) {
-    const Key& k = schema_section("sweep").key("omega");
+    const Key& k = m.key("omega");
     const std::string expected_text = "a list of at least one rotor speed >= 0 [rad/s]";
     for (const Value& entry : m.at("omega").list(expected_text, 1)) {
       omega.push_back(entry.number(k.range, k.unit));
@@ -913,15 +914,16 @@ std::vector<double> read_collective_sweep(const Value& value) {
     m.at("collective_deg_range")
         .fail("found both 'collective_deg' and 'collective_deg_range'; expected exactly one");
   if (m.has("collective_deg")) {
-    const Key& k = schema_section("sweep (collective_sweep)").key("collective_deg");
+    const Key& k = m.key("collective_deg");
     for (const Value& entry :
          m.at("collective_deg").list("a list of at least one collective in -90..90 [deg]", 1))
       out.push_back(entry.number(k.range, k.unit) * kDegree);
   } else if (m.has("collective_deg_range")) {
-    const MapReader range(m.at("collective_deg_range"), "sweep.collective_deg_range");
-    const double from = range.number("from");
-    const double to = range.number("to", Range{from, 90.0, true, false});
-    for (double x : equally_spaced(from, to, range.integer("points"))) out.push_back(x * kDegree);
+    const MapReader r(m.at("collective_deg_range"), "sweep.collective_deg_range");
+    const double from = r.number("from");
+    // Above `from`, up to the largest collective.
+    const double to = r.number("to", Range{from, r.key("from").range.hi, true, false});
+    for (double x : equally_spaced(from, to, r.integer("points"))) out.push_back(x * kDegree);
   } else {
     throw InputError(value.where(), value.path,
                      "missing the collectives; expected exactly one of 'collective_deg' (a list "
