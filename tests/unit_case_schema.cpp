@@ -189,6 +189,14 @@ TEST(CaseSchema, SpecsKeepTheLinesOfTheirKeys) {
   EXPECT_EQ(c.source.line_of("output.file"), line_starting(text, "file:"));
   // A key not given: the line of its map.
   EXPECT_EQ(c.eigen.source.line_of("frame"), c.eigen.source.line);
+
+  // Nested maps: the sweep's keys are kept by the case, a blade file's by its blade.
+  const fs::path fan = kSource / "tests" / "data" / "good" / "fan_plot_blade_file.yaml";
+  const CaseSpec f = read_case(fan.string());
+  EXPECT_EQ(f.source.line_of("sweep.omega_range"), line_starting(slurp(fan), "omega_range:"));
+  EXPECT_EQ(f.source.key_path("sweep.omega_range"), "sweep.omega_range");
+  EXPECT_NE(f.rotor.blade.source.file, fan.string());  // the blade file
+  EXPECT_EQ(f.rotor.blade.source.path, "blade");
 }
 
 }  // namespace

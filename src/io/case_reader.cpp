@@ -880,9 +880,11 @@ std::vector<double> equally_spaced(double from, double to, int points) {
   return values;
 }
 
-std::vector<double> read_sweep(const Value& value) {
+// The rotor speeds of a fan plot.
+void read_sweep(const Value& value, CaseSpec& c) {
   const MapReader m(value, "sweep");
-  std::vector<double> omega;
+  c.source.add("sweep", m.lines());
+  std::vector<double>& omega = c.sweep_omega;
   if (m.has("omega") && m.has("omega_range")) {
     m.at("omega_range").fail("found both 'omega' and 'omega_range'; expected exactly one of them");
   }
@@ -894,6 +896,7 @@ std::vector<double> read_sweep(const Value& value) {
     }
   } else if (m.has("omega_range")) {
     const MapReader range(m.at("omega_range"), "sweep.omega_range");
+    c.source.add("sweep.omega_range", range.lines());
     const double from = range.number("from");
     const double to = range.number("to", above(from));
     omega = equally_spaced(from, to, range.integer("points"));
@@ -903,13 +906,13 @@ std::vector<double> read_sweep(const Value& value) {
                      "rotor speeds >= 0 [rad/s]) or 'omega_range' (" +
                          map_with_keys("sweep.omega_range") + ")");
   }
-  return omega;
 }
 
 // The collectives of a collective sweep [rad], from degrees.
-std::vector<double> read_collective_sweep(const Value& value) {
+void read_collective_sweep(const Value& value, CaseSpec& c) {
   const MapReader m(value, "sweep (collective_sweep)");
-  std::vector<double> out;
+  c.source.add("sweep", m.lines());
+  std::vector<double>& out = c.sweep_collective;
   if (m.has("collective_deg") && m.has("collective_deg_range"))
     m.at("collective_deg_range")
         .fail("found both 'collective_deg' and 'collective_deg_range'; expected exactly one");
@@ -920,6 +923,7 @@ std::vector<double> read_collective_sweep(const Value& value) {
       out.push_back(entry.number(k.range, k.unit) * kDegree);
   } else if (m.has("collective_deg_range")) {
     const MapReader r(m.at("collective_deg_range"), "sweep.collective_deg_range");
+    c.source.add("sweep.collective_deg_range", r.lines());
     const double from = r.number("from");
     // Above `from`, up to the largest collective.
     const double to = r.number("to", Range{from, r.key("from").range.hi, true, false});
@@ -930,7 +934,6 @@ std::vector<double> read_collective_sweep(const Value& value) {
                      "[deg]) or 'collective_deg_range' (" +
                          map_with_keys("sweep.collective_deg_range") + ")");
   }
-  return out;
 }
 
 // sweep: {parameter: NAME, values: [...] | range: {from, to, points}} (case-file units).
@@ -948,6 +951,7 @@ void read_parameter_sweep(const Value& value, CaseSpec& c) {
       c.sweep_values.push_back(entry.number(range, p.unit) * p.to_si);
   } else {
     const MapReader r(m.at("range"), "sweep.range");
+    c.source.add("sweep.range", r.lines());
     // The parameter's unit and range, not the schema's placeholder.
     const double from = r.get("from", expected_number(range, p.unit)).number(range, p.unit);
     const Range above_from{from, p.max, true, false};
@@ -1271,8 +1275,7 @@ CaseSpec read_case(const std::string& path) {
           "found omega with analysis fan_plot; expected the rotor speeds "
           "of a fan plot in sweep.omega or sweep.omega_range");
     }
-    c.sweep_omega = read_sweep(
-        m.get("sweep", map_with_keys("sweep") + " (required by analysis fan_plot)"));
+    read_sweep(m.get("sweep", map_with_keys("sweep") + " (required by analysis fan_plot)"), c);
   } else if (c.analysis == "march") {
     for (const char* key : {"omega", "sweep"}) {
       if (m.has(key))
@@ -1285,9 +1288,9 @@ CaseSpec read_case(const std::string& path) {
     c.omega = c.speed.profile == "constant" ? c.speed.omega : 0.0;
   } else if (c.analysis == "collective_sweep") {
     c.omega = m.required_number("omega", positive());
-    c.sweep_collective = read_collective_sweep(
-        m.get("sweep", map_with_keys("sweep (collective_sweep)") +
-                           " (required by analysis collective_sweep)"));
+    read_collective_sweep(m.get("sweep", map_with_keys("sweep (collective_sweep)") +
+                                             " (required by analysis collective_sweep)"),
+                          c);
     if (!m.has("aerodynamics"))
       m.self().fail(
           "analysis collective_sweep needs an 'aerodynamics' section (thrust and "

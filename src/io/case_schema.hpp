@@ -119,8 +119,10 @@ const Section& schema_section(const std::string& name);  // a section the schema
 // The table of a section in docs/case_schema.md (markdown).
 std::string schema_table(const Section& section);
 // `doc` with the text between each "<!-- schema: NAME -->" line and the next
-// "<!-- end schema -->" line replaced by schema_table(NAME). Throws std::runtime_error when a
-// block names no section, a block is not closed, or a section has no block.
+// "<!-- end schema -->" line replaced by schema_table(NAME), or for NAME "sweep.parameter" by
+// the table of the parameters a parameter sweep can vary (io/sweep_parameter.hpp). Throws
+// std::runtime_error when a block names no section, a block is not closed, or a section has
+// no block.
 std::string regenerate_schema_doc(const std::string& doc);
 // Every section's table between its markers: the blocks to paste into a new doc.
 std::string schema_tables();

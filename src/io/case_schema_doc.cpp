@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "io/case_schema.hpp"
+#include "io/sweep_parameter.hpp"
 
 namespace colibri {
 
@@ -14,6 +15,8 @@ namespace {
 const std::string kBegin = "<!-- schema: ";
 const std::string kBeginEnd = " -->";
 const std::string kEnd = "<!-- end schema -->";
+// The block of the parameters a parameter sweep can vary (io/sweep_parameter.cpp's table).
+const std::string kSweepParameters = "sweep.parameter";
 
 std::string quoted(const std::string& word) { return "`" + word + "`"; }
 
@@ -100,6 +103,36 @@ std::string cell(const std::string& text) {
   return s;
 }
 
+// The parameters of a parameter sweep, from their own table (io/sweep_parameter.cpp).
+std::string sweep_parameter_table() {
+  std::ostringstream out;
+  out << "| `parameter` | unit | range | needs | meaning |\n";
+  out << "| --- | --- | --- | --- | --- |\n";
+  for (const SweepParameter& p : sweep_parameters()) {
+    const Range range{p.min, p.max, p.min_open, false};
+    out << "| " << quoted(p.name) << " | " << p.unit << " | " << cell(range.text()) << " | "
+        << cell(p.needs) << " | " << cell(p.meaning) << " |\n";
+  }
+  return out.str();
+}
+
+// The generated text of a block: a section's key table, or the sweep parameters; "" if the
+// name is neither.
+std::string block_text(const std::string& name) {
+  if (name == kSweepParameters) return sweep_parameter_table();
+  for (const Section& s : case_schema())
+    if (s.name == name) return schema_table(s);
+  return "";
+}
+
+// Every block a doc must have: the sections, then the sweep parameters.
+std::vector<std::string> block_names() {
+  std::vector<std::string> names;
+  for (const Section& s : case_schema()) names.push_back(s.name);
+  names.push_back(kSweepParameters);
+  return names;
+}
+
 }  // namespace
 
 std::string schema_table(const Section& section) {
@@ -116,8 +149,8 @@ std::string schema_table(const Section& section) {
 
 std::string schema_tables() {
   std::string s;
-  for (const Section& section : case_schema())
-    s += kBegin + section.name + kBeginEnd + "\n" + schema_table(section) + kEnd + "\n\n";
+  for (const std::string& name : block_names())
+    s += kBegin + name + kBeginEnd + "\n" + block_text(name) + kEnd + "\n\n";
   return s;
 }
 
@@ -136,10 +169,8 @@ std::string regenerate_schema_doc(const std::string& doc) {
       throw std::runtime_error("line " + std::to_string(number) + ": expected '" + kBegin +
                                "NAME" + kBeginEnd + "'");
     const std::string name = line.substr(kBegin.size(), end - kBegin.size());
-    const Section* section = nullptr;
-    for (const Section& s : case_schema())
-      if (s.name == name) section = &s;
-    if (!section)
+    const std::string text = block_text(name);
+    if (text.empty())
       throw std::runtime_error("line " + std::to_string(number) + ": no schema section '" +
                                name + "'");
     if (!seen.insert(name).second)
@@ -155,12 +186,12 @@ std::string regenerate_schema_doc(const std::string& doc) {
     }
     if (!closed)
       throw std::runtime_error("section '" + name + "': no '" + kEnd + "' line after it");
-    out += schema_table(*section) + kEnd + "\n";
+    out += text + kEnd + "\n";
   }
-  for (const Section& s : case_schema())
-    if (!seen.count(s.name))
-      throw std::runtime_error("no table for section '" + s.name + "' (expected a line '" +
-                               kBegin + s.name + kBeginEnd + "')");
+  for (const std::string& name : block_names())
+    if (!seen.count(name))
+      throw std::runtime_error("no table for '" + name + "' (expected a line '" + kBegin + name +
+                               kBeginEnd + "')");
   return out;
 }
 
