@@ -1,6 +1,7 @@
 # Fails when the checked-in docs/case_schema.md differs from what `colibri schema DOC` prints
 # (its key tables regenerated from src/io/case_schema.cpp). A CTest helper:
-#   cmake -DCOLIBRI=<colibri> -DDOC=<docs/case_schema.md> -DOUT=<generated copy> -P schema_doc_check.cmake
+#   cmake -DCOLIBRI=<colibri> -DDOC=<docs/case_schema.md> -DOUT=<generated copy>
+#         -P schema_doc_check.cmake
 execute_process(COMMAND ${COLIBRI} schema ${DOC}
   RESULT_VARIABLE status
   OUTPUT_FILE ${OUT}

@@ -627,7 +627,8 @@ BladeSpec read_blade(const Value& value) {
     const double boundary = b.length / b.elements;
     const double station = k.number("station", Range{0.0, b.length, true, true});
     b.kink_station = snap_station(k, "station", station, boundary, b.length,
-                                  "a station at an element boundary, a multiple of length / elements");
+                                  "a station at an element boundary, a multiple of length / "
+                                  "elements");
     b.sweep = k.number("sweep_deg") * kDegree;
     b.droop = k.number("droop_deg") * kDegree;
   }
@@ -947,7 +948,8 @@ void read_parameter_sweep(const Value& value, CaseSpec& c) {
     value.fail("expected exactly one of 'values' (a list [" + p.unit + "]) or 'range' (" +
                map_with_keys("sweep.range") + ")");
   if (m.has("values")) {
-    for (const Value& entry : m.at("values").list("a list of at least one value [" + p.unit + "]", 1))
+    const std::string expected_text = "a list of at least one value [" + p.unit + "]";
+    for (const Value& entry : m.at("values").list(expected_text, 1))
       c.sweep_values.push_back(entry.number(range, p.unit) * p.to_si);
   } else {
     const MapReader r(m.at("range"), "sweep.range");
@@ -1378,8 +1380,9 @@ CaseSpec read_case(const std::string& path) {
                   "edgewise freestream");
     if (c.aero.source.has("root_cutout") && !(c.aero.root_cutout < tip))
       fail_at(c.aero.source, "root_cutout",
-              "found '" + format(c.aero.root_cutout) + "'; expected a radius below the blade tip (" +
-                  format(tip) + " m from the shaft): at or beyond it no airfoil remains [m]");
+              "found '" + format(c.aero.root_cutout) +
+                  "'; expected a radius below the blade tip (" + format(tip) +
+                  " m from the shaft): at or beyond it no airfoil remains [m]");
   }
   if (m.has("equilibrium")) c.equilibrium = read_equilibrium(m.at("equilibrium"));
   if (m.has("eigen")) c.eigen = read_eigen(m.at("eigen"));

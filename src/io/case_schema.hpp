@@ -77,7 +77,11 @@ struct Key {
   Key& needed() { required = true; return *this; }
   Key& needed_when(const std::string& text) { default_text = text; return *this; }
   Key& defaults(double x) { has_default = true; default_number = x; return *this; }
-  Key& defaults(const std::string& choice) { has_default = true; default_choice = choice; return *this; }
+  Key& defaults(const std::string& choice) {
+    has_default = true;
+    default_choice = choice;
+    return *this;
+  }
   Key& default_is(const std::string& text) { default_text = text; return *this; }
   Key& accepts(const std::string& text) { accepted = text; return *this; }
   Key& means(const std::string& text) { meaning = text; return *this; }

@@ -147,7 +147,8 @@ class TemplateWriter {
         return;
       case KeyType::kMatrix:
         line(start, description(k));
-        for (const std::string& row : k.example_lines) text += prefix(inner, comment_at) + row + "\n";
+        for (const std::string& row : k.example_lines)
+          text += prefix(inner, comment_at) + row + "\n";
         return;
       default: {
         std::string value = k.example;
