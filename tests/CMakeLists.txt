@@ -75,3 +75,14 @@ add_test(NAME unit_include_layers_catches_back_edge
   COMMAND ${COLIBRI_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/include_layers_planted.py)
 set_tests_properties(unit_include_layers unit_include_layers_catches_back_edge PROPERTIES
   LABELS unit)
+
+# A broken C81 table is bad input (exit 2, naming the table's file and line) in every
+# analysis: the model is built once, before the first point (issue 17).
+file(GLOB COLIBRI_BROKEN_C81_CASES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/data/broken_c81/*.yaml)
+foreach(case_file ${COLIBRI_BROKEN_C81_CASES})
+  get_filename_component(case ${case_file} NAME_WE)
+  colibri_cli_test(cli_broken_c81_${case}
+    COMMAND $<TARGET_FILE:colibri> run ${case_file} --quiet
+            --output ${CMAKE_CURRENT_BINARY_DIR}/broken_c81_${case}.h5
+    EXPECT_RC 2 EXPECT_REGEX "broken\\.c81:5: column 10: 'x\\.yz' is not a number" EXPECT_STREAM stderr)
+endforeach()

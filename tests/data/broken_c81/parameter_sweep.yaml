@@ -1,0 +1,14 @@
+# A C81 table with a malformed number: exit status 2 (bad input) naming the table's file and
+# line, for analysis parameter_sweep, never a failed point (exit 1).
+analysis: parameter_sweep
+sweep: {parameter: aerodynamics.flight.climb_velocity, values: [0.0, 1.0]}
+omega: 27.0
+rotor:
+  blades: 4
+  collective_deg: 8.0
+  blade: ../../../models/hover_blade_10m.yaml
+aerodynamics:
+  inflow: uniform
+  root_cutout: 2.0
+  sections:
+    - {chord: 0.6, airfoil: broken.c81}
