@@ -122,4 +122,23 @@ std::shared_ptr<const AirfoilTable> load_airfoil(const std::string& path) {
   return std::make_shared<const AirfoilTable>(read_c81(path), path);
 }
 
+AirfoilCoefficients blended_coefficients(const AirfoilTable& inboard,
+                                         const AirfoilTable* outboard, double blend,
+                                         double alpha, double mach) {
+  AirfoilCoefficients a = inboard.evaluate(alpha, mach);
+  if (outboard == nullptr || blend == 0.0) return a;
+  const AirfoilCoefficients b = outboard->evaluate(alpha, mach);
+  const double w = blend, v = 1.0 - w;
+  a.cl = v * a.cl + w * b.cl;
+  a.cd = v * a.cd + w * b.cd;
+  a.cm = v * a.cm + w * b.cm;
+  a.dcl_dalpha = v * a.dcl_dalpha + w * b.dcl_dalpha;
+  a.dcd_dalpha = v * a.dcd_dalpha + w * b.dcd_dalpha;
+  a.dcm_dalpha = v * a.dcm_dalpha + w * b.dcm_dalpha;
+  a.dcl_dmach = v * a.dcl_dmach + w * b.dcl_dmach;
+  a.dcd_dmach = v * a.dcd_dmach + w * b.dcd_dmach;
+  a.dcm_dmach = v * a.dcm_dmach + w * b.dcm_dmach;
+  return a;
+}
+
 }  // namespace colibri

@@ -43,6 +43,14 @@ struct AirfoilCoefficients {
   double dcl_dmach = 0, dcd_dmach = 0, dcm_dmach = 0;
 };
 
+class AirfoilTable;
+
+// The coefficients of a section between two tables: (1 - blend) inboard + blend outboard,
+// derivatives included (outboard null or blend 0: the inboard table's).
+AirfoilCoefficients blended_coefficients(const AirfoilTable& inboard,
+                                         const AirfoilTable* outboard, double blend,
+                                         double alpha, double mach);
+
 class AirfoilTable {
  public:
   // Validates `data` (validate_c81; throws InputError naming `source`) and builds the

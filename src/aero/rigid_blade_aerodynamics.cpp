@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "aero/section_airloads.hpp"
 #include "math/rotation.hpp"
 
 namespace colibri {
@@ -73,26 +74,17 @@ RigidBladeAerodynamics::Sums RigidBladeAerodynamics::evaluate(const State& state
     const Vec3 dw_rate = -s * du;
     const Vec3 dw_inflow = -z;
     const double u2 = ch.dot(w), u3 = m.dot(w);
-    const double U2 = u2 * u2 + u3 * u3, U = std::sqrt(U2);
+    const double U = std::sqrt(u2 * u2 + u3 * u3);
     if (!(U > 1e-9)) continue;
     const double alpha = std::atan2(u3, -u2);
-    const AirfoilCoefficients k = st.airfoil->evaluate(alpha, U / a_sound);
+    const AirfoilCoefficients k =
+        blended_coefficients(*st.airfoil, st.airfoil_outboard, st.blend, alpha, U / a_sound);
     const double half = 0.5 * rho * st.chord;
-    const double g2 = k.cl * u3 + k.cd * u2, g3 = -k.cl * u2 + k.cd * u3;
+    const SectionAirloads L = section_airloads(k, u2, u3, half, st.chord, a_sound, true);
     StationForce sf;
-    sf.f = half * U * (g2 * ch + g3 * m);
-    // Partials of (f2, f3) in (u2, u3).
-    const double dU2 = u2 / U, dU3 = u3 / U;
-    const double da2 = u3 / U2, da3 = -u2 / U2;
-    const double dcl2 = k.dcl_dalpha * da2 + k.dcl_dmach * dU2 / a_sound;
-    const double dcl3 = k.dcl_dalpha * da3 + k.dcl_dmach * dU3 / a_sound;
-    const double dcd2 = k.dcd_dalpha * da2 + k.dcd_dmach * dU2 / a_sound;
-    const double dcd3 = k.dcd_dalpha * da3 + k.dcd_dmach * dU3 / a_sound;
-    const double f2_2 = half * (dU2 * g2 + U * (dcl2 * u3 + dcd2 * u2 + k.cd));
-    const double f2_3 = half * (dU3 * g2 + U * (dcl3 * u3 + k.cl + dcd3 * u2));
-    const double f3_2 = half * (dU2 * g3 + U * (-dcl2 * u2 - k.cl + dcd2 * u3));
-    const double f3_3 = half * (dU3 * g3 + U * (-dcl3 * u2 + dcd3 * u3 + k.cd));
-    const double f2 = half * U * g2, f3 = half * U * g3;
+    sf.f = L.f2 * ch + L.f3 * m;
+    const double f2_2 = L.f2_2, f2_3 = L.f2_3, f3_2 = L.f3_2, f3_3 = L.f3_3;
+    const double f2 = L.f2, f3 = L.f3;
     auto chain = [&](const Vec3& dw, double du2_axes, double du3_axes) {
       const double du2 = ch.dot(dw) + du2_axes, du3 = m.dot(dw) + du3_axes;
       return Vec3((f2_2 * du2 + f2_3 * du3) * ch + (f3_2 * du2 + f3_3 * du3) * m);
@@ -160,9 +152,11 @@ void RigidBladeAerodynamics::loads(const State& state, double& thrust, double& t
     const double u2 = ch.dot(w), u3 = m.dot(w), U = std::hypot(u2, u3);
     if (!(U > 1e-9)) continue;
     const AirfoilCoefficients k =
-        st.airfoil->evaluate(std::atan2(u3, -u2), U / env_->speed_of_sound);
-    const Vec3 f = 0.5 * env_->density * st.chord * U *
-                   ((k.cl * u3 + k.cd * u2) * ch + (-k.cl * u2 + k.cd * u3) * m);
+        blended_coefficients(*st.airfoil, st.airfoil_outboard, st.blend, std::atan2(u3, -u2),
+                             U / env_->speed_of_sound);
+    const SectionAirloads L = section_airloads(k, u2, u3, 0.5 * env_->density * st.chord,
+                                               st.chord, env_->speed_of_sound, false);
+    const Vec3 f = L.f2 * ch + L.f3 * m;
     thrust += st.weight * z.dot(f);
     torque -= st.weight * z.dot(p.cross(f));  // the drag torque the shaft must supply
   }

@@ -32,6 +32,8 @@ struct RigidBladeStation {
   double weight = 0.0;  // span it stands for [m]
   double chord = 0.0;   // [m]
   const AirfoilTable* airfoil = nullptr;
+  const AirfoilTable* airfoil_outboard = nullptr;  // blended in with weight `blend`
+  double blend = 0.0;
 };
 
 class RigidBladeAerodynamics final : public Element {

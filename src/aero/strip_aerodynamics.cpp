@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "aero/section_airloads.hpp"
 #include "math/rotation.hpp"
 #include "structure/beam_interpolation.hpp"
 #include "structure/finite_volume_beam.hpp"
@@ -15,20 +16,7 @@ using Mat6x3 = Eigen::Matrix<double, 6, 3>;
 using Row18 = Eigen::Matrix<double, 1, 18>;
 
 AirfoilCoefficients coefficients(const AeroStation& s, double alpha, double mach) {
-  AirfoilCoefficients a = s.airfoil->evaluate(alpha, mach);
-  if (s.airfoil_outboard == nullptr || s.blend == 0.0) return a;
-  const AirfoilCoefficients b = s.airfoil_outboard->evaluate(alpha, mach);
-  const double w = s.blend, v = 1.0 - w;
-  a.cl = v * a.cl + w * b.cl;
-  a.cd = v * a.cd + w * b.cd;
-  a.cm = v * a.cm + w * b.cm;
-  a.dcl_dalpha = v * a.dcl_dalpha + w * b.dcl_dalpha;
-  a.dcd_dalpha = v * a.dcd_dalpha + w * b.dcd_dalpha;
-  a.dcm_dalpha = v * a.dcm_dalpha + w * b.dcm_dalpha;
-  a.dcl_dmach = v * a.dcl_dmach + w * b.dcl_dmach;
-  a.dcd_dmach = v * a.dcd_dmach + w * b.dcd_dmach;
-  a.dcm_dmach = v * a.dcm_dmach + w * b.dcm_dmach;
-  return a;
+  return blended_coefficients(*s.airfoil, s.airfoil_outboard, s.blend, alpha, mach);
 }
 
 // Loads of one station (times its weight) for a given induced velocity i_H, with their
@@ -82,31 +70,22 @@ void station_loads(const std::array<const NodeState*, 3>& n, const HubFrameMotio
   out.cd = a.cd;
   out.cm = a.cm;
   const double kq = 0.5 * env.density * st.chord * st.weight;  // q c w / U^2
-  const Vec3 f_S(0.0, kq * U * (a.cl * u3 + a.cd * u2), kq * U * (-a.cl * u2 + a.cd * u3));
-  const double m1 = kq * st.chord * U2 * a.cm;
+  const SectionAirloads L =
+      section_airloads(a, u2, u3, kq, st.chord, env.speed_of_sound, linearize);
+  const Vec3 f_S(0.0, L.f2, L.f3);
+  const double m1 = L.m;
   out.force = k.R * f_S;
   const Vec3 Ma = k.R.col(0) * m1;
   out.moment = Ma + b.cross(out.force);
   if (!linearize) return;
 
   // d f_S / d u_S and d m1 / d u_S (columns 2 and 3; the spanwise component is dropped).
-  const double dU2 = u2 / U, dU3 = u3 / U;
-  const double da2 = u3 / U2, da3 = -u2 / U2;
-  const double dM2 = dU2 / env.speed_of_sound, dM3 = dU3 / env.speed_of_sound;
-  const double dcl2 = a.dcl_dalpha * da2 + a.dcl_dmach * dM2;
-  const double dcl3 = a.dcl_dalpha * da3 + a.dcl_dmach * dM3;
-  const double dcd2 = a.dcd_dalpha * da2 + a.dcd_dmach * dM2;
-  const double dcd3 = a.dcd_dalpha * da3 + a.dcd_dmach * dM3;
-  const double dcm2 = a.dcm_dalpha * da2 + a.dcm_dmach * dM2;
-  const double dcm3 = a.dcm_dalpha * da3 + a.dcm_dmach * dM3;
-  const double g2 = a.cl * u3 + a.cd * u2, g3 = -a.cl * u2 + a.cd * u3;
   Mat3 D = Mat3::Zero();
-  D(1, 1) = kq * (dU2 * g2 + U * (dcl2 * u3 + dcd2 * u2 + a.cd));
-  D(1, 2) = kq * (dU3 * g2 + U * (dcl3 * u3 + dcd3 * u2 + a.cl));
-  D(2, 1) = kq * (dU2 * g3 + U * (-dcl2 * u2 + dcd2 * u3 - a.cl));
-  D(2, 2) = kq * (dU3 * g3 + U * (-dcl3 * u2 + dcd3 * u3 + a.cd));
-  Eigen::Matrix<double, 1, 3> Dm(0.0, kq * st.chord * (2.0 * U * dU2 * a.cm + U2 * dcm2),
-                                 kq * st.chord * (2.0 * U * dU3 * a.cm + U2 * dcm3));
+  D(1, 1) = L.f2_2;
+  D(1, 2) = L.f2_3;
+  D(2, 1) = L.f3_2;
+  D(2, 2) = L.f3_3;
+  Eigen::Matrix<double, 1, 3> Dm(0.0, L.m_2, L.m_3);
 
   // d u_H: -[Omega x] dp + ([Omega x] + [w x]) [b x] dtheta - dv + [b x] dw.
   const Mat3 bx = skew(b);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "math/rotation.hpp"
+#include "rotor/aero_sections.hpp"
 
 namespace colibri {
 
@@ -64,7 +65,7 @@ State operating_state(const RotorModel& rotor, const OperatingPoint& op) {
   const InflowGuess& g = rotor.inflow_guess;
   if (rotor.inflow_state >= 0 && g.solidity_slope > 0.0) {
     const double theta = std::max(0.0, op.controls.theta0 + g.twist_75), sa = g.solidity_slope;
-    const double lambda = sa / 16.0 * (std::sqrt(1.0 + 32.0 * theta / (3.0 * sa)) - 1.0);
+    const double lambda = hover_inflow_ratio(sa, theta);
     s.scalars[static_cast<size_t>(rotor.inflow_state)].q = lambda * g.omega * g.tip_radius;
   }
   return s;

@@ -9,6 +9,7 @@
 
 #include "aero/inflow.hpp"
 #include "math/rotation.hpp"
+#include "rotor/aero_sections.hpp"
 #include "rotor/operating_point.hpp"
 #include "spec/input_error.hpp"
 #include "structure/finite_volume_beam.hpp"
@@ -95,26 +96,14 @@ class AeroBuilder {
     env->kx = a_.kx;
     env->ky = a_.ky;
     rotor.aero = env;
-    for (const AeroSectionSpec& sec : a_.sections) {
-      std::shared_ptr<const AirfoilTable> table;
-      for (size_t i = 0; i < files_.size(); ++i)
-        if (files_[i] == sec.airfoil) table = rotor.airfoils[i];
-      if (!table) {
-        table = load_airfoil(sec.airfoil);
-        files_.push_back(sec.airfoil);
-        rotor.airfoils.push_back(table);
-      }
-      tables_.push_back(table.get());
-    }
+    sections_ = std::make_unique<AeroSections>(a_, rotor.airfoils);
     if (env->inflow == InflowModel::uniform || env->inflow == InflowModel::linear ||
         env->inflow == InflowModel::pitt_peters) {
       // Starting guess: hover momentum and blade-element theory with a = 2 pi at 0.75 R
       // (Leishman 3.3); Omega from the case.
       const double R = env->tip_radius;
       const double omega = std::max(spec.omega, spec.speed.omega);
-      double chord = 0.0;
-      for (const AeroSectionSpec& sec : a_.sections) chord += sec.chord / a_.sections.size();
-      const double sigma = spec.rotor.blades * chord / (M_PI * R);
+      const double sigma = spec.rotor.blades * sections_->mean_chord() / (M_PI * R);
       const SpanwiseSections sections(spec.rotor.blade.sections);
       const double theta =
           std::max(0.0, spec.rotor.collective + sections.at(0.75 * spec.rotor.blade.length).twist);
@@ -123,7 +112,7 @@ class AeroBuilder {
       rotor.inflow_guess.solidity_slope = sa;
       rotor.inflow_guess.tip_radius = R;
       rotor.inflow_guess.twist_75 = sections.at(0.75 * spec.rotor.blade.length).twist;
-      const double lambda = sa / 16.0 * (std::sqrt(1.0 + 32.0 * theta / (3.0 * sa)) - 1.0);
+      const double lambda = hover_inflow_ratio(sa, theta);
       Scalar s;
       s.label = "rotor.inflow";
       s.unit = "m/s";
@@ -188,30 +177,18 @@ class AeroBuilder {
 
  private:
   void section_at(double s, AeroStation& st) const {
-    const std::vector<AeroSectionSpec>& secs = a_.sections;
-    if (secs.size() == 1) {
-      st.chord = secs[0].chord;
-      st.ac_offset = secs[0].ac_offset;
-      st.airfoil = tables_[0];
-      return;
-    }
-    size_t i = 0;
-    while (i + 2 < secs.size() && s > secs[i + 1].r) ++i;
-    const double t = std::clamp((s - secs[i].r) / (secs[i + 1].r - secs[i].r), 0.0, 1.0);
-    st.chord = (1.0 - t) * secs[i].chord + t * secs[i + 1].chord;
-    st.ac_offset = (1.0 - t) * secs[i].ac_offset + t * secs[i + 1].ac_offset;
-    st.airfoil = tables_[i];
-    if (tables_[i + 1] != tables_[i]) {
-      st.airfoil_outboard = tables_[i + 1];
-      st.blend = t;
-    }
+    const AeroSection sec = sections_->at(s);
+    st.chord = sec.chord;
+    st.ac_offset = sec.ac_offset;
+    st.airfoil = sec.airfoil;
+    st.airfoil_outboard = sec.airfoil_outboard;
+    st.blend = sec.blend;
   }
 
   const CaseSpec& spec_;
   const Reference& ref_;
   const AeroSpec& a_;
-  std::vector<std::string> files_;
-  std::vector<const AirfoilTable*> tables_;
+  std::unique_ptr<AeroSections> sections_;
   gsl_integration_glfixed_table* table_ = nullptr;
 };
 
@@ -230,17 +207,7 @@ void add_rigid_blade_aerodynamics(const CaseSpec& spec, RotorModel& rotor) {
   env->tip_radius = rb.hinge_offset + rb.length;
   env->inflow = a.inflow == "none" ? InflowModel::none : InflowModel::uniform;
   rotor.aero = env;
-  std::vector<const AirfoilTable*> tables;
-  std::vector<std::string> files;
-  for (const AeroSectionSpec& sec : a.sections) {
-    size_t i = 0;
-    while (i < files.size() && files[i] != sec.airfoil) ++i;
-    if (i == files.size()) {
-      rotor.airfoils.push_back(load_airfoil(sec.airfoil));
-      files.push_back(sec.airfoil);
-    }
-    tables.push_back(rotor.airfoils[i].get());
-  }
+  const AeroSections sections(a, rotor.airfoils);
   // Stations over [s_cut, L] (s from the hinge).
   const double s_cut = std::clamp(a.root_cutout - rb.hinge_offset, 0.0, rb.length);
   std::vector<RigidBladeStation> stations;
@@ -249,26 +216,18 @@ void add_rigid_blade_aerodynamics(const CaseSpec& spec, RotorModel& rotor) {
   for (size_t i = 0; i < gauss->n; ++i) {
     RigidBladeStation st;
     gsl_integration_glfixed_point(s_cut, rb.length, i, &st.s, &st.weight, gauss);
-    size_t k = 0;
-    while (k + 1 < a.sections.size() && st.s > a.sections[k + 1].r) ++k;
-    if (a.sections.size() == 1) {
-      st.chord = a.sections[0].chord;
-    } else {
-      const size_t j = std::min(k, a.sections.size() - 2);
-      const double t = std::clamp((st.s - a.sections[j].r) /
-                                      (a.sections[j + 1].r - a.sections[j].r), 0.0, 1.0);
-      st.chord = (1.0 - t) * a.sections[j].chord + t * a.sections[j + 1].chord;
-    }
-    st.airfoil = tables[k];
+    const AeroSection sec = sections.at(st.s);
+    st.chord = sec.chord;
+    st.airfoil = sec.airfoil;
+    st.airfoil_outboard = sec.airfoil_outboard;
+    st.blend = sec.blend;
     stations.push_back(st);
   }
   gsl_integration_glfixed_table_free(gauss);
   if (env->inflow == InflowModel::uniform) {
     // Starting guess: hover momentum and blade-element theory with a = 2 pi (Leishman 3.3).
     const double R = env->tip_radius, omega = spec.omega;
-    double chord = 0.0;
-    for (const AeroSectionSpec& sec : a.sections) chord += sec.chord / a.sections.size();
-    const double sa = spec.rotor.blades * chord / (M_PI * R) * 2.0 * M_PI;
+    const double sa = spec.rotor.blades * sections.mean_chord() / (M_PI * R) * 2.0 * M_PI;
     const double theta = std::max(0.0, spec.rotor.collective);
     rotor.inflow_guess.omega = omega;
     rotor.inflow_guess.solidity_slope = sa;
@@ -277,7 +236,7 @@ void add_rigid_blade_aerodynamics(const CaseSpec& spec, RotorModel& rotor) {
     v0.label = "rotor.inflow";
     v0.unit = "m/s";
     v0.scale = std::max(1.0, 0.05 * omega * R);
-    v0.initial = sa / 16.0 * (std::sqrt(1.0 + 32.0 * theta / (3.0 * sa)) - 1.0) * omega * R;
+    v0.initial = hover_inflow_ratio(sa, theta) * omega * R;
     v0.algebraic = true;
     rotor.inflow_state = rotor.model.add_scalar(v0);
     rotor.inflow_states.push_back(rotor.inflow_state);
