@@ -203,9 +203,11 @@ std::vector<Section> build_schema() {
       number_key("collective_deg", "deg", closed(-90.0, 90.0))
           .defaults(0.0)
           .example_value("0.0")
-          .means("collective pitch: every blade's root turned about its span axis (x of B), "
-                 "leading edge up positive; adds to the pretwist. With `rigid_blade`: the "
-                 "pitch of its aerodynamic sections"),
+          .means("collective pitch theta_0, leading edge up positive, added to the pretwist: "
+                 "through the blade's pitch bearing (a `pitch` or `spherical` hinge), else at "
+                 "its root; on hinges with no pitch bearing it is built into the blade, "
+                 "outboard of the hinge axes. With `rigid_blade`: the pitch of its "
+                 "aerodynamic sections"),
       map_or_text_key("blade", "rotor.blade")
           .default_is("required, unless `rigid_blade`")
           .means("the elastic blade (below), or the path of a blade file (relative to the "
