@@ -12,12 +12,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "aero/c81.hpp"
 #include "aero_support.hpp"
 #include "beam_cases.hpp"
 #include "bemt_reference.hpp"
 #include "hover_cases.hpp"
+#include "analysis/run_case.hpp"
+#include "rotor/rotor_model.hpp"
 #include "rotor/rotor_performance.hpp"
 
 using namespace colibri;
@@ -121,6 +124,44 @@ TEST(HoverBemt, MachOutsideTheTableIsCountedAndReported) {
   const Equilibrium eq = record_equilibrium(*s.rotor, s.state, h.omega, s.status);
   // A count of look-ups since the model was built: the report's own look-ups add to it.
   EXPECT_GE(eq.mach_out_of_range, p.mach_out_of_range);
+}
+
+}  // namespace
+
+namespace {
+
+// Axial climb on one built model (the flight condition is an input of the state): a
+// parameter sweep over aerodynamics.flight.climb_velocity against the independent uniform-
+// inflow computation (tests/bemt_reference.hpp, exact geometry) at every climb speed; the
+// thrust falls as the inflow angle grows, and the shaft power includes V_c T.
+TEST(HoverBemt, ClimbSweepOnOneModelMatchesUniformInflowMomentum) {
+  HoverRotor h;
+  h.collective = 8.0 * M_PI / 180.0;
+  h.cd0 = 0.01;
+  CaseSpec spec = hover_case(h);
+  spec.analysis = "parameter_sweep";
+  spec.sweep_parameter = "aerodynamics.flight.climb_velocity";
+  spec.sweep_values = {0.0, 3.0, 6.0, 9.0};
+  spec.omega = h.omega;
+  const int before = rotor_model_builds();
+  const Results results = run_case(spec, nullptr);
+  EXPECT_EQ(rotor_model_builds() - before, 1);
+  ASSERT_EQ(results.points.size(), spec.sweep_values.size());
+  double previous = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < results.points.size(); ++i) {
+    bemt_reference::Rotor ref = reference_rotor(h);
+    ref.climb_velocity = spec.sweep_values[i];
+    const auto exact = bemt_reference::uniform_inflow(ref, 64);
+    const Equilibrium& eq = results.points[i].equilibrium;
+    std::printf("climb %.1f m/s: thrust %+.2e, power %+.2e, inflow %+.2e against uniform BEMT\n",
+                ref.climb_velocity, eq.thrust / exact.thrust - 1, eq.power / exact.power - 1,
+                eq.inflow / exact.inflow_velocity[0] - 1);
+    EXPECT_NEAR(eq.thrust / exact.thrust, 1.0, 1e-5);
+    EXPECT_NEAR(eq.power / exact.power, 1.0, 1e-5);
+    EXPECT_NEAR(eq.inflow / exact.inflow_velocity[0], 1.0, 1e-5);
+    EXPECT_LT(eq.thrust, previous);
+    previous = eq.thrust;
+  }
 }
 
 }  // namespace

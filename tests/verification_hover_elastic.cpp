@@ -15,6 +15,7 @@
 #include "analysis/run_case.hpp"
 #include "analysis/time_march.hpp"
 #include "io/case_reader.hpp"
+#include "rotor/rotor_model.hpp"
 
 using namespace colibri;
 
@@ -65,6 +66,34 @@ TEST(HoverElastic, CollectiveSweepGivesTheSameEquilibriaAndMonotoneThrust) {
   const Results one = run_case(read_case("cases/hover_elastic_rotor.yaml"), nullptr);
   EXPECT_NEAR(r.points[3].collective, 8.0 * M_PI / 180.0, 1e-12);
   EXPECT_NEAR(r.points[3].equilibrium.thrust / one.points[0].equilibrium.thrust, 1.0, 1e-9);
+}
+
+// cases/hover_climb_sweep.yaml: the numbers its header states (within 0.5 %), on one model;
+// its hover point is the hover case's equilibrium.
+TEST(HoverElastic, ClimbSweepCaseGivesItsStatedNumbers) {
+  const CaseSpec spec = read_case("cases/hover_climb_sweep.yaml");
+  const int before = rotor_model_builds();
+  const Results r = run_case(spec, nullptr);
+  EXPECT_EQ(rotor_model_builds() - before, 1);
+  ASSERT_EQ(r.points.size(), 5u);
+  const double thrust[5] = {30.3e3, 0.0, 22.5e3, 0.0, 12.0e3};
+  const double power[5] = {243e3, 0.0, 0.0, 0.0, 169e3};
+  for (size_t i = 0; i < 5; ++i) {
+    const Equilibrium& eq = r.points[i].equilibrium;
+    if (thrust[i] > 0.0) {
+      EXPECT_NEAR(eq.thrust / thrust[i], 1.0, 5e-3) << "point " << i;
+    }
+    if (power[i] > 0.0) {
+      EXPECT_NEAR(eq.power / power[i], 1.0, 5e-3) << "point " << i;
+    }
+    for (const Mode& m : r.points[i].modes) EXPECT_GT(m.damping_ratio, 0.0) << "point " << i;
+    if (i > 0) {
+      EXPECT_LT(eq.thrust, r.points[i - 1].equilibrium.thrust);
+    }
+  }
+  EXPECT_NEAR(r.points[4].parameter * r.points[4].equilibrium.thrust / 96e3, 1.0, 5e-3);
+  const Results hover = run_case(read_case("cases/hover_elastic_rotor.yaml"), nullptr);
+  EXPECT_NEAR(r.points[0].equilibrium.thrust / hover.points[0].equilibrium.thrust, 1.0, 1e-9);
 }
 
 CaseSpec soft_blade(CaseSpec spec) {
