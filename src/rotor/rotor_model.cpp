@@ -9,11 +9,12 @@
 
 #include "aero/inflow.hpp"
 #include "math/rotation.hpp"
-#include "rotor/aero_sections.hpp"
+#include "rotor/blade_aero_builder.hpp"
+#include "rotor/reference_line.hpp"
+#include "rotor/rigid_rotor_builder.hpp"
 #include "rotor/operating_point.hpp"
 #include "spec/input_error.hpp"
 #include "structure/finite_volume_beam.hpp"
-#include "structure/hinged_rigid_blade.hpp"
 #include "structure/hub_node.hpp"
 #include "structure/joint.hpp"
 #include "structure/point_load.hpp"
@@ -24,25 +25,6 @@ namespace colibri {
 
 namespace {
 
-// Reference geometry of a blade at arc length s, in the root frame B.
-// Outboard of a kink (sweep and droop) the line continues turned by K about the kink point.
-struct Reference {
-  Vec3 curvature;      // (0, k_flap, k_lag) [1/m]
-  double kink = -1.0;  // arc length of the kink, < 0: none
-  Mat3 K = Mat3::Identity();
-  Vec3 position(double s) const {
-    if (kink < 0.0 || s <= kink) return unkinked(s);
-    return unkinked(kink) + K * (unkinked(s) - unkinked(kink));
-  }
-  // At the kink itself the inboard frame unless `outboard`.
-  Mat3 line_frame(double s, bool outboard = false) const {
-    const Mat3 F = exp_so3(s * curvature);
-    return kink >= 0.0 && (s > kink || (outboard && s == kink)) ? Mat3(K * F) : F;
-  }
-  Vec3 unkinked(double s) const { return s * tangent_so3(s * curvature) * Vec3::UnitX(); }
-};
-
-Mat3 twist_frame(double twist) { return exp_so3(twist * Vec3::UnitX()); }
 
 // Rigid inertia of the blade volume between arc lengths s_lo and s_hi, about the node at
 // (x_node, R_node), all in B. Gauss-Legendre over the volume (6 points: exact for the
@@ -75,262 +57,7 @@ RigidInertia volume_inertia(const SpanwiseSections& sections, const Reference& r
   return body;
 }
 
-// Aerodynamic stations of the blades: Gauss points in each node volume, over the part of
-// the volume outboard of the root cut-out (straight reference lines map arc length to
-// radius linearly; curved ones through the reference position).
-class AeroBuilder {
- public:
-  AeroBuilder(const CaseSpec& spec, const Reference& ref, RotorModel& rotor)
-      : spec_(spec), ref_(ref), a_(spec.aero) {
-    auto env = std::make_shared<RotorAeroEnvironment>();
-    env->density = a_.density;
-    env->speed_of_sound = a_.speed_of_sound;
-    env->blades = spec.rotor.blades;
-    env->tip_radius = radius(spec.rotor.blade.length);
-    env->inflow = a_.inflow == "none"          ? InflowModel::none
-                  : a_.inflow == "uniform"     ? InflowModel::uniform
-                  : a_.inflow == "linear"      ? InflowModel::linear
-                  : a_.inflow == "pitt_peters" ? InflowModel::pitt_peters
-                                               : InflowModel::blade_element_momentum;
-    env->tip_loss = a_.tip_loss;
-    env->kx = a_.kx;
-    env->ky = a_.ky;
-    rotor.aero = env;
-    sections_ = std::make_unique<AeroSections>(a_, rotor.airfoils);
-    if (env->inflow == InflowModel::uniform || env->inflow == InflowModel::linear ||
-        env->inflow == InflowModel::pitt_peters) {
-      // Starting guess: hover momentum and blade-element theory with a = 2 pi at 0.75 R
-      // (Leishman 3.3); Omega from the case.
-      const double R = env->tip_radius;
-      const double omega = std::max(spec.omega, spec.speed.omega);
-      const double sigma = spec.rotor.blades * sections_->mean_chord() / (M_PI * R);
-      const SpanwiseSections sections(spec.rotor.blade.sections);
-      const double theta =
-          std::max(0.0, spec.rotor.collective + sections.at(0.75 * spec.rotor.blade.length).twist);
-      const double sa = sigma * 2.0 * M_PI;
-      rotor.inflow_guess.omega = omega;
-      rotor.inflow_guess.solidity_slope = sa;
-      rotor.inflow_guess.tip_radius = R;
-      rotor.inflow_guess.twist_75 = sections.at(0.75 * spec.rotor.blade.length).twist;
-      const double lambda = hover_inflow_ratio(sa, theta);
-      Scalar s;
-      s.label = "rotor.inflow";
-      s.unit = "m/s";
-      s.scale = std::max(1.0, 0.05 * omega * R);
-      s.initial = lambda * omega * R;
-      s.algebraic = env->inflow != InflowModel::pitt_peters;
-      rotor.inflow_state = rotor.model.add_scalar(s);
-      rotor.inflow_states.push_back(rotor.inflow_state);
-      if (env->inflow == InflowModel::pitt_peters) {
-        for (const char* name : {"rotor.inflow_sine", "rotor.inflow_cosine"}) {
-          Scalar cyclic = s;
-          cyclic.label = name;
-          cyclic.initial = 0.0;
-          rotor.inflow_states.push_back(rotor.model.add_scalar(cyclic));
-        }
-      }
-    }
-    table_ = gsl_integration_glfixed_table_alloc(static_cast<size_t>(a_.stations));
-  }
-  ~AeroBuilder() { gsl_integration_glfixed_table_free(table_); }
-  AeroBuilder(const AeroBuilder&) = delete;
-  AeroBuilder& operator=(const AeroBuilder&) = delete;
-
-  // Distance of the reference line at arc length s from the shaft.
-  double radius(double s) const {
-    const Vec3 x = Vec3(spec_.rotor.hub_radius, 0.0, 0.0) +
-                   exp_so3(-spec_.rotor.precone * Vec3::UnitY()) * ref_.position(s);
-    return std::hypot(x.x(), x.y());
-  }
-
-  // Stations of the node volume [s_lo, s_hi] owned by local node `owner` of the element
-  // centred at s_mid (half length h).
-  void add_stations(double s_lo, double s_hi, int owner, double s_mid, double h,
-                    std::vector<AeroStation>& out) const {
-    // Arc length of the cut-out: bisection on the monotone radius(s).
-    double lo = 0.0, hi = spec_.rotor.blade.length;
-    if (radius(lo) >= a_.root_cutout) {
-      hi = lo;
-    } else if (radius(hi) <= a_.root_cutout) {
-      lo = hi;
-    } else {
-      for (int it = 0; it < 100; ++it) {
-        const double mid = 0.5 * (lo + hi);
-        (radius(mid) < a_.root_cutout ? lo : hi) = mid;
-      }
-    }
-    const double s_cut = hi;
-    const double a = std::max(s_lo, s_cut), b = s_hi;
-    if (!(b > a)) return;
-    for (size_t i = 0; i < table_->n; ++i) {
-      double s = 0.0, w = 0.0;
-      gsl_integration_glfixed_point(a, b, i, &s, &w, table_);
-      AeroStation st;
-      st.xi = (s - s_mid) / h;
-      st.weight = w;
-      st.owner = owner;
-      st.radius = radius(s);
-      section_at(s, st);
-      out.push_back(st);
-    }
-  }
-
- private:
-  void section_at(double s, AeroStation& st) const {
-    const AeroSection sec = sections_->at(s);
-    st.chord = sec.chord;
-    st.ac_offset = sec.ac_offset;
-    st.airfoil = sec.airfoil;
-    st.airfoil_outboard = sec.airfoil_outboard;
-    st.blend = sec.blend;
-  }
-
-  const CaseSpec& spec_;
-  const Reference& ref_;
-  const AeroSpec& a_;
-  std::unique_ptr<AeroSections> sections_;
-  gsl_integration_glfixed_table* table_ = nullptr;
-};
-
 }  // namespace
-
-// Strip aerodynamics on rigid blades (no hub; inflow none or uniform momentum): Gauss
-// stations over the aerodynamic span from the hinge (aerodynamics.stations of them),
-// chord linear between the sections, the airfoil of the section inboard of the station.
-void add_rigid_blade_aerodynamics(const CaseSpec& spec, RotorModel& rotor) {
-  const AeroSpec& a = spec.aero;
-  const RigidBladeSpec& rb = spec.rotor.rigid_blade;
-  auto env = std::make_shared<RotorAeroEnvironment>();
-  env->density = a.density;
-  env->speed_of_sound = a.speed_of_sound;
-  env->blades = spec.rotor.blades;
-  env->tip_radius = rb.hinge_offset + rb.length;
-  env->inflow = a.inflow == "none" ? InflowModel::none : InflowModel::uniform;
-  rotor.aero = env;
-  const AeroSections sections(a, rotor.airfoils);
-  // Stations over [s_cut, L] (s from the hinge).
-  const double s_cut = std::clamp(a.root_cutout - rb.hinge_offset, 0.0, rb.length);
-  std::vector<RigidBladeStation> stations;
-  gsl_integration_glfixed_table* gauss =
-      gsl_integration_glfixed_table_alloc(static_cast<size_t>(a.stations));
-  for (size_t i = 0; i < gauss->n; ++i) {
-    RigidBladeStation st;
-    gsl_integration_glfixed_point(s_cut, rb.length, i, &st.s, &st.weight, gauss);
-    const AeroSection sec = sections.at(st.s);
-    st.chord = sec.chord;
-    st.airfoil = sec.airfoil;
-    st.airfoil_outboard = sec.airfoil_outboard;
-    st.blend = sec.blend;
-    stations.push_back(st);
-  }
-  gsl_integration_glfixed_table_free(gauss);
-  if (env->inflow == InflowModel::uniform) {
-    // Starting guess: hover momentum and blade-element theory with a = 2 pi (Leishman 3.3).
-    const double R = env->tip_radius, omega = spec.omega;
-    const double sa = spec.rotor.blades * sections.mean_chord() / (M_PI * R) * 2.0 * M_PI;
-    const double theta = std::max(0.0, spec.rotor.collective);
-    rotor.inflow_guess.omega = omega;
-    rotor.inflow_guess.solidity_slope = sa;
-    rotor.inflow_guess.tip_radius = R;
-    Scalar v0;
-    v0.label = "rotor.inflow";
-    v0.unit = "m/s";
-    v0.scale = std::max(1.0, 0.05 * omega * R);
-    v0.initial = hover_inflow_ratio(sa, theta) * omega * R;
-    v0.algebraic = true;
-    rotor.inflow_state = rotor.model.add_scalar(v0);
-    rotor.inflow_states.push_back(rotor.inflow_state);
-    rotor.model.add_element(
-        std::make_unique<MomentumInflow>("rotor.momentum_inflow", rotor.inflow_state, env));
-  }
-  const int nb = spec.rotor.blades;
-  for (int k = 0; k < nb; ++k) {
-    auto element = std::make_unique<RigidBladeAerodynamics>(
-        "blade" + std::to_string(k + 1) + ".aero", rotor.blades[static_cast<size_t>(k)].coordinate,
-        2.0 * M_PI * k / nb,
-        rb.hinge == "flap" ? RigidBladeAerodynamics::Hinge::flap : RigidBladeAerodynamics::Hinge::lag,
-        rb.hinge_offset, stations, env, rotor.inflow_state);
-    rotor.rigid_strips.push_back(element.get());
-    rotor.model.add_element(std::move(element));
-  }
-}
-
-// N rigid blades on hinges, optionally on a hub with in-plane degrees of freedom.
-std::unique_ptr<RotorModel> build_rigid_rotor(const CaseSpec& spec) {
-  auto rotor = std::make_unique<RotorModel>();
-  const RigidBladeSpec& rb = spec.rotor.rigid_blade;
-  int hx = -1, hy = -1;
-  if (spec.rotor.hub.enabled) {
-    Scalar hub;
-    hub.second_order = true;
-    hub.unit = "m";
-    hub.scale = 0.1;
-    hub.label = "hub.x";
-    hx = rotor->model.add_scalar(hub);
-    hub.label = "hub.y";
-    hy = rotor->model.add_scalar(hub);
-  }
-  // The hub's coordinates in the fixed frame for the multiblade route and for anisotropic
-  // hubs, in the rotating frame otherwise (isotropic hubs: time-invariant there).
-  const HubFrame hub_frame = spec.eigen.frame == "multiblade" || !spec.rotor.hub.isotropic()
-                                ? HubFrame::fixed
-                                : HubFrame::rotating;
-  RigidBladeProperties p;
-  p.mass = rb.mass;
-  p.first_moment = rb.first_moment;
-  p.second_moment = rb.second_moment;
-  p.hinge_offset = rb.hinge_offset;
-  p.piecewise = rb.damper_law == "piecewise_linear";
-  p.knee_rate = rb.damper_knee_rate;
-  p.post_knee = rb.damper_post_knee;
-  const int nb = spec.rotor.blades;
-  for (int k = 0; k < nb; ++k) {
-    p.spring = rb.spring;
-    p.damper = rb.damper;
-    p.piecewise = rb.damper_law == "piecewise_linear";
-    for (const BladeChangeSpec& change : spec.rotor.blade_changes)
-      if (change.blade == k + 1) {
-        if (change.has_spring) p.spring = change.spring;
-        if (change.has_damper) {  // a changed damper is linear: 0 is an inoperative one
-          p.damper = change.damper;
-          p.piecewise = false;
-        }
-      }
-    Scalar angle;
-    angle.second_order = true;
-    angle.unit = "rad";
-    angle.label = "blade" + std::to_string(k + 1) + "." + rb.hinge;
-    const int q = rotor->model.add_scalar(angle);
-    rotor->model.add_element(std::make_unique<HingedRigidBlade>(
-        angle.label, q, 2.0 * M_PI * k / nb,
-        rb.hinge == "flap" ? HingedRigidBlade::Hinge::flap : HingedRigidBlade::Hinge::lag, p, hx,
-        hy, hub_frame));
-    BladeNodes bn;
-    bn.root_frame = exp_so3(2.0 * M_PI * k / nb * Vec3::UnitZ());
-    bn.coordinate = q;
-    bn.r_hat = bn.root_frame.col(0);
-    bn.hinge_axis = rb.hinge == "flap" ? Vec3(bn.r_hat.cross(Vec3::UnitZ())) : Vec3::UnitZ();
-    bn.hinge_offset = rb.hinge_offset;
-    bn.length = rb.length > 0.0 ? rb.length : 1.5 * rb.second_moment / rb.first_moment;
-    rotor->blades.push_back(std::move(bn));
-  }
-  if (spec.rotor.hub.enabled) {
-    const HubSpec& h = spec.rotor.hub;
-    HubSupportProperties hp;
-    hp.mass_x = h.mass_x;
-    hp.mass_y = h.mass_y;
-    hp.stiffness_x = h.stiffness_x;
-    hp.stiffness_y = h.stiffness_y;
-    hp.damping_x = h.damping_x;
-    hp.damping_y = h.damping_y;
-    rotor->model.add_element(std::make_unique<HubSupport>("hub", hx, hy, hp, hub_frame));
-    rotor->hub_coordinates = {hx, hy};
-    rotor->hub_frame_fixed = hub_frame == HubFrame::fixed;
-  }
-  if (spec.aero.enabled) add_rigid_blade_aerodynamics(spec, *rotor);
-  rotor->model.finalize();
-  return rotor;
-}
 
 namespace {
 
@@ -474,8 +201,8 @@ std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
     ref.K = exp_so3(-blade.sweep * Vec3::UnitZ()) * exp_so3(blade.droop * Vec3::UnitY());
   }
   const int nb = spec.rotor.blades;
-  std::unique_ptr<AeroBuilder> aero;
-  if (spec.aero.enabled) aero = std::make_unique<AeroBuilder>(spec, ref, *rotor);
+  std::unique_ptr<BladeAeroBuilder> aero;
+  if (spec.aero.enabled) aero = std::make_unique<BladeAeroBuilder>(spec, ref, *rotor);
 
   // A hub on in-plane springs (isotropic, in H): a node kept in the hub plane, unturned, by
   // an in_plane joint to the ground point (a tilting joint when the airframe rolls and
