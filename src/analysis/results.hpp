@@ -83,6 +83,9 @@ struct Results {
   double neutral_damping_ratio = 0.0;  // eigen.neutral_damping_ratio of the case
   // Collective and parameter sweeps: the varied case key (e.g. rotor.rigid_blade.damper).
   std::string parameter;
+  // Whether the summaries give each point's parameter value (analysis parameter_sweep; the
+  // row's reports_parameter, analysis/analysis_registry.hpp).
+  bool reports_parameter = false;
   std::vector<SweepPoint> points;
   std::vector<StabilityBoundary> boundaries;  // fan plots
 };

@@ -18,6 +18,7 @@
 #include <sstream>
 #include <vector>
 
+#include "analysis/analysis_registry.hpp"
 #include "io/case_schema.hpp"
 #include "spec/sweep_parameter.hpp"
 #include "structure/section_law.hpp"
@@ -1064,83 +1065,6 @@ EigenSpec read_eigen(const Value& value) {
   return e;
 }
 
-// The first blade change that makes its blade differ from the others.
-const BladeChangeSpec& first_difference(const RotorSpec& rotor) {
-  for (const BladeChangeSpec& change : rotor.blade_changes) {
-    const HingeSpec* h = rotor.changed_hinge(change);
-    if ((change.has_damper && change.damper != (h ? h->damper : rotor.rigid_blade.damper)) ||
-        (change.has_spring && change.spring != (h ? h->spring : rotor.rigid_blade.spring)))
-      return change;
-  }
-  return rotor.blade_changes.front();
-}
-
-// A refusal caused by blade_changes names the line of the entry that makes a blade differ.
-[[noreturn]] void fail_at_change(const RotorSpec& rotor, const std::string& what) {
-  const BladeChangeSpec& change = first_difference(rotor);
-  throw InputError(location(rotor.source.file, change.line),
-                   rotor.source.key_path("blade_changes"), what);
-}
-
-// Which coordinates make the linearized rotor time-invariant, so that an eigen analysis is
-// right: the rotating frame for a rotor on an isotropic hub (any blades), multiblade
-// coordinates for identical blades (three or more on a moving hub) on any hub; neither for
-// dissimilar blades on an anisotropic hub (periodic in every frame: Floquet analysis).
-void resolve_stability_frame(CaseSpec& c) {
-  const RotorSpec& rotor = c.rotor;
-  const bool anisotropic = rotor.hub.enabled && !rotor.hub.isotropic();
-  // A time march (or a static equilibrium) integrates periodic equations as they are: a
-  // damper failure on an anisotropic hub is a time-domain study. Only the modes need a
-  // time-invariant frame.
-  if (c.analysis == "march" || c.analysis == "equilibrium") {
-    if (c.eigen.frame == "auto") c.eigen.frame = anisotropic ? "multiblade" : "rotating";
-    return;
-  }
-  const std::string floquet =
-      ": its equations are periodic in every frame, so no eigen analysis is right for it; "
-      "it needs Floquet analysis, which colibri does not have yet";
-  if (anisotropic && !rotor.identical_blades()) {
-    fail_at_change(rotor, "blade " + std::to_string(first_difference(rotor).blade) +
-                              " differs from the others on an anisotropic hub" + floquet +
-                              "; expected identical blades (remove blade_changes) or an "
-                              "isotropic hub");
-  }
-  if (anisotropic && rotor.blades < 3)
-    fail_at(rotor.source, "blades",
-            "found " + std::to_string(rotor.blades) + " blades on an anisotropic hub" + floquet +
-                " (multiblade coordinates are time-invariant from 3 blades); expected at least "
-                "3 blades or an isotropic hub");
-  // At eigen.frame when it is given, else at the rotor.
-  auto fail_frame = [&](const std::string& what) {
-    if (c.eigen.source.has("frame")) fail_at(c.eigen.source, "frame", what);
-    fail_at(rotor.source, "", what);
-  };
-  std::string& frame = c.eigen.frame;
-  if (frame == "auto") frame = anisotropic ? "multiblade" : "rotating";
-  if (frame == "rotating" && anisotropic)
-    fail_frame(
-        "found frame rotating with an anisotropic hub (x and y supports differ): its "
-        "equations are periodic in the rotating frame; expected frame: multiblade");
-  if (frame == "multiblade") {
-    if (!rotor.rigid_blade.enabled)
-      fail_frame(
-          "the multiblade route is implemented for rigid_blade rotors so far; expected frame: "
-          "rotating for elastic blades");
-    if (!rotor.identical_blades())
-      fail_at_change(rotor, "blade " + std::to_string(first_difference(rotor).blade) +
-                                " differs from the others: in multiblade coordinates the rotor "
-                                "is periodic (the transform mixes the blades), so the "
-                                "multiblade route would be wrong; expected identical blades "
-                                "for frame multiblade, or frame: rotating (time-invariant on an "
-                                "isotropic hub)");
-    if (rotor.hub.enabled && rotor.blades < 3)
-      fail_at(rotor.source, "blades",
-              "found " + std::to_string(rotor.blades) +
-                  " blades on a moving hub with frame multiblade: periodic in multiblade "
-                  "coordinates; expected at least 3 blades or frame: rotating");
-  }
-}
-
 }  // namespace
 
 // International Standard Atmosphere, troposphere (ICAO Doc 7488): density and speed of
@@ -1266,41 +1190,42 @@ CaseSpec read_case(const std::string& path) {
 
   c.title = m.text("title");
   c.analysis = m.choice("analysis");
+  // The top-level keys the analysis reads (its row: analysis/analysis_registry.hpp).
+  const AnalysisRow& analysis = case_analysis(c);
   for (const char* key : {"speed", "march"}) {
-    if (c.analysis != "march" && m.has(key))
+    if (!analysis.history && m.has(key))
       m.at(key).fail("found '" + std::string(key) + "' with analysis " + c.analysis +
                      "; expected it only with analysis march");
   }
-  if (c.analysis == "fan_plot") {
-    if (m.has("omega")) {
-      m.at("omega").fail(
-          "found omega with analysis fan_plot; expected the rotor speeds "
-          "of a fan plot in sweep.omega or sweep.omega_range");
-    }
-    read_sweep(m.get("sweep", map_with_keys("sweep") + " (required by analysis fan_plot)"), c);
-  } else if (c.analysis == "march") {
+  if (analysis.history) {
     for (const char* key : {"omega", "sweep"}) {
       if (m.has(key))
-        m.at(key).fail("found '" + std::string(key) +
-                       "' with analysis march; expected the "
-                       "rotor speed history in 'speed'");
+        m.at(key).fail("found '" + std::string(key) + "' with analysis " + c.analysis +
+                       "; expected the rotor speed history in 'speed'");
     }
-    c.speed = read_speed(m.get("speed", map_with_keys("speed") + " (required by analysis march)"));
-    c.march = read_march(m.get("march", map_with_keys("march") + " (required by analysis march)"));
+    c.speed = read_speed(m.get("speed", map_with_keys("speed") + " (required by analysis " +
+                                            c.analysis + ")"));
+    c.march = read_march(m.get("march", map_with_keys("march") + " (required by analysis " +
+                                            c.analysis + ")"));
     c.omega = c.speed.profile == "constant" ? c.speed.omega : 0.0;
-  } else if (c.analysis == "collective_sweep") {
+  } else if (analysis.sweep == SweepKeys::rotor_speed) {
+    if (m.has("omega")) {
+      m.at("omega").fail("found omega with analysis " + c.analysis +
+                         "; expected the rotor speeds of a fan plot in sweep.omega or "
+                         "sweep.omega_range");
+    }
+    read_sweep(m.get("sweep", map_with_keys("sweep") + " (required by analysis " + c.analysis +
+                                  ")"),
+               c);
+  } else if (analysis.sweep == SweepKeys::collective) {
     c.omega = m.required_number("omega", positive());
     read_collective_sweep(m.get("sweep", map_with_keys("sweep (collective_sweep)") +
-                                             " (required by analysis collective_sweep)"),
+                                             " (required by analysis " + c.analysis + ")"),
                           c);
-    if (!m.has("aerodynamics"))
-      m.self().fail(
-          "analysis collective_sweep needs an 'aerodynamics' section (thrust and "
-          "power against collective)");
-  } else if (c.analysis == "parameter_sweep") {
+  } else if (analysis.sweep == SweepKeys::parameter) {
     c.omega = m.number("omega");
     const Value& sweep = m.get("sweep", map_with_keys("sweep (parameter_sweep)") +
-                                            " (required by analysis parameter_sweep)");
+                                            " (required by analysis " + c.analysis + ")");
     read_parameter_sweep(sweep, c);
   } else {
     c.omega = m.number("omega");
@@ -1321,17 +1246,12 @@ CaseSpec read_case(const std::string& path) {
       fail_at(c.rotor.source, key,
               "cyclic pitch acts on the aerodynamic sections of rigid blades; "
               "expected an aerodynamics section");
-    if (c.analysis != "march")
-      fail_at(c.rotor.source, key,
-              "cyclic pitch makes the rotor periodic in every frame (no equilibrium "
-              "or eigen analysis is right for it: trim and Floquet analysis are not "
-              "there yet); expected analysis march");
   }
   if (c.rotor.rigid_blade.enabled) {
     if (m.has("loads"))
       m.at("loads").fail(
           "found 'loads' with a rigid_blade rotor; expected them only with elastic blades (so far)");
-    if (c.analysis == "march") {
+    if (analysis.history) {
       // The labels of the rotor's coordinates (rotor/rotor_model.cpp).
       std::vector<std::string> labels;
       for (int k = 1; k <= c.rotor.blades; ++k)
@@ -1349,7 +1269,7 @@ CaseSpec read_case(const std::string& path) {
                                join(labels, " | "));
     }
   }
-  if (c.analysis == "march" && !c.rotor.rigid_blade.enabled && !c.march.initial.empty())
+  if (analysis.history && !c.rotor.rigid_blade.enabled && !c.march.initial.empty())
     fail_at(c.march.source, "initial",
             "initial coordinates are for rigid_blade rotors (hinge angles, hub) so far; "
             "expected no 'initial' with elastic blades");
@@ -1367,17 +1287,6 @@ CaseSpec read_case(const std::string& path) {
     const double tip = rb.enabled ? rb.hinge_offset + rb.length
                                   : c.rotor.hub_radius +
                                         c.rotor.blade.length * std::cos(c.rotor.precone);
-    // In edgewise flight the freestream turns with the blades: the linearized rotor is
-    // periodic in every frame, and modes at a frozen azimuth would be wrong numbers.
-    const bool modes = c.analysis == "eigen" || c.analysis == "fan_plot" ||
-                       c.analysis == "collective_sweep" || c.analysis == "parameter_sweep";
-    if (modes && c.aero.forward_velocity * std::cos(c.aero.shaft_tilt) > 1e-9)
-      fail_at(c.aero.source, "flight.forward_velocity",
-              "found forward flight with analysis " + c.analysis +
-                  ": the rotor's equations are periodic in edgewise flight (the freestream "
-                  "turns with the blades), so modes at a frozen azimuth would be wrong; Floquet "
-                  "analysis is not there yet; expected analysis march or equilibrium, or no "
-                  "edgewise freestream");
     if (c.aero.source.has("root_cutout") && !(c.aero.root_cutout < tip))
       fail_at(c.aero.source, "root_cutout",
               "found '" + format(c.aero.root_cutout) +
@@ -1386,38 +1295,8 @@ CaseSpec read_case(const std::string& path) {
   }
   if (m.has("equilibrium")) c.equilibrium = read_equilibrium(m.at("equilibrium"));
   if (m.has("eigen")) c.eigen = read_eigen(m.at("eigen"));
-  resolve_stability_frame(c);
-  // Hinged elastic blades with no pitch bearing have their collective built in.
-  const bool built_in_pitch = !c.rotor.rigid_blade.enabled && !c.rotor.blade.hinges.empty() &&
-                              !c.rotor.blade.has_pitch_hinge();
-  const bool collective_varies =
-      c.analysis == "collective_sweep" ||
-      (c.analysis == "parameter_sweep" && c.sweep_parameter == "rotor.collective_deg");
-  if (built_in_pitch && collective_varies)
-    fail_at(c.rotor.source, "blade",
-            "a collective sweep needs a pitch bearing on blades with hinges (without one the "
-            "collective is built into the blade outboard of its hinges); expected a blade "
-            "hinge of type pitch (control: prescribed for rigid controls)");
-  if (c.analysis == "parameter_sweep") {
-    const SweepParameter& p = *find_sweep_parameter(c.sweep_parameter);
-    if (!p.applies(c))
-      fail_at(c.source, "sweep.parameter",
-              "found parameter " + p.name + "; it needs " + p.needs + " in the case");
-    // Every point's modes need a time-invariant rotor: no edgewise freestream at any value.
-    for (const double v : c.sweep_values) {
-      if (!p.operating_point) break;
-      CaseSpec point = c;
-      p.apply(point, v);
-      if (point.aero.forward_velocity * std::cos(point.aero.shaft_tilt) > 1e-9)
-        fail_at(c.source, "sweep.parameter",
-                "found parameter " + p.name + " reaching edgewise flight (forward velocity " +
-                    format(point.aero.forward_velocity) + " m/s at shaft tilt " +
-                    format(point.aero.shaft_tilt / kDegree) +
-                    " deg): its modes are periodic and a frozen azimuth would give wrong "
-                    "numbers; Floquet analysis is not there yet; expected values with no "
-                    "edgewise component (shaft_tilt_deg 90 or -90, or forward_velocity 0)");
-    }
-  }
+  // Which rotors the analysis suits, and eigen.frame (analysis/analysis_registry.cpp).
+  analysis.admissible(c);
   if (m.has("output")) {
     const MapReader output(m.at("output"), "output");
     c.output = output.text("file");

@@ -5,6 +5,7 @@
 #include <cassert>
 #include <sstream>
 
+#include "analysis/analysis_registry.hpp"
 #include "spec/sweep_parameter.hpp"
 
 namespace colibri {
@@ -65,8 +66,7 @@ std::vector<Section> build_schema() {
           .defaults(std::string())
           .example_value("\"Two-station rotating cantilever\"")
           .means("free text, copied to the results"),
-      choice_key("analysis", {"equilibrium", "eigen", "fan_plot", "collective_sweep",
-                              "parameter_sweep", "march"})
+      choice_key("analysis", analysis_names())
           .needed()
           .example_value("fan_plot")
           .means("`equilibrium`: static equilibrium in the rotating hub frame at `omega`; "

@@ -85,12 +85,12 @@ nlohmann::json summary_json(const Results& r) {
                         {"inflow", number(eq.inflow)},
                         {"mach_out_of_range", eq.mach_out_of_range},
                         {"bemt_unconverged", eq.bemt_unconverged}};
-    if (!r.parameter.empty() && r.analysis == "parameter_sweep")
+    if (!r.parameter.empty() && r.reports_parameter)
       point["parameter"] = number(case_value(r, p.parameter));
     points.push_back(std::move(point));
   }
   nlohmann::json boundaries = nlohmann::json::array();
-  const bool parameter_sweep = r.analysis == "parameter_sweep";
+  const bool parameter_sweep = r.reports_parameter;
   for (const StabilityBoundary& b : r.boundaries) {
     boundaries.push_back({{"omega", number(b.omega)},
                           {"becomes", b.becomes_unstable ? "unstable" : "stable"},
@@ -149,7 +149,7 @@ std::string summary_table(const Results& r) {
     s += "\n";
     s += format("point %zu: Omega = %.6g rad/s (%.6g rpm), collective %.4g deg, %.3g s\n", k,
                 p.omega, p.omega * 60.0 / kTwoPi, p.collective * 180.0 / M_PI, p.seconds);
-    if (r.analysis == "parameter_sweep")
+    if (r.reports_parameter)
       s += format("  %s = %.9g %s\n", r.parameter.c_str(), case_value(r, p.parameter),
                   case_unit(r).c_str());
     s += format(
@@ -223,7 +223,7 @@ std::string summary_table(const Results& r) {
                   worst + 1, w.label.c_str(), w.imag, w.damping_ratio);
   }
   for (const StabilityBoundary& b : r.boundaries)
-    if (r.analysis == "parameter_sweep")
+    if (r.reports_parameter)
       s += format("\nstability boundary: %s at %s = %.9g %s (+- %.1e, bisection; mode %s)\n",
                   b.becomes_unstable ? "becomes UNSTABLE" : "becomes stable again",
                   r.parameter.c_str(), case_value(r, b.parameter), case_unit(r).c_str(),

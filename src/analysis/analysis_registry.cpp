@@ -1,0 +1,232 @@
+#include "analysis/analysis_registry.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "analysis/eigen_point.hpp"
+#include "analysis/equilibrium_point.hpp"
+#include "spec/input_error.hpp"
+#include "spec/sweep_parameter.hpp"
+
+namespace colibri {
+
+namespace {
+
+constexpr double kDegree = 3.14159265358979323846 / 180.0;  // [rad/deg]
+
+std::string format(double x) {
+  std::ostringstream s;
+  s.precision(12);
+  s << x;
+  return s.str();
+}
+
+// A failure at a key of a map read before (its line kept in the spec).
+[[noreturn]] void fail_at(const SourceLines& source, const std::string& key,
+                          const std::string& what) {
+  throw InputError(source.where(key), source.key_path(key), what);
+}
+
+// The first blade change that makes its blade differ from the others.
+const BladeChangeSpec& first_difference(const RotorSpec& rotor) {
+  for (const BladeChangeSpec& change : rotor.blade_changes) {
+    const HingeSpec* h = rotor.changed_hinge(change);
+    if ((change.has_damper && change.damper != (h ? h->damper : rotor.rigid_blade.damper)) ||
+        (change.has_spring && change.spring != (h ? h->spring : rotor.rigid_blade.spring)))
+      return change;
+  }
+  return rotor.blade_changes.front();
+}
+
+// A refusal caused by blade_changes names the line of the entry that makes a blade differ.
+[[noreturn]] void fail_at_change(const RotorSpec& rotor, const std::string& what) {
+  const BladeChangeSpec& change = first_difference(rotor);
+  throw InputError(rotor.source.file + ":" + std::to_string(change.line),
+                   rotor.source.key_path("blade_changes"), what);
+}
+
+bool anisotropic_hub(const RotorSpec& rotor) {
+  return rotor.hub.enabled && !rotor.hub.isotropic();
+}
+
+// A time march (or a static equilibrium) integrates periodic equations as they are: a damper
+// failure on an anisotropic hub is a time-domain study. Only the modes need a time-invariant
+// frame; eigen.frame auto is resolved all the same (it names the frame in the results).
+void resolve_frame(CaseSpec& c) {
+  if (c.eigen.frame == "auto") c.eigen.frame = anisotropic_hub(c.rotor) ? "multiblade" : "rotating";
+}
+
+// Cyclic pitch makes the rotor periodic in every frame: only a time march integrates it.
+void refuse_cyclic(const CaseSpec& c) {
+  for (const char* key : {"cyclic_cos_deg", "cyclic_sin_deg"})
+    if (c.rotor.source.has(key))
+      fail_at(c.rotor.source, key,
+              "cyclic pitch makes the rotor periodic in every frame (no equilibrium "
+              "or eigen analysis is right for it: trim and Floquet analysis are not "
+              "there yet); expected analysis march");
+}
+
+// In edgewise flight the freestream turns with the blades: the linearized rotor is periodic
+// in every frame, and modes at a frozen azimuth would be wrong numbers.
+void refuse_edgewise_flight(const CaseSpec& c) {
+  if (c.aero.enabled && c.aero.forward_velocity * std::cos(c.aero.shaft_tilt) > 1e-9)
+    fail_at(c.aero.source, "flight.forward_velocity",
+            "found forward flight with analysis " + c.analysis +
+                ": the rotor's equations are periodic in edgewise flight (the freestream "
+                "turns with the blades), so modes at a frozen azimuth would be wrong; Floquet "
+                "analysis is not there yet; expected analysis march or equilibrium, or no "
+                "edgewise freestream");
+}
+
+// Which coordinates make the linearized rotor time-invariant, so that an eigen analysis is
+// right: the rotating frame for a rotor on an isotropic hub (any blades), multiblade
+// coordinates for identical blades (three or more on a moving hub) on any hub; neither for
+// dissimilar blades on an anisotropic hub (periodic in every frame: Floquet analysis).
+void resolve_stability_frame(CaseSpec& c) {
+  const RotorSpec& rotor = c.rotor;
+  const bool anisotropic = anisotropic_hub(rotor);
+  const std::string floquet =
+      ": its equations are periodic in every frame, so no eigen analysis is right for it; "
+      "it needs Floquet analysis, which colibri does not have yet";
+  if (anisotropic && !rotor.identical_blades()) {
+    fail_at_change(rotor, "blade " + std::to_string(first_difference(rotor).blade) +
+                              " differs from the others on an anisotropic hub" + floquet +
+                              "; expected identical blades (remove blade_changes) or an "
+                              "isotropic hub");
+  }
+  if (anisotropic && rotor.blades < 3)
+    fail_at(rotor.source, "blades",
+            "found " + std::to_string(rotor.blades) + " blades on an anisotropic hub" + floquet +
+                " (multiblade coordinates are time-invariant from 3 blades); expected at least "
+                "3 blades or an isotropic hub");
+  // At eigen.frame when it is given, else at the rotor.
+  auto fail_frame = [&](const std::string& what) {
+    if (c.eigen.source.has("frame")) fail_at(c.eigen.source, "frame", what);
+    fail_at(rotor.source, "", what);
+  };
+  std::string& frame = c.eigen.frame;
+  if (frame == "auto") frame = anisotropic ? "multiblade" : "rotating";
+  if (frame == "rotating" && anisotropic)
+    fail_frame(
+        "found frame rotating with an anisotropic hub (x and y supports differ): its "
+        "equations are periodic in the rotating frame; expected frame: multiblade");
+  if (frame == "multiblade") {
+    if (!rotor.rigid_blade.enabled)
+      fail_frame(
+          "the multiblade route is implemented for rigid_blade rotors so far; expected frame: "
+          "rotating for elastic blades");
+    if (!rotor.identical_blades())
+      fail_at_change(rotor, "blade " + std::to_string(first_difference(rotor).blade) +
+                                " differs from the others: in multiblade coordinates the rotor "
+                                "is periodic (the transform mixes the blades), so the "
+                                "multiblade route would be wrong; expected identical blades "
+                                "for frame multiblade, or frame: rotating (time-invariant on an "
+                                "isotropic hub)");
+    if (rotor.hub.enabled && rotor.blades < 3)
+      fail_at(rotor.source, "blades",
+              "found " + std::to_string(rotor.blades) +
+                  " blades on a moving hub with frame multiblade: periodic in multiblade "
+                  "coordinates; expected at least 3 blades or frame: rotating");
+  }
+}
+
+// Hinged elastic blades with no pitch bearing have their collective built in.
+void need_pitch_bearing(const CaseSpec& c) {
+  if (!c.rotor.rigid_blade.enabled && !c.rotor.blade.hinges.empty() &&
+      !c.rotor.blade.has_pitch_hinge())
+    fail_at(c.rotor.source, "blade",
+            "a collective sweep needs a pitch bearing on blades with hinges (without one the "
+            "collective is built into the blade outboard of its hinges); expected a blade "
+            "hinge of type pitch (control: prescribed for rigid controls)");
+}
+
+void admit_static(CaseSpec& c) {
+  refuse_cyclic(c);
+  resolve_frame(c);
+}
+
+void admit_march(CaseSpec& c) { resolve_frame(c); }
+
+// Modes need a time-invariant rotor.
+void admit_modes(CaseSpec& c) {
+  refuse_cyclic(c);
+  refuse_edgewise_flight(c);
+  resolve_stability_frame(c);
+}
+
+void admit_collective_sweep(CaseSpec& c) {
+  if (!c.aero.enabled)
+    fail_at(c.source, "",
+            "analysis collective_sweep needs an 'aerodynamics' section (thrust and "
+            "power against collective)");
+  admit_modes(c);
+  need_pitch_bearing(c);
+}
+
+void admit_parameter_sweep(CaseSpec& c) {
+  admit_modes(c);
+  if (c.sweep_parameter == "rotor.collective_deg") need_pitch_bearing(c);
+  const SweepParameter& p = *find_sweep_parameter(c.sweep_parameter);
+  if (!p.applies(c))
+    fail_at(c.source, "sweep.parameter",
+            "found parameter " + p.name + "; it needs " + p.needs + " in the case");
+  // Every point's modes need a time-invariant rotor: no edgewise freestream at any value.
+  for (const double v : c.sweep_values) {
+    if (!p.operating_point) break;
+    CaseSpec point = c;
+    p.apply(point, v);
+    if (point.aero.forward_velocity * std::cos(point.aero.shaft_tilt) > 1e-9)
+      fail_at(c.source, "sweep.parameter",
+              "found parameter " + p.name + " reaching edgewise flight (forward velocity " +
+                  format(point.aero.forward_velocity) + " m/s at shaft tilt " +
+                  format(point.aero.shaft_tilt / kDegree) +
+                  " deg): its modes are periodic and a frozen azimuth would give wrong "
+                  "numbers; Floquet analysis is not there yet; expected values with no "
+                  "edgewise component (shaft_tilt_deg 90 or -90, or forward_velocity 0)");
+  }
+}
+
+}  // namespace
+
+const std::vector<AnalysisRow>& analyses() {
+  // name, sweep keys, history, admissible, point analysis, fixed parameter,
+  // locate_boundaries, reports_parameter, output
+  static const std::vector<AnalysisRow> rows = {
+      {"equilibrium", SweepKeys::none, false, admit_static, equilibrium_point, "", false, false,
+       AnalysisOutput::points},
+      {"eigen", SweepKeys::none, false, admit_modes, eigen_point, "", false, false,
+       AnalysisOutput::points},
+      {"fan_plot", SweepKeys::rotor_speed, false, admit_modes, eigen_point, "", true, false,
+       AnalysisOutput::points},
+      // A parameter sweep over rotor.collective_deg under its older name (its summaries keep
+      // their keys: no parameter per point, no bisection).
+      {"collective_sweep", SweepKeys::collective, false, admit_collective_sweep, eigen_point,
+       "rotor.collective_deg", false, false, AnalysisOutput::points},
+      {"parameter_sweep", SweepKeys::parameter, false, admit_parameter_sweep, eigen_point, "",
+       true, true, AnalysisOutput::points},
+      {"march", SweepKeys::none, true, admit_march, nullptr, "", false, false,
+       AnalysisOutput::history},
+  };
+  return rows;
+}
+
+const AnalysisRow* find_analysis(const std::string& name) {
+  for (const AnalysisRow& row : analyses())
+    if (row.name == name) return &row;
+  return nullptr;
+}
+
+std::vector<std::string> analysis_names() {
+  std::vector<std::string> names;
+  for (const AnalysisRow& row : analyses()) names.push_back(row.name);
+  return names;
+}
+
+const AnalysisRow& case_analysis(const CaseSpec& c) {
+  const AnalysisRow* row = find_analysis(c.analysis);
+  if (!row) throw std::logic_error("unknown analysis '" + c.analysis + "' past the case reader");
+  return *row;
+}
+
+}  // namespace colibri
