@@ -46,9 +46,7 @@ const BladeChangeSpec& first_difference(const RotorSpec& rotor) {
                    rotor.source.key_path("blade_changes"), what);
 }
 
-bool anisotropic_hub(const RotorSpec& rotor) {
-  return rotor.hub.enabled && !rotor.hub.isotropic();
-}
+bool anisotropic_hub(const RotorSpec& rotor) { return rotor.hub.enabled && !rotor.hub.isotropic(); }
 
 // A time march (or a static equilibrium) integrates periodic equations as they are: a damper
 // failure on an anisotropic hub is a time-domain study. Only the modes need a time-invariant
@@ -203,8 +201,8 @@ const std::vector<AnalysisRow>& analyses() {
       // their keys: no parameter per point, no bisection).
       {"collective_sweep", SweepKeys::collective, false, admit_collective_sweep, eigen_point,
        "rotor.collective_deg", false, false, AnalysisOutput::points},
-      {"parameter_sweep", SweepKeys::parameter, false, admit_parameter_sweep, eigen_point, "",
-       true, true, AnalysisOutput::points},
+      {"parameter_sweep", SweepKeys::parameter, false, admit_parameter_sweep, eigen_point, "", true,
+       true, AnalysisOutput::points},
       {"march", SweepKeys::none, true, admit_march, nullptr, "", false, false,
        AnalysisOutput::history},
   };

@@ -9,9 +9,8 @@ PointOutcome equilibrium_point(const CaseSpec& spec, const RotorModel& rotor,
                                PointWorkspace& workspace) {
   PointOutcome out;
   out.state = warm.state;
-  const ContinuationStatus status =
-      continue_equilibrium(rotor, workspace.newton, out.state, warm.omega, op.omega, warm.load,
-                           1.0, spec.equilibrium);
+  const ContinuationStatus status = continue_equilibrium(
+      rotor, workspace.newton, out.state, warm.omega, op.omega, warm.load, 1.0, spec.equilibrium);
   out.point.omega = op.omega;
   out.point.equilibrium = record_equilibrium(rotor, out.state, op.omega, status);
   out.status = status.converged ? PointStatus::converged : PointStatus::not_converged;

@@ -32,8 +32,8 @@ enum class PointStatus { converged, not_converged };
 
 struct PointOutcome {
   PointStatus status = PointStatus::not_converged;
-  SweepPoint point;   // omega and the equilibrium set; modes when the analysis has them
-  State state;        // the equilibrium reached (the warm start of the next point)
+  SweepPoint point;     // omega and the equilibrium set; modes when the analysis has them
+  State state;          // the equilibrium reached (the warm start of the next point)
   std::string message;  // why it did not converge
 };
 

@@ -54,8 +54,7 @@ class Sweep {
       parameter_ = find_sweep_parameter(analysis.parameter.empty() ? spec.sweep_parameter
                                                                    : analysis.parameter);
       if (!parameter_) throw std::logic_error("unknown sweep parameter past the case reader");
-      values_ = analysis.sweep == SweepKeys::collective ? spec.sweep_collective
-                                                        : spec.sweep_values;
+      values_ = analysis.sweep == SweepKeys::collective ? spec.sweep_collective : spec.sweep_values;
     }
   }
 
@@ -188,7 +187,7 @@ class Sweep {
   const RotorModel& rotor_;
   NewtonSolver& newton_;
   const SweepParameter* parameter_ = nullptr;  // nullptr: the rotor speed
-  std::vector<double> values_;                  // SI
+  std::vector<double> values_;                 // SI
 };
 
 }  // namespace
@@ -205,7 +204,8 @@ Results sweep_results(const CaseSpec& spec, const AnalysisRow& analysis) {
   return results;
 }
 
-Results run_sweep(const CaseSpec& spec, const AnalysisRow& analysis, const PointObserver& observer) {
+Results run_sweep(const CaseSpec& spec, const AnalysisRow& analysis,
+                  const PointObserver& observer) {
   Results results = sweep_results(spec, analysis);
   // One model for the case: the operating point (speed, controls, flight condition) is its
   // input; a parameter that changes the model builds each point's own besides (Sweep::point_at).
@@ -282,8 +282,9 @@ Results run_sweep(const CaseSpec& spec, const AnalysisRow& analysis, const Point
     if (all.failed_point >= 0 && p >= all.failed_point) break;
     results.points.push_back(all.points[i]);
     if (p >= end_of_first)
-      assign_tracks(results.points.size() > 1 ? &results.points[results.points.size() - 2] : nullptr,
-                    results.points.back(), next_track);
+      assign_tracks(
+          results.points.size() > 1 ? &results.points[results.points.size() - 2] : nullptr,
+          results.points.back(), next_track);
     // Rank 0 writes the other ranks' points; a failure there is reported after the
     // collective calls that the other ranks still make.
     if (ranks.rank == 0 && observer && (p < begin || p >= end) && observer_error.empty()) {
