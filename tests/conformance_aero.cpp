@@ -124,9 +124,7 @@ void check_jacobians(const Element& e, const State& s, double tol) {
   EXPECT_LT(relative_difference(G, G_fd), tol) << e.label() << " damping block";
   EXPECT_EQ(M.cwiseAbs().maxCoeff(), 0.0) << "quasi-steady: no mass block";
   // Scalar columns with their own coefficients (a time integrator's first-order rule).
-  JacobianCoefficients c{0.3, 0.7, 0.0};
-  c.scalar_q = 0.11;
-  c.scalar_v = 0.9;
+  const JacobianCoefficients c{0.3, 0.7, 0.0, 0.11, 0.9};
   const Eigen::MatrixXd Jc = test::local_jacobian(e, s, c);
   Eigen::MatrixXd expect = 0.3 * K_fd + 0.7 * G_fd;
   const int n = 6 * e.node_count();

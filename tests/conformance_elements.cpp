@@ -159,7 +159,7 @@ TEST(FiniteVolumeBeam, StiffnessFactorOfAnUnstressedBeamIsItsStiffness) {
   }
 }
 
-// Two free nodes joined at a point off both, with its multipliers (algebraic scalars).
+// Two free nodes joined at a point off both, with its multipliers (multiplier scalars).
 struct JointFixture {
   Model model;
   const Joint* joint = nullptr;
@@ -178,7 +178,7 @@ struct JointFixture {
     for (int i = 0; i < Joint::equations(kind); ++i) {
       Scalar sc;
       sc.label = "lambda" + std::to_string(i);
-      sc.algebraic = true;
+      sc.multiplier = true;
       lambda[static_cast<size_t>(i)] = model.add_scalar(sc);
     }
     JointProperties p;
@@ -310,14 +310,25 @@ TEST(Joint, ReferenceStateSatisfiesTheConstraintsAndConstraintRowsScale) {
                            kind == JointKind::tilting;
     for (int i = 0; i < m; ++i)
       EXPECT_NEAR(r[12 + i], angle_row && i == m - 1 ? -0.7 * 0.2 : 0.0, 1e-14) << "row " << i;
-    // constraint_scale multiplies the constraint rows (residual and Jacobian) only.
+    // The dof map marks the multipliers' rows as the joint's constraint rows, and the
+    // assembler's constraint scale multiplies those rows (residual and Jacobian) only. The
+    // two free nodes and the multipliers number the global dofs as the local ones.
+    const DofMap& dofs = f.model.dof_map();
+    ASSERT_EQ(dofs.constraints().size(), 1u);
+    EXPECT_EQ(dofs.constraints()[0].child, 1);
+    for (int i = 0; i < 12 + m; ++i)
+      EXPECT_EQ(dofs.constraint_row(i), i >= 12) << "dof " << i;
     const State t = f.random_state(41);
-    JacobianCoefficients c{1.0, 0.0, 0.0}, c7 = c;
-    c7.constraint_scale = 7.0;
-    const Eigen::MatrixXd J = test::local_jacobian(*f.joint, t, c);
-    const Eigen::MatrixXd J7 = test::local_jacobian(*f.joint, t, c7);
-    EXPECT_LT(relative_error(J7.topRows(12), J.topRows(12)), 1e-15);
-    EXPECT_LT(relative_error(J7.bottomRows(m), 7.0 * J.bottomRows(m)), 1e-15);
+    Assembler assembler(f.model);
+    SparseMatrix J1 = assembler.pattern(), J7 = assembler.pattern();
+    Eigen::VectorXd r1(12 + m), r7(12 + m);
+    assembler.assemble(t, {1.0, 0.0, 0.0}, r1, &J1);
+    assembler.assemble(t, {1.0, 0.0, 0.0}, r7, &J7, 7.0);
+    const Eigen::MatrixXd J = Eigen::MatrixXd(J1), Js = Eigen::MatrixXd(J7);
+    EXPECT_LT(relative_error(Js.topRows(12), J.topRows(12)), 1e-15);
+    EXPECT_LT(relative_error(Js.bottomRows(m), 7.0 * J.bottomRows(m)), 1e-15);
+    EXPECT_LT((r7.head(12) - r1.head(12)).norm(), 1e-15 * (1.0 + r1.norm()));
+    EXPECT_LT((r7.tail(m) - 7.0 * r1.tail(m)).norm(), 1e-15 * (1.0 + r1.norm()));
   }
 }
 
@@ -433,6 +444,7 @@ TEST(Assembly, ResidualAndJacobianDoNotAllocate) {
     const long start = g_allocations.load();
     for (int k = 0; k < 10; ++k) {
       ja.assemble(js, {1.0, 0.5, 0.25}, rj, &JJ);
+      ja.assemble(js, {1.0, 0.5, 0.25}, rj, &JJ, 7.0);  // constraint rows scaled
       ja.assemble(js, acc, rj, &JJ);
       ja.assemble(js, acc, rj, nullptr);
     }

@@ -4,7 +4,7 @@
 //   free vibration (rotations of the step away from zero, so the exponential map's tangent
 //   matters: with the identity in its place the error is 1.7e-3), for rho_inf 0.8 and 1
 //   (measured 6.0e-9, 5.4e-9), and on a blade on flap and lag hinges with a lag spring and
-//   damper (joint multipliers: algebraic scalars; 6.1e-10), and on a hover with Pitt-Peters
+//   damper (joint multipliers: multiplier scalars; 6.1e-10), and on a hover with Pitt-Peters
 //   inflow (first-order scalars; 1.1e-6);
 // - about the equilibrium of the rotating cantilever at rho_inf = 1 (where the scheme is
 //   the trapezoidal rule on the linearized first-order system), its eigenvalues contain the
@@ -223,7 +223,7 @@ TEST(StepTransition, EigenvaluesAboutEquilibriumAreCayleyOfTheRoots) {
 }
 
 // With joints: a blade on flap and lag hinges (revolute joints: their multipliers are
-// algebraic scalars, the Newton unknown their value) with a lag spring and damper.
+// multiplier scalars, the Newton unknown their value) with a lag spring and damper.
 TEST(StepTransition, MatchesCentralDifferencesWithHinges) {
   const double omega = 6.0;
   test::UniformBeam beam = test::wright_beam(2);

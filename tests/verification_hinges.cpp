@@ -253,11 +253,8 @@ TEST(GeneralizedAlpha, ConstraintScalingKeepsTheIterationMatrixConditioned) {
   for (double h : {1e-2, 1e-3, 1e-4, 1e-5}) {
     for (bool scale : {true, false}) {
       // The integrator's coefficients at rho_inf = 1 (beta' = 1/4, gamma' = 1/2).
-      JacobianCoefficients c{0.25 * h * h, 0.5 * h, 1.0};
-      c.scalar_q = 1.0;
-      c.scalar_v = 2.0 / h;
-      c.constraint_scale = scale ? 1.0 / c.stiffness : 1.0;
-      assembler.assemble(state, c, r, &J);
+      const JacobianCoefficients c{0.25 * h * h, 0.5 * h, 1.0, 1.0, 2.0 / h};
+      assembler.assemble(state, c, r, &J, scale ? 1.0 / c.stiffness : 1.0);
       const Eigen::VectorXd sv = Eigen::JacobiSVD<Eigen::MatrixXd>(Eigen::MatrixXd(J)).singularValues();
       (scale ? scaled : unscaled).push_back(sv[0] / sv[sv.size() - 1]);
     }

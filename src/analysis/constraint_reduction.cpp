@@ -3,10 +3,9 @@
 #include <Eigen/SVD>
 #include <map>
 #include <stdexcept>
+#include <string>
 #include <utility>
 #include <vector>
-
-#include "structure/joint.hpp"
 
 namespace colibri {
 
@@ -14,37 +13,30 @@ namespace {
 
 using Row = std::map<int, double>;  // reduced column -> coefficient
 
-const Joint* as_joint(const Element& e) { return dynamic_cast<const Joint*>(&e); }
-
 }  // namespace
 
-bool has_constraints(const Model& model) {
-  for (const auto& e : model.elements())
-    if (as_joint(*e)) return true;
-  return false;
-}
+bool has_constraints(const Model& model) { return !model.dof_map().constraints().empty(); }
 
 SparseMatrix constraint_null_space(const Model& model, const LinearizedSystem& sys) {
   const int n = model.dof_count();
-  std::vector<const Joint*> joints;
+  const DofMap& dofs = model.dof_map();
+  const std::vector<ConstraintBlock>& joints = dofs.constraints();
+  auto label = [&](const ConstraintBlock& j) -> const std::string& {
+    return model.elements()[static_cast<size_t>(j.element)]->label();
+  };
   std::vector<int> parent_joint(model.nodes().size(), -1);  // joint whose child a node is
-  std::vector<bool> multiplier(static_cast<size_t>(n), false);
-  for (const auto& e : model.elements()) {
-    const Joint* j = as_joint(*e);
-    if (!j) continue;
-    const size_t b = static_cast<size_t>(j->node(1));
+  for (size_t jj = 0; jj < joints.size(); ++jj) {
+    const ConstraintBlock& j = joints[jj];
+    if (j.child < 0 || model.first_dof(j.child) < 0)
+      throw std::runtime_error("constraint elimination: joint " + label(j) +
+                               " has a clamped child node");
+    const size_t b = static_cast<size_t>(j.child);
     if (parent_joint[b] >= 0)
       throw std::runtime_error("constraint elimination: node " + model.nodes()[b].label +
                                " is the child of two joints (" +
-                               joints[static_cast<size_t>(parent_joint[b])]->label() + ", " +
-                               j->label() + ")");
-    if (model.first_dof(j->node(1)) < 0)
-      throw std::runtime_error("constraint elimination: joint " + j->label() +
-                               " has a clamped child node");
-    parent_joint[b] = static_cast<int>(joints.size());
-    joints.push_back(j);
-    for (int i = 0; i < j->scalar_count(); ++i)
-      multiplier[static_cast<size_t>(model.scalar_dof(j->scalar(i)))] = true;
+                               label(joints[static_cast<size_t>(parent_joint[b])]) + ", " +
+                               label(j) + ")");
+    parent_joint[b] = static_cast<int>(jj);
   }
 
   // Reduced columns: nodes that are no joint's child, then scalars that are no multiplier.
@@ -61,7 +53,7 @@ SparseMatrix constraint_null_space(const Model& model, const LinearizedSystem& s
   }
   for (int d = model.node_dof_count(); d < n; ++d) {
     done[static_cast<size_t>(d)] = true;
-    if (!multiplier[static_cast<size_t>(d)]) rows[static_cast<size_t>(d)][columns++] = 1.0;
+    if (!dofs.constraint_row(d)) rows[static_cast<size_t>(d)][columns++] = 1.0;
   }
 
   // Children in dependency order (a joint waits until its parent node is expressed).
@@ -71,13 +63,13 @@ SparseMatrix constraint_null_space(const Model& model, const LinearizedSystem& s
       throw std::runtime_error("constraint elimination: the joints form a loop");
     for (size_t jj = 0; jj < joints.size(); ++jj) {
       if (reduced[jj]) continue;
-      const Joint& j = *joints[jj];
-      const int ka = model.first_dof(j.node(0)), kb = model.first_dof(j.node(1));
+      const ConstraintBlock& j = joints[jj];
+      const int ka = j.parent >= 0 ? model.first_dof(j.parent) : -1, kb = model.first_dof(j.child);
       if (ka >= 0 && !done[static_cast<size_t>(ka)]) continue;
-      const int m = j.scalar_count();
+      const int m = static_cast<int>(j.rows.size());
       Eigen::MatrixXd GA = Eigen::MatrixXd::Zero(m, 6), GB(m, 6);
       for (int r = 0; r < m; ++r) {
-        const int row = model.scalar_dof(j.scalar(r));
+        const int row = j.rows[static_cast<size_t>(r)];
         for (int d = 0; d < 6; ++d) {
           if (ka >= 0) GA(r, d) = sys.K.coeff(row, ka + d);
           GB(r, d) = sys.K.coeff(row, kb + d);
@@ -85,7 +77,7 @@ SparseMatrix constraint_null_space(const Model& model, const LinearizedSystem& s
       }
       const Eigen::JacobiSVD<Eigen::MatrixXd> svd(GB, Eigen::ComputeFullU | Eigen::ComputeFullV);
       if (svd.rank() < m)
-        throw std::runtime_error("constraint elimination: joint " + j.label() +
+        throw std::runtime_error("constraint elimination: joint " + label(j) +
                                  " has dependent constraint rows at this state");
       // dq_B = -G_B^+ G_A dq_A + Z theta.
       const Eigen::MatrixXd T = -svd.solve(GA);  // 6 x 6

@@ -9,7 +9,8 @@
 // before children. That gives q = N y over the remaining coordinates (free nodes not a
 // joint's child, the joints' null-space coordinates, scalars other than multipliers), and
 // the constrained system is N^T M N s^2 + N^T G N s + N^T K N (G_c N = 0: the reactions
-// drop out; their geometric stiffness stays in K).
+// drop out; their geometric stiffness stays in K). The joints, their parent and child nodes
+// and their rows come from the dof map's constraint blocks (model/dof_map.hpp).
 #pragma once
 
 #include "analysis/eigen_analysis.hpp"
@@ -17,7 +18,7 @@
 
 namespace colibri {
 
-// True when the model has joints.
+// True when the model has joints (constraint blocks in its dof map).
 bool has_constraints(const Model& model);
 
 // N (dof_count x reduced size). Throws std::runtime_error when a node is the child of two

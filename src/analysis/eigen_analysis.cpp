@@ -138,7 +138,8 @@ void classify(const RotorModel& rotor, const State& state, const SparseMatrix& M
   double scalar_part = 0.0;
   for (size_t i = 0; i < model.scalars().size(); ++i) {
     const Scalar& sc = model.scalars()[i];
-    if (sc.second_order || sc.algebraic) continue;
+    if (model.dof_map().kind(model.scalar_dof(static_cast<int>(i))) != DofKind::first_order)
+      continue;
     scalar_part =
         std::max(scalar_part, std::abs(q[model.scalar_dof(static_cast<int>(i))]) / sc.scale);
   }

@@ -57,8 +57,10 @@ class RootLoads {
       for (size_t e = 0; e < elements.size(); ++e) {
         // On a hub the root node is welded to it: the weld's reaction is the support (the
         // blade's own elements on the root node give the load it exerts).
-        const Joint* weld = dynamic_cast<const Joint*>(elements[e].get());
-        if (weld && weld->node(1) == b.root_node) continue;
+        const int weld = rotor.model.dof_map().constraint_of(static_cast<int>(e));
+        if (weld >= 0 && rotor.model.dof_map().constraints()[static_cast<size_t>(weld)].child ==
+                             b.root_node)
+          continue;
         for (int a = 0; a < elements[e]->node_count(); ++a)
           if (elements[e]->node(a) == b.root_node) list.emplace_back(static_cast<int>(e), a);
       }

@@ -11,9 +11,12 @@ Assembler::Assembler(const Model& model) : model_(model) {
   for (size_t k = 0; k < model.elements().size(); ++k) {
     const Element& e = *model.elements()[k];
     for (int a = 0; a < e.node_count(); ++a)
-      groups_[k].push_back(Group{model.first_dof(e.node(a)), 6, 6 * a});
-    for (int a = 0; a < e.scalar_count(); ++a)
-      groups_[k].push_back(Group{model.scalar_dof(e.scalar(a)), 1, 6 * e.node_count() + a});
+      groups_[k].push_back(Group{model.first_dof(e.node(a)), 6, 6 * a, false});
+    for (int a = 0; a < e.scalar_count(); ++a) {
+      const int d = model.scalar_dof(e.scalar(a));
+      groups_[k].push_back(
+          Group{d, 1, 6 * e.node_count() + a, model.dof_map().constraint_row(d)});
+    }
   }
 
   std::vector<Eigen::Triplet<double, int>> triplets;
@@ -59,7 +62,7 @@ Assembler::Assembler(const Model& model) : model_(model) {
 }
 
 void Assembler::assemble(const State& state, const JacobianCoefficients& c, Eigen::VectorXd& r,
-                         SparseMatrix* J) {
+                         SparseMatrix* J, double constraint_scale) {
   assert(r.size() == model_.dof_count());
   r.setZero();
   if (J) {
@@ -82,9 +85,17 @@ void Assembler::assemble(const State& state, const JacobianCoefficients& c, Eige
     for (size_t a = 0; a < groups.size(); ++a) {
       const Group& ga = groups[a];
       if (ga.global < 0) continue;
+      const int* offsets = &block_offsets_[k][a * static_cast<size_t>(m)];
+      if (ga.constraint) {  // one row, scaled
+        r[ga.global] += constraint_scale * r_local_[ga.local];
+        if (!J) continue;
+        for (int j = 0; j < m; ++j)
+          if (offsets[j] >= 0)
+            J->valuePtr()[offsets[j]] += constraint_scale * J_local_(ga.local, j);
+        continue;
+      }
       r.segment(ga.global, ga.size) += r_local_.segment(ga.local, ga.size);
       if (!J) continue;
-      const int* offsets = &block_offsets_[k][a * static_cast<size_t>(m)];
       for (int j = 0; j < m; ++j) {
         if (offsets[j] < 0) continue;
         double* values = J->valuePtr() + offsets[j];

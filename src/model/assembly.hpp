@@ -19,17 +19,21 @@ class Assembler {
   const SparseMatrix& pattern() const { return pattern_; }
 
   // r = sum of element residuals; if J is not null it must have the pattern() structure
-  // and is overwritten with the scaled Jacobian. Allocates nothing.
+  // and is overwritten with the scaled Jacobian. The constraint rows (multiplier dofs of
+  // the dof map) of r and J are multiplied by constraint_scale: the time integrator passes
+  // 1 / (h^2 beta') so that its iteration matrix stays well conditioned as the step shrinks
+  // (structure/joint.hpp). Allocates nothing.
   void assemble(const State& state, const JacobianCoefficients& c, Eigen::VectorXd& r,
-                SparseMatrix* J);
+                SparseMatrix* J, double constraint_scale = 1.0);
 
  private:
   const Model& model_;
   SparseMatrix pattern_;
   // An element's unknowns grouped as they lie in the global vector: a node (6 consecutive
-  // dofs) or a scalar (1 dof). global < 0: a clamped node.
+  // dofs) or a scalar (1 dof). global < 0: a clamped node. constraint: a multiplier's row.
   struct Group {
     int global, size, local;
+    bool constraint;
   };
   std::vector<std::vector<Group>> groups_;
   // Per element, per (row group a, local column j) the value index of group a's first row

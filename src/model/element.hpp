@@ -8,13 +8,20 @@
 // coefficients: (1,0,0) for statics, (1,0,0),(0,1,0),(0,0,1) to extract K, G, M, and the
 // integrator's own for time marching.
 //
-// An element may also depend on first-order scalar states (Model::add_scalar: inflow
-// states). Their local dofs follow the node dofs; their Jacobian columns are
-//   c.scalar_value() * dr/dq + c.scalar_rate() * dr/dqdot,
-// which default to the stiffness and damping coefficients (so K and G see them); a time
-// integrator that treats them with its own first-order rule sets them apart. Second-order
-// scalar coordinates (Scalar::second_order, hinge angles) are node-like: their columns are
+// An element may also depend on scalar unknowns (Model::add_scalar); their local dofs
+// follow the node dofs, and their kinds are in the model's dof map (model/dof_map.hpp).
+// Second-order scalar coordinates (hinge angles) are node-like: their columns are
 //   c.stiffness * dr/dq + c.damping * dr/dv + c.mass * dr/da.
+// First-order states (inflow states; algebraic ones and multipliers too) have columns
+//   c.state_value * dr/dq + c.state_rate * dr/dqdot.
+// Built from (c_q, c_v, c_a) the state coefficients are (c_q, c_v), so that K and G see
+// those columns; a time integrator with its own first-order rule sets them apart. They
+// cannot be a column scaling applied after the element: dr/dq and dr/dqdot of one column
+// (an inflow equation) are summed inside the element with coefficients whose ratio differs
+// from c_v / c_q (docs/formulation.md, "The dof map").
+//
+// Constraint rows (the rows of a joint's multipliers) are written unscaled; the assembler
+// scales them by the solver's constraint scale (model/assembly.hpp).
 #pragma once
 
 #include <Eigen/Core>
@@ -25,19 +32,25 @@
 namespace colibri {
 
 struct JacobianCoefficients {
-  double stiffness = 1.0;
-  double damping = 0.0;
-  double mass = 0.0;
-  double scalar_q = -1.0;  // coefficient of dr/dq on scalar columns; < 0: as stiffness
-  double scalar_v = -1.0;  // coefficient of dr/dqdot on scalar columns; < 0: as damping
-  // Constraint equations (joints: structure/joint.hpp) are multiplied by constraint_scale:
-  // the time integrator sets 1 / (h^2 beta'), so that its iteration matrix stays well
-  // conditioned as the step shrinks. With acceleration_constraints they are imposed on the
-  // accelerations instead (consistent initial accelerations).
-  double constraint_scale = 1.0;
+  double stiffness = 1.0;    // c_q
+  double damping = 0.0;      // c_v
+  double mass = 0.0;         // c_a
+  double state_value = 1.0;  // on dr/dq of first-order state columns
+  double state_rate = 0.0;   // on dr/dqdot of first-order state columns
+  // With acceleration_constraints a constraint element writes its constraint rows at the
+  // acceleration level, G vdot + d^2c/dt^2 with Jacobian c.mass G (consistent initial
+  // accelerations). A different equation, not a coefficient: only the element knows the
+  // explicit time dependence of its constraint (a pitch command), so it stays here.
   bool acceleration_constraints = false;
-  double scalar_value() const { return scalar_q < 0.0 ? stiffness : scalar_q; }
-  double scalar_rate() const { return scalar_v < 0.0 ? damping : scalar_v; }
+
+  JacobianCoefficients() = default;
+  JacobianCoefficients(double c_q, double c_v, double c_a)
+      : stiffness(c_q), damping(c_v), mass(c_a), state_value(c_q), state_rate(c_v) {}
+  // The first-order state coefficients set apart (a time integrator's first-order rule).
+  JacobianCoefficients(double c_q, double c_v, double c_a, double value, double rate)
+      : stiffness(c_q), damping(c_v), mass(c_a), state_value(value), state_rate(rate) {}
+  double scalar_value() const { return state_value; }
+  double scalar_rate() const { return state_rate; }
 };
 
 // Energy and momenta of the model in the inertial frame (for conservation checks).

@@ -1,6 +1,7 @@
 #include "model/model.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 #include "math/rotation.hpp"
 
@@ -35,6 +36,56 @@ void Model::finalize() {
   for (const Node& n : nodes_) length_scale_ = std::max(length_scale_, n.x0.norm());
   max_element_dofs_ = 0;
   for (const auto& e : elements_) max_element_dofs_ = std::max(max_element_dofs_, e->local_dofs());
+  build_dof_map();
+}
+
+void Model::build_dof_map() {
+  DofMap& map = dof_map_;
+  map.node_dofs_ = node_dof_count_;
+  map.kinds_.assign(static_cast<size_t>(dof_count_), DofKind::translation);
+  for (int k = 0; k < node_dof_count_; k += 6)
+    for (int j = 3; j < 6; ++j) map.kinds_[static_cast<size_t>(k + j)] = DofKind::rotation;
+  map.multipliers_.clear();
+  for (size_t i = 0; i < scalars_.size(); ++i) {
+    const Scalar& sc = scalars_[i];
+    const int d = scalar_dof(static_cast<int>(i));
+    DofKind kind = DofKind::first_order;
+    if (sc.multiplier)
+      kind = DofKind::multiplier;
+    else if (sc.second_order)
+      kind = DofKind::second_order;
+    else if (sc.algebraic)
+      kind = DofKind::algebraic;
+    map.kinds_[static_cast<size_t>(d)] = kind;
+    if (kind == DofKind::multiplier) map.multipliers_.push_back(d);
+  }
+  // Each multiplier belongs to exactly one element, which becomes a constraint block.
+  std::vector<int> owner(scalars_.size(), -1);
+  map.constraints_.clear();
+  map.constraint_of_.assign(elements_.size(), -1);
+  for (size_t k = 0; k < elements_.size(); ++k) {
+    const Element& e = *elements_[k];
+    ConstraintBlock block;
+    for (int a = 0; a < e.scalar_count(); ++a) {
+      const size_t i = static_cast<size_t>(e.scalar(a));
+      if (!scalars_[i].multiplier) continue;
+      if (owner[i] >= 0)
+        throw std::logic_error("multiplier " + scalars_[i].label + " belongs to two elements (" +
+                               elements_[static_cast<size_t>(owner[i])]->label() + ", " +
+                               e.label() + ")");
+      owner[i] = static_cast<int>(k);
+      block.rows.push_back(scalar_dof(static_cast<int>(i)));
+    }
+    if (block.rows.empty()) continue;
+    block.element = static_cast<int>(k);
+    block.parent = e.node_count() > 0 ? e.node(0) : -1;
+    block.child = e.node_count() > 1 ? e.node(1) : -1;
+    map.constraint_of_[k] = static_cast<int>(map.constraints_.size());
+    map.constraints_.push_back(std::move(block));
+  }
+  for (size_t i = 0; i < scalars_.size(); ++i)
+    if (scalars_[i].multiplier && owner[i] < 0)
+      throw std::logic_error("multiplier " + scalars_[i].label + " belongs to no element");
 }
 
 State Model::reference_state() const {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "model/dof_map.hpp"
 #include "model/element.hpp"
 
 namespace colibri {
@@ -16,8 +17,10 @@ struct Node {
   bool clamped = false;        // fixed to the hub frame: no unknowns
 };
 
-// A first-order scalar state (an inflow state): label, the size it typically has (for
-// solver tolerances) and its unit, for messages.
+// A scalar unknown: a first-order state (an inflow state) unless flagged otherwise; label,
+// the size it typically has (for solver tolerances) and its unit, for messages. Its kind
+// in the dof map (model/dof_map.hpp): multiplier, else second_order, else algebraic, else
+// first_order.
 struct Scalar {
   std::string label;
   double scale = 1.0;  // typical magnitude of q
@@ -29,6 +32,9 @@ struct Scalar {
   bool second_order = false;
   // A first-order state whose equation has no rate (quasi-steady momentum inflow).
   bool algebraic = false;
+  // A Lagrange multiplier of a constraint element (a joint's reaction): solved for like an
+  // algebraic state, its row is a constraint equation (scaled by the solver).
+  bool multiplier = false;
 };
 
 class Model {
@@ -36,7 +42,8 @@ class Model {
   int add_node(const Node& node);
   int add_scalar(const Scalar& scalar);
   void add_element(std::unique_ptr<Element> element);
-  // Assigns dof numbers; call once after the last node/element is added.
+  // Assigns dof numbers and builds the dof map; call once after the last node/element is
+  // added. Throws std::logic_error when a multiplier belongs to no element or to two.
   void finalize();
 
   const std::vector<Node>& nodes() const { return nodes_; }
@@ -49,6 +56,7 @@ class Model {
   int scalar_dof(int i) const { return node_dof_count_ + i; }
   int node_dof_count() const { return node_dof_count_; }
   int max_element_dofs() const { return max_element_dofs_; }
+  const DofMap& dof_map() const { return dof_map_; }
   // The model's size: the largest reference node distance from the hub origin, at least
   // 1e-3 m. Solvers scale their position tolerances by it.
   double length_scale() const { return length_scale_; }
@@ -62,6 +70,8 @@ class Model {
   void difference(const State& from, const State& to, Eigen::VectorXd& dq) const;
 
  private:
+  void build_dof_map();
+
   std::vector<Node> nodes_;
   std::vector<Scalar> scalars_;
   std::vector<std::unique_ptr<Element>> elements_;
@@ -69,6 +79,7 @@ class Model {
   int node_dof_count_ = 0;
   int dof_count_ = 0;
   int max_element_dofs_ = 0;
+  DofMap dof_map_;
   double length_scale_ = 1e-3;
 };
 

@@ -383,7 +383,7 @@ double reaction_scale(const CaseSpec& spec) {
   return std::max(1.0, 1e-6 * ea);
 }
 
-// The multipliers of a joint: algebraic model scalars `name.reaction1..m` in N.
+// The multipliers of a joint: multiplier model scalars `name.reaction1..m` in N.
 std::array<int, 6> add_multipliers(RotorModel& rotor, const std::string& name, JointKind kind,
                                    double scale) {
   std::array<int, 6> lambda{};
@@ -392,7 +392,7 @@ std::array<int, 6> add_multipliers(RotorModel& rotor, const std::string& name, J
     sc.label = name + ".reaction" + std::to_string(i + 1);
     sc.scale = scale;
     sc.unit = "N";
-    sc.algebraic = true;
+    sc.multiplier = true;
     lambda[static_cast<size_t>(i)] = rotor.model.add_scalar(sc);
   }
   return lambda;

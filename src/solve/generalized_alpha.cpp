@@ -22,12 +22,12 @@ void gather(const Model& model, const State& s, Eigen::VectorXd& v, Eigen::Vecto
     vdot.segment<3>(k) = s.nodes[i].a;
     vdot.segment<3>(k + 3) = s.nodes[i].wd;
   }
-  // First-order scalar states: the Newton unknown is their value; second-order
-  // coordinates: their acceleration, like the nodes.
+  // First-order, algebraic and multiplier scalars: the Newton unknown is their value;
+  // second-order coordinates: their acceleration, like the nodes.
   for (size_t i = 0; i < s.scalars.size(); ++i) {
     const int d = model.scalar_dof(static_cast<int>(i));
     v[d] = s.scalars[i].v;
-    vdot[d] = model.scalars()[i].second_order ? s.scalars[i].a : s.scalars[i].q;
+    vdot[d] = model.dof_map().second_order(d) ? s.scalars[i].a : s.scalars[i].q;
   }
 }
 
@@ -57,25 +57,24 @@ bool GeneralizedAlpha::initialize(State& state, const InputSchedule& inputs) {
   last_substeps_ = 0;
   inputs.set(state.time, state);
   for (auto& n : state.nodes) n.a = n.wd = Vec3::Zero();
+  const DofMap& dofs = model_.dof_map();
   for (size_t i = 0; i < state.scalars.size(); ++i) {
     state.scalars[i].a = 0.0;
-    if (!model_.scalars()[i].second_order) state.scalars[i].v = 0.0;
+    if (!dofs.second_order(model_.scalar_dof(static_cast<int>(i)))) state.scalars[i].v = 0.0;
   }
   // Mass on the node columns, d r / d qdot on the scalar ones: solves for the node
   // accelerations and the scalar rates together (one linear solve). Algebraic scalar
   // states (quasi-steady momentum inflow: no rate in their equations) make that matrix
   // singular; they take d r / d q instead, and the solve becomes Newton on their values
   // (their rate starts at 0), repeated until they are consistent with the start.
-  JacobianCoefficients c0{0.0, 0.0, 1.0};
-  c0.scalar_q = 0.0;
-  c0.scalar_v = 1.0;
+  JacobianCoefficients c0{0.0, 0.0, 1.0, 0.0, 1.0};
   c0.acceleration_constraints = true;  // joints: G vdot = 0, their multipliers solved for
   assembler_.assemble(state, c0, r_, &J_);
   bool algebraic = false;
   if (!lu_.factorize(J_)) {
     if (model_.scalars().empty()) return false;  // singular mass: no consistent acceleration
-    c0.scalar_q = 1.0;
-    c0.scalar_v = 0.0;
+    c0.state_value = 1.0;
+    c0.state_rate = 0.0;
     algebraic = true;
   }
   factor_valid_ = false;
@@ -94,10 +93,11 @@ bool GeneralizedAlpha::initialize(State& state, const InputSchedule& inputs) {
     }
     double change = 0.0;  // of the algebraic states, relative to their scales
     for (size_t i = 0; i < state.scalars.size(); ++i) {
+      const DofKind kind = dofs.kind(model_.scalar_dof(static_cast<int>(i)));
       const double d = dv_[model_.scalar_dof(static_cast<int>(i))];
-      if (model_.scalars()[i].second_order) {
+      if (kind == DofKind::second_order) {
         state.scalars[i].a += d;
-      } else if (algebraic || model_.scalars()[i].algebraic) {
+      } else if (algebraic || kind == DofKind::algebraic || kind == DofKind::multiplier) {
         // Solved for its value (joint multipliers come with the accelerations).
         state.scalars[i].q += d;
         change = std::max(change, std::abs(d) / model_.scalars()[i].scale);
@@ -143,7 +143,7 @@ void GeneralizedAlpha::update_kinematics(State& state, double h) {
   for (size_t i = 0; i < state.scalars.size(); ++i) {
     const int d = model_.scalar_dof(static_cast<int>(i));
     const ScalarState& b = base_.scalars[i];
-    if (model_.scalars()[i].second_order) {  // Newmark, as the node positions
+    if (model_.dof_map().second_order(d)) {  // Newmark, as the node positions
       const double dq = v_base_[d] + h * (0.5 - beta_) * a_base_[d] + h * beta_ * a_[d];
       state.scalars[i].q = b.q + h * dq;
       state.scalars[i].v = v_base_[d] + h * (1.0 - gamma_) * a_base_[d] + h * gamma_ * a_[d];
@@ -169,12 +169,11 @@ bool GeneralizedAlpha::attempt(State& state, double h, const InputSchedule& inpu
   update_kinematics(state, h);
 
   const double scale = (1.0 - alpha_f_) / (1.0 - alpha_m_);
-  JacobianCoefficients c{h * h * beta_ * scale, h * gamma_ * scale, 1.0};
-  c.scalar_q = 1.0;  // trapezoidal rule: d qdot / d q = 2 / h
-  c.scalar_v = 2.0 / h;
-  // Joint constraints divided by h^2 beta': the iteration matrix becomes
+  // First-order states by the trapezoidal rule: d qdot / d q = 2 / h.
+  const JacobianCoefficients c{h * h * beta_ * scale, h * gamma_ * scale, 1.0, 1.0, 2.0 / h};
+  // Constraint rows divided by h^2 beta': the iteration matrix becomes
   // [M + h^2 beta' K, G^T; G, 0], whose conditioning does not degrade as h shrinks.
-  c.constraint_scale = 1.0 / c.stiffness;
+  const double constraint_scale = 1.0 / c.stiffness;
   const double dq_per_dvdot = h * h * beta_ * scale;  // position change per unit dvdot
   double previous = std::numeric_limits<double>::infinity();
   int factored_at = -1;  // iteration of this attempt whose state the matrix was built at
@@ -184,7 +183,7 @@ bool GeneralizedAlpha::attempt(State& state, double h, const InputSchedule& inpu
   if (last_iterations_ > kReuseIterations) factor_valid_ = false;
   for (int it = 0; it < opt_.max_iterations; ++it) {
     const bool need_factor = !factor_valid_ || factor_h_ != h;
-    assembler_.assemble(state, c, r_, need_factor ? &J_ : nullptr);
+    assembler_.assemble(state, c, r_, need_factor ? &J_ : nullptr, constraint_scale);
     if (!std::isfinite(r_.norm())) return false;
     if (need_factor) {
       if (!lu_.factorize(J_)) {
@@ -203,10 +202,12 @@ bool GeneralizedAlpha::attempt(State& state, double h, const InputSchedule& inpu
     ++status.iterations;
     // Change of the positions; scalar states count relative to their scale, times L.
     double change = dq_per_dvdot * dv_.head(model_.node_dof_count()).lpNorm<Eigen::Infinity>();
-    for (size_t i = 0; i < model_.scalars().size(); ++i)
-      change = std::max(change, std::abs(dv_[model_.scalar_dof(static_cast<int>(i))]) *
-                                    (model_.scalars()[i].second_order ? dq_per_dvdot : 1.0) *
+    for (size_t i = 0; i < model_.scalars().size(); ++i) {
+      const int d = model_.scalar_dof(static_cast<int>(i));
+      change = std::max(change, std::abs(dv_[d]) *
+                                    (model_.dof_map().second_order(d) ? dq_per_dvdot : 1.0) *
                                     length_scale_ / model_.scalars()[i].scale);
+    }
     // Stopping test on the error, not the last correction: with a reused (inexact) matrix
     // Newton contracts linearly at theta = change / previous, and the error left is about
     // change theta / (1 - theta) (Hairer and Wanner, Solving ODEs II, sec. IV.8). On the

@@ -59,9 +59,10 @@ bool GeneralizedAlpha::apply_last_step_transition(const State& end, const Eigen:
     Zq_.middleRows<3>(d) += YQ.middleRows<3>(d);
     Zq_.middleRows<3>(d + 3) = exp_so3(psi) * YQ.middleRows<3>(d + 3) + T[i] * Zq_.middleRows<3>(d + 3);
   }
+  const DofMap& dofs = model_.dof_map();
   for (size_t i = 0; i < model_.scalars().size(); ++i) {
-    const Eigen::Index d = model_.scalar_dof(static_cast<int>(i));
-    if (model_.scalars()[i].second_order) {
+    const int d = model_.scalar_dof(static_cast<int>(i));
+    if (dofs.second_order(d)) {
       Zq_.row(d) += YQ.row(d);
     } else {  // q1 = u; v1 = 2 (u - q_n)/h - v_n
       Zq_.row(d).setZero();
@@ -73,9 +74,7 @@ bool GeneralizedAlpha::apply_last_step_transition(const State& end, const Eigen:
   // in the step, by 1 / (h^2 beta'), so that dF/du stays well conditioned as h shrinks; a
   // row scaling cancels in du/dy.
   if (K_.nonZeros() == 0) K_ = C_ = M_ = Fu_ = assembler_.pattern();
-  JacobianCoefficients k_only{1.0, 0.0, 0.0};
-  k_only.constraint_scale = 1.0 / q_u;
-  assembler_.assemble(end, k_only, r_, &K_);
+  assembler_.assemble(end, JacobianCoefficients{1.0, 0.0, 0.0}, r_, &K_, 1.0 / q_u);
   assembler_.assemble(end, JacobianCoefficients{0.0, 1.0, 0.0}, r_, &C_);
   assembler_.assemble(end, JacobianCoefficients{0.0, 0.0, 1.0}, r_, &M_);
 
@@ -87,8 +86,7 @@ bool GeneralizedAlpha::apply_last_step_transition(const State& end, const Eigen:
   for (Eigen::Index j = 0; j < n; ++j) {
     const int begin = outer[j], rows = outer[j + 1] - outer[j];
     double cv = v_u, cq = q_u;
-    if (j >= model_.node_dof_count() &&
-        !model_.scalars()[static_cast<size_t>(j - model_.node_dof_count())].second_order) {
+    if (!dofs.second_order(static_cast<int>(j))) {
       cq = 1.0;
       cv = 2.0 / h;
     }
@@ -121,8 +119,7 @@ bool GeneralizedAlpha::apply_last_step_transition(const State& end, const Eigen:
   PhiY.middleRows(2 * n, n) = du;
   PhiY.bottomRows(n) = a_vd * YD + a_a * YA + s * du;
   for (Eigen::Index d = 0; d < n; ++d) {  // the u terms of q1 and v1
-    const bool first_order = d >= model_.node_dof_count() &&
-        !model_.scalars()[static_cast<size_t>(d - model_.node_dof_count())].second_order;
+    const bool first_order = !dofs.second_order(static_cast<int>(d));
     PhiY.row(d) += (first_order ? 1.0 : q_u) * du.row(d);
     PhiY.row(n + d) += (first_order ? 2.0 / h : v_u) * du.row(d);
   }

@@ -210,7 +210,6 @@ void Joint::add(const State& state, Eigen::Ref<Eigen::VectorXd> r, Eigen::Ref<Ei
                             ? m - 1
                             : -1;
   const double theta_c = command(state);
-  const double scale = c.constraint_scale;
   // The command's second time derivative (acceleration-level angle row).
   const double psi = state.frame.azimuth + props_.command_azimuth;
   const double Omega = state.frame.omega.z(), Omega_dot = state.frame.omega_dot.z();
@@ -234,7 +233,7 @@ void Joint::add(const State& state, Eigen::Ref<Eigen::VectorXd> r, Eigen::Ref<Ei
     const Evaluated<double> e = evaluate_joint(f_, props_, A, B, q, theta_c);
     r.head<12>() += e.node_rows;
     if (!c.acceleration_constraints) {
-      for (int i = 0; i < m; ++i) r[12 + i] += scale * e.constraint[static_cast<size_t>(i)];
+      for (int i = 0; i < m; ++i) r[12 + i] += e.constraint[static_cast<size_t>(i)];
       return;
     }
     // G vdot needs G: take the derivative path below.
@@ -280,8 +279,8 @@ void Joint::add(const State& state, Eigen::Ref<Eigen::VectorXd> r, Eigen::Ref<Ei
       r[12 + i] += row;
       if (c.mass != 0.0) Jm.block(12 + i, 0, 1, 12) += c.mass * d.head<12>().transpose();
     } else {
-      r[12 + i] += scale * e.constraint[static_cast<size_t>(i)].value();
-      if (kq != 0.0) Jm.block(12 + i, 0, 1, 12) += (kq * scale) * d.head<12>().transpose();
+      r[12 + i] += e.constraint[static_cast<size_t>(i)].value();
+      if (kq != 0.0) Jm.block(12 + i, 0, 1, 12) += kq * d.head<12>().transpose();
     }
   }
   // Damping block: the damper moment c e_H . (w_B - w_A) on the angle's gradients.
@@ -307,12 +306,12 @@ namespace colibri {
 
 void Joint::add_command_derivative(const State& state, double scale,
                                    Eigen::Ref<Eigen::VectorXd> column,
-                                   const JacobianCoefficients& c) const {
+                                   const JacobianCoefficients& /*c*/) const {
   if (!props_.follows_controls) return;
   const int m = equations(props_.kind);
   if (props_.kind == JointKind::prescribed) {
-    // The angle row c.constraint_scale l (theta - theta_c).
-    column[12 + m - 1] -= scale * c.constraint_scale * props_.length;
+    // The angle row l (theta - theta_c), unscaled like the residual's constraint rows.
+    column[12 + m - 1] -= scale * props_.length;
     return;
   }
   if (props_.spring == 0.0 && !props_.spring_piecewise) return;

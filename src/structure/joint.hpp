@@ -26,10 +26,11 @@
 // (State::controls: inputs, so one model serves every collective and cyclic); a joint that
 // does not follow the controls (a weld, a hinge) has theta_c = 0.
 //
-// The multipliers are algebraic model scalars (reactions, in N: forces of c_1, c_2 and of the
-// angle equation); the residual gets G^T lambda (G = dc/dq), and the constraint rows c
-// times JacobianCoefficients::constraint_scale: the time integrator sets it to 1 / (h^2
-// beta'), which keeps the iteration matrix [M + h^2 beta' K, G^T; G, 0] well conditioned as
+// The multipliers are model scalars flagged Scalar::multiplier (reactions, in N: forces of
+// c_1, c_2 and of the angle equation); the residual gets G^T lambda (G = dc/dq), and the
+// constraint rows c, unscaled: the assembler multiplies the multipliers' rows (the dof
+// map's constraint rows) by the solver's scale, 1 / (h^2 beta') in the time integrator,
+// which keeps the iteration matrix [M + h^2 beta' K, G^T; G, 0] well conditioned as
 // h shrinks (Bottasso, Bauchau and Cardona, SIAM J. Sci. Comput. 29, 2007). With
 // acceleration_constraints (consistent initial accelerations) the rows are G vdot - l
 // theta_c'' (the start is at rest relative to H, as every march here starts).
@@ -101,8 +102,8 @@ class Joint final : public Element {
   double angle(const State& state) const;
   double command(const State& state) const;
   // d r / d theta_c (local rows, size local_dofs()) added times `scale`: a control's column
-  // of the residual (rotor/control_derivative.hpp). Zero for a joint that follows no
-  // controls.
+  // of the residual (rotor/control_derivative.hpp), constraint rows unscaled (as the
+  // residual's; the coefficients are not read). Zero for a joint that follows no controls.
   void add_command_derivative(const State& state, double scale,
                               Eigen::Ref<Eigen::VectorXd> column,
                               const JacobianCoefficients& c) const;
