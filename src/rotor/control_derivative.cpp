@@ -33,7 +33,7 @@ void control_derivative(const RotorModel& rotor, const State& state, Eigen::Matr
     if (b.pitch_joint && b.pitch_joint->follows_controls()) {
       const Joint& j = *b.pitch_joint;
       local.setZero(j.local_dofs());
-      j.add_command_derivative(state, 1.0, local, stiffness);
+      j.add_command_derivative(state, 1.0, local);
       scatter(model, j, local, state.frame.azimuth + j.command_azimuth(), B);
     }
     if (b.driven_root < 0) continue;

@@ -305,8 +305,7 @@ void Joint::add(const State& state, Eigen::Ref<Eigen::VectorXd> r, Eigen::Ref<Ei
 namespace colibri {
 
 void Joint::add_command_derivative(const State& state, double scale,
-                                   Eigen::Ref<Eigen::VectorXd> column,
-                                   const JacobianCoefficients& /*c*/) const {
+                                   Eigen::Ref<Eigen::VectorXd> column) const {
   if (!props_.follows_controls) return;
   const int m = equations(props_.kind);
   if (props_.kind == JointKind::prescribed) {

@@ -103,10 +103,9 @@ class Joint final : public Element {
   double command(const State& state) const;
   // d r / d theta_c (local rows, size local_dofs()) added times `scale`: a control's column
   // of the residual (rotor/control_derivative.hpp), constraint rows unscaled (as the
-  // residual's; the coefficients are not read). Zero for a joint that follows no controls.
+  // residual's). Zero for a joint that follows no controls.
   void add_command_derivative(const State& state, double scale,
-                              Eigen::Ref<Eigen::VectorXd> column,
-                              const JacobianCoefficients& c) const;
+                              Eigen::Ref<Eigen::VectorXd> column) const;
   bool follows_controls() const { return props_.follows_controls; }
   double command_azimuth() const { return props_.command_azimuth; }
   // The axis e_H = R_A e_A in H at the state.
