@@ -158,6 +158,22 @@ Evaluated<T> evaluate_joint(const Joint::Frames& f, const JointProperties& p, co
   return out;
 }
 
+// The configuration at the state's node positions, seeded for forward AD: derivatives 0..11
+// with respect to (x_A, phi_A, x_B, phi_B), 12..17 to the multipliers (given values).
+Configuration<AD> seeded(const NodeState& A, const NodeState& B,
+                         const std::array<double, 6>& lambda) {
+  Configuration<AD> q;
+  for (int i = 0; i < 3; ++i) {
+    q.xA[i] = AD(A.x[i], kDerivatives, i);
+    q.phiA[i] = AD(0.0, kDerivatives, 3 + i);
+    q.xB[i] = AD(B.x[i], kDerivatives, 6 + i);
+    q.phiB[i] = AD(0.0, kDerivatives, 9 + i);
+  }
+  for (int i = 0; i < 6; ++i)
+    q.lambda[static_cast<size_t>(i)] = AD(lambda[static_cast<size_t>(i)], kDerivatives, 12 + i);
+  return q;
+}
+
 }  // namespace
 
 Joint::Joint(std::string label, int node_a, int node_b, const Vec3& xa0, const Mat3& Ra0,
@@ -239,19 +255,11 @@ void Joint::add(const State& state, Eigen::Ref<Eigen::VectorXd> r, Eigen::Ref<Ei
     // G vdot needs G: take the derivative path below.
   }
 
-  Configuration<AD> q;
-  for (int i = 0; i < 3; ++i) {
-    q.xA[i] = AD(A.x[i], kDerivatives, i);
-    q.phiA[i] = AD(0.0, kDerivatives, 3 + i);
-    q.xB[i] = AD(B.x[i], kDerivatives, 6 + i);
-    q.phiB[i] = AD(0.0, kDerivatives, 9 + i);
-  }
-  for (int i = 0; i < 6; ++i) {
-    const double value =
-        i < m ? state.scalars[static_cast<size_t>(multipliers_[static_cast<size_t>(i)])].q : 0.0;
-    q.lambda[static_cast<size_t>(i)] = AD(value, kDerivatives, 12 + i);
-  }
-  const Evaluated<AD> e = evaluate_joint(f_, props_, A, B, q, theta_c);
+  std::array<double, 6> lambda{};
+  for (int i = 0; i < m; ++i)
+    lambda[static_cast<size_t>(i)] =
+        state.scalars[static_cast<size_t>(multipliers_[static_cast<size_t>(i)])].q;
+  const Evaluated<AD> e = evaluate_joint(f_, props_, A, B, seeded(A, B, lambda), theta_c);
   if (J == nullptr) {
     for (int i = 0; i < m; ++i) {
       const auto& d = e.constraint[static_cast<size_t>(i)].derivatives();
@@ -318,16 +326,8 @@ void Joint::add_command_derivative(const State& state, double scale,
   // d/d theta_c = -M_s' (thetaA, thetaB).
   const NodeState& A = state.nodes[static_cast<size_t>(node_a_)];
   const NodeState& B = state.nodes[static_cast<size_t>(node_b_)];
-  Configuration<AD> q;
-  for (int i = 0; i < 3; ++i) {
-    q.xA[i] = AD(A.x[i], kDerivatives, i);
-    q.phiA[i] = AD(0.0, kDerivatives, 3 + i);
-    q.xB[i] = AD(B.x[i], kDerivatives, 6 + i);
-    q.phiB[i] = AD(0.0, kDerivatives, 9 + i);
-  }
-  for (int i = 0; i < 6; ++i) q.lambda[static_cast<size_t>(i)] = AD(0.0, kDerivatives, 12 + i);
   const double theta_c = command(state);
-  const Evaluated<AD> e = evaluate_joint(f_, props_, A, B, q, theta_c);
+  const Evaluated<AD> e = evaluate_joint(f_, props_, A, B, seeded(A, B, {}), theta_c);
   double slope = 0.0;
   spring_law(props_).value(e.theta.value() - theta_c, slope);
   const auto& dth = e.theta.derivatives();
