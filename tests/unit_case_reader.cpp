@@ -13,6 +13,7 @@
 
 #include "io/case_reader.hpp"
 #include "structure/section_law.hpp"
+#include "test_files.hpp"
 
 namespace colibri {
 namespace {
@@ -23,21 +24,11 @@ constexpr double kPi = 3.14159265358979323846;
 
 const fs::path kData = fs::path(COLIBRI_SOURCE_DIR) / "tests" / "data";
 
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using test::slurp;
 
 // Writes `text` to `name` in a directory of its own for the running test.
 std::string write_file(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "colibri_unit_case_reader" /
-                       ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  fs::create_directories(dir);
-  const fs::path file = dir / name;
-  std::ofstream(file) << text;
-  return file.string();
+  return test::write_test_file("colibri_unit_case_reader", name, text);
 }
 
 struct Failure {

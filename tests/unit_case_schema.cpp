@@ -11,6 +11,7 @@
 
 #include "io/case_reader.hpp"
 #include "io/case_schema.hpp"
+#include "test_files.hpp"
 
 namespace colibri {
 namespace {
@@ -19,20 +20,11 @@ namespace fs = std::filesystem;
 
 const fs::path kSource = fs::path(COLIBRI_SOURCE_DIR);
 
-std::string slurp(const fs::path& file) {
-  std::ifstream in(file);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
+using test::slurp;
 
+// Writes `text` to `name` in a directory of its own for the running test.
 std::string write_file(const std::string& name, const std::string& text) {
-  const fs::path dir = fs::path(::testing::TempDir()) / "colibri_unit_case_schema" /
-                       ::testing::UnitTest::GetInstance()->current_test_info()->name();
-  fs::create_directories(dir);
-  const fs::path file = dir / name;
-  std::ofstream(file) << text;
-  return file.string();
+  return test::write_test_file("colibri_unit_case_schema", name, text);
 }
 
 // The 1-based line of the first line of `text` that starts (after blanks) with `start`.
