@@ -42,25 +42,20 @@ class BladeAeroBuilder {
     sections_ = std::make_unique<AeroSections>(a_, rotor.airfoils);
     if (env->inflow == InflowModel::uniform || env->inflow == InflowModel::linear ||
         env->inflow == InflowModel::pitt_peters) {
-      // Starting guess: hover momentum and blade-element theory with a = 2 pi at 0.75 R
-      // (Leishman 3.3); Omega from the case.
+      // What the starting guess needs (the guess itself is the analysis's, for the
+      // collective it runs at: operating_state); Omega from the case.
       const double R = env->tip_radius;
       const double omega = std::max(spec.omega, spec.speed.omega);
       const double sigma = spec.rotor.blades * sections_->mean_chord() / (M_PI * R);
       const SpanwiseSections sections(spec.rotor.blade.sections);
-      const double theta =
-          std::max(0.0, spec.rotor.collective + sections.at(0.75 * spec.rotor.blade.length).twist);
-      const double sa = sigma * 2.0 * M_PI;
       rotor.inflow_guess.omega = omega;
-      rotor.inflow_guess.solidity_slope = sa;
+      rotor.inflow_guess.solidity_slope = sigma * 2.0 * M_PI;
       rotor.inflow_guess.tip_radius = R;
       rotor.inflow_guess.twist_75 = sections.at(0.75 * spec.rotor.blade.length).twist;
-      const double lambda = hover_inflow_ratio(sa, theta);
       Scalar s;
       s.label = "rotor.inflow";
       s.unit = "m/s";
       s.scale = std::max(1.0, 0.05 * omega * R);
-      s.initial = lambda * omega * R;
       s.algebraic = env->inflow != InflowModel::pitt_peters;
       rotor.inflow_state = rotor.model.add_scalar(s);
       rotor.inflow_states.push_back(rotor.inflow_state);

@@ -60,8 +60,8 @@ State operating_state(const RotorModel& rotor, const OperatingPoint& op) {
     }
   }
   set_controls(rotor, op.controls, s);
-  // The momentum inflow's starting guess for this collective (rotor_model.cpp made the
-  // same one for the case's).
+  // The momentum inflow's starting guess for this collective (the one place it is made:
+  // the builder records only what it needs, RotorModel::inflow_guess).
   const InflowGuess& g = rotor.inflow_guess;
   if (rotor.inflow_state >= 0 && g.solidity_slope > 0.0) {
     const double theta = std::max(0.0, op.controls.theta0 + g.twist_75), sa = g.solidity_slope;

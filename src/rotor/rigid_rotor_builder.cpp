@@ -47,18 +47,17 @@ void add_rigid_blade_aerodynamics(const CaseSpec& spec, RotorModel& rotor) {
   }
   gsl_integration_glfixed_table_free(gauss);
   if (env->inflow == InflowModel::uniform) {
-    // Starting guess: hover momentum and blade-element theory with a = 2 pi (Leishman 3.3).
+    // What the starting guess needs (the guess itself: operating_state, at the analysis's
+    // collective).
     const double R = env->tip_radius, omega = spec.omega;
-    const double sa = spec.rotor.blades * sections.mean_chord() / (M_PI * R) * 2.0 * M_PI;
-    const double theta = std::max(0.0, spec.rotor.collective);
     rotor.inflow_guess.omega = omega;
-    rotor.inflow_guess.solidity_slope = sa;
+    rotor.inflow_guess.solidity_slope =
+        spec.rotor.blades * sections.mean_chord() / (M_PI * R) * 2.0 * M_PI;
     rotor.inflow_guess.tip_radius = R;
     Scalar v0;
     v0.label = "rotor.inflow";
     v0.unit = "m/s";
     v0.scale = std::max(1.0, 0.05 * omega * R);
-    v0.initial = hover_inflow_ratio(sa, theta) * omega * R;
     v0.algebraic = true;
     rotor.inflow_state = rotor.model.add_scalar(v0);
     rotor.inflow_states.push_back(rotor.inflow_state);
