@@ -6,6 +6,8 @@
 
 #include "analysis/eigen_point.hpp"
 #include "analysis/equilibrium_point.hpp"
+#include "analysis/periodic_point.hpp"
+#include "analysis/trim_point.hpp"
 #include "spec/input_error.hpp"
 #include "spec/sweep_parameter.hpp"
 
@@ -185,11 +187,46 @@ void admit_parameter_sweep(CaseSpec& c) {
   }
 }
 
+// A periodic orbit integrates the rotor over a revolution: it needs the rotor turning.
+void admit_periodic(CaseSpec& c) {
+  if (!(c.omega > 0.0))
+    fail_at(c.source, "omega",
+            "found omega = " + format(c.omega) + " with analysis " + c.analysis +
+                "; expected a rotor speed > 0 [rad/s] (the orbit is one revolution long)");
+  resolve_frame(c);
+}
+
+// Wind-tunnel trim moves the collective and both cyclics and reads the flapping.
+void admit_trim(CaseSpec& c) {
+  admit_periodic(c);
+  if (!c.aero.enabled)
+    fail_at(c.source, "",
+            "analysis trim needs an 'aerodynamics' section (the thrust and flapping it trims "
+            "come from the air loads)");
+  if (c.aero.inflow == "bemt" && c.aero.forward_velocity > 0.0)
+    fail_at(c.aero.source, "inflow",
+            "found inflow bemt with a forward speed: blade-element momentum is a hover and "
+            "axial-flight model; expected inflow uniform, linear or pitt_peters (or none, "
+            "with the inflow set through the freestream)");
+  if (c.rotor.rigid_blade.enabled && c.rotor.rigid_blade.hinge != "flap")
+    fail_at(c.rotor.source, "rigid_blade",
+            "found rigid blades on a " + c.rotor.rigid_blade.hinge +
+                " hinge: trim to beta1c = beta1s = 0 needs flap freedom; expected "
+                "rigid_blade.hinge flap");
+  if (!c.rotor.rigid_blade.enabled && !c.rotor.blade.has_pitch_hinge())
+    fail_at(c.rotor.source, "blade",
+            "trim moves the collective and the cyclic through the blades' pitch bearings; "
+            "expected a blade hinge of type pitch (control: prescribed for rigid controls)");
+  if (!(c.trim.thrust > 0.0))
+    fail_at(c.source, "trim",
+            "analysis trim needs a thrust target; expected trim.thrust [N] or trim.ct > 0");
+}
+
 }  // namespace
 
 const std::vector<AnalysisRow>& analyses() {
   // name, sweep keys, history, admissible, point analysis, fixed parameter,
-  // locate_boundaries, reports_parameter, output
+  // locate_boundaries, reports_parameter, output, periodic section, trim section
   static const std::vector<AnalysisRow> rows = {
       {"equilibrium", SweepKeys::none, false, admit_static, equilibrium_point, "", false, false,
        AnalysisOutput::points},
@@ -205,6 +242,10 @@ const std::vector<AnalysisRow>& analyses() {
        true, AnalysisOutput::points},
       {"march", SweepKeys::none, true, admit_march, nullptr, "", false, false,
        AnalysisOutput::history},
+      {"periodic", SweepKeys::none, false, admit_periodic, periodic_point, "", false, false,
+       AnalysisOutput::points, true, false},
+      {"trim", SweepKeys::none, false, admit_trim, trim_point, "", false, false,
+       AnalysisOutput::points, true, true},
   };
   return rows;
 }

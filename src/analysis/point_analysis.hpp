@@ -5,6 +5,7 @@
 #pragma once
 
 #include <string>
+#include <utility>
 
 #include "analysis/results.hpp"
 #include "model/state.hpp"
@@ -18,9 +19,15 @@ class NewtonSolver;
 // Where a point starts: a state and the rotor speed and load factor it is in equilibrium
 // at (a state at rest: speed and load 0, from operating_state).
 struct WarmStart {
+  WarmStart() = default;
+  WarmStart(State s, double speed, double load_factor)
+      : state(std::move(s)), omega(speed), load(load_factor) {}
   State state;
   double omega = 0.0;  // [rad/s]
   double load = 0.0;   // load factor, 0 .. 1
+  // A periodic orbit's algorithmic state at azimuth 0 (vdot, a; empty otherwise): a periodic
+  // point continues from it (analysis/periodic_orbit.hpp).
+  Eigen::VectorXd accelerations, algorithmic;
 };
 
 // The state's solver scratch, allocated once per model (STYLE.md: model, state, workspace).
@@ -34,6 +41,7 @@ struct PointOutcome {
   PointStatus status = PointStatus::not_converged;
   SweepPoint point;     // omega and the equilibrium set; modes when the analysis has them
   State state;          // the equilibrium reached (the warm start of the next point)
+  Eigen::VectorXd accelerations, algorithmic;  // periodic points: the orbit's vdot, a
   std::string message;  // why it did not converge
 };
 

@@ -54,6 +54,38 @@ struct Equilibrium {
   Eigen::MatrixXd spanwise;
 };
 
+// A periodic orbit (analyses periodic and trim): the rotor's periodic steady state over one
+// revolution at the point's controls and flight condition (analysis/periodic_orbit.hpp).
+// Blade 1 is at azimuth psi = the rotor's azimuth; the flap angle of a blade is its flap
+// hinge angle (rigid blades) or the tip's elevation angle atan(z / r) above the hub plane
+// (elastic blades), with the harmonics beta = beta0 + beta1c cos psi + beta1s sin psi.
+struct OrbitRecord {
+  bool present = false;
+  double theta0 = 0.0, theta1c = 0.0, theta1s = 0.0;  // controls [rad]
+  double forward_velocity = 0.0, shaft_tilt = 0.0;    // [m/s, rad]
+  double advance_ratio = 0.0;  // V cos(alpha_s) / (Omega R)
+  int steps_per_revolution = 0;
+  int iterations = 0;   // shooting iterations (all orbits of a trim)
+  int revolutions = 0;  // revolutions integrated (all orbits of a trim)
+  int transition_revolutions = 0;  // of which with the step transitions
+  double residual = 0.0;  // scaled periodicity residual
+  // Means over the revolution [N, W]; coefficients as rotor_performance's.
+  double thrust = 0.0, power = 0.0, ct = 0.0, cp = 0.0;
+  double flap0 = 0.0, flap1c = 0.0, flap1s = 0.0;  // blade 1 [rad]
+  // Against azimuth, steps_per_revolution + 1 rows (0 .. 2 pi).
+  Eigen::VectorXd azimuth;         // [rad]
+  Eigen::MatrixXd flap;            // rows x blades [rad]
+  Eigen::MatrixXd tip_deflection;  // rows x 3, blade 1, its root frame B [m]
+  Eigen::MatrixXd root_loads;      // rows x 6, blade 1, B [N, N m] (NaN for rigid blades)
+  Eigen::VectorXd thrust_history, power_history;  // [N, W]
+  // Wind-tunnel trim (analysis trim): the targets and how they were met.
+  bool trimmed = false;
+  double thrust_target = 0.0;   // [N]
+  int trim_iterations = 0;      // Newton iterations on the controls
+  double trim_residual = 0.0;   // largest target error: thrust relative, flapping [rad]
+  double jacobian_condition = 0.0;  // of the trim Jacobian d(targets)/d(controls)
+};
+
 // One point of a sweep (or the single point of an eigen analysis).
 struct SweepPoint {
   double omega = 0.0;       // [rad/s]
@@ -61,6 +93,7 @@ struct SweepPoint {
   double parameter = 0.0;   // the swept parameter's value (parameter sweeps), SI
   Equilibrium equilibrium;
   std::vector<Mode> modes;  // sorted by frequency
+  OrbitRecord orbit;        // periodic and trim analyses
   double seconds = 0.0;     // compute time of this point [s]
 };
 

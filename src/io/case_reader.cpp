@@ -1038,6 +1038,47 @@ MarchSpec read_march(const Value& value) {
   return ms;
 }
 
+PeriodicSpec read_periodic(const Value& value) {
+  const MapReader m(value, "periodic");
+  PeriodicSpec p;
+  p.steps_per_revolution = m.integer("steps_per_revolution");
+  p.rho_inf = m.number("rho_inf");
+  p.tolerance = m.number("tolerance");
+  p.max_iterations = m.integer("max_iterations");
+  p.settle_revolutions = m.integer("settle_revolutions");
+  p.step_tolerance = m.number("step_tolerance");
+  if (!(p.step_tolerance <= p.tolerance))
+    m.at(m.has("step_tolerance") ? "step_tolerance" : "tolerance")
+        .fail("found step_tolerance " + format(p.step_tolerance) + " above tolerance " +
+              format(p.tolerance) +
+              "; expected step_tolerance <= tolerance (the map must be computed finer than "
+              "its fixed point)");
+  p.source = m.lines();
+  return p;
+}
+
+// The thrust target in N: trim.thrust, or trim.ct times rho pi R^2 (Omega R)^2 (R and rho
+// from the rotor and air read before).
+TrimSpec read_trim(const Value& value, double omega, double tip_radius, double density) {
+  const MapReader m(value, "trim");
+  TrimSpec t;
+  if (m.has("thrust") == m.has("ct"))
+    value.fail(std::string(m.has("thrust") ? "found both thrust and ct" : "found no target") +
+               "; expected exactly one of trim.thrust [N] and trim.ct");
+  if (m.has("thrust")) {
+    t.thrust = m.number("thrust");
+  } else {
+    const double tip_speed = omega * tip_radius;
+    t.thrust = m.number("ct") * density * M_PI * tip_radius * tip_radius * tip_speed * tip_speed;
+  }
+  m.choice("flapping");
+  t.tolerance = m.number("tolerance");
+  t.max_iterations = m.integer("max_iterations");
+  t.perturbation = m.number("perturbation");
+  t.source = m.lines();
+  return t;
+}
+
 EquilibriumSpec read_equilibrium(const Value& value) {
   const MapReader m(value, "equilibrium");
   EquilibriumSpec e;
@@ -1292,6 +1333,24 @@ CaseSpec read_case(const std::string& path) {
               "found '" + format(c.aero.root_cutout) +
                   "'; expected a radius below the blade tip (" + format(tip) +
                   " m from the shaft): at or beyond it no airfoil remains [m]");
+  }
+  if (m.has("periodic")) {
+    if (!analysis.periodic)
+      m.at("periodic").fail("found 'periodic' with analysis " + c.analysis +
+                            "; expected it only with analysis periodic or trim");
+    c.periodic = read_periodic(m.at("periodic"));
+  }
+  if (m.has("trim") && !analysis.trim)
+    m.at("trim").fail("found 'trim' with analysis " + c.analysis +
+                      "; expected it only with analysis trim");
+  if (analysis.trim) {
+    const RigidBladeSpec& rb = c.rotor.rigid_blade;
+    const double tip = rb.enabled ? rb.hinge_offset + rb.length
+                                  : c.rotor.hub_radius +
+                                        c.rotor.blade.length * std::cos(c.rotor.precone);
+    c.trim = read_trim(m.get("trim", map_with_keys("trim") + " (required by analysis " +
+                                         c.analysis + ")"),
+                       c.omega, tip, c.aero.density);
   }
   if (m.has("equilibrium")) c.equilibrium = read_equilibrium(m.at("equilibrium"));
   if (m.has("eigen")) c.eigen = read_eigen(m.at("eigen"));

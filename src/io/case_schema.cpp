@@ -77,14 +77,18 @@ std::vector<Section> build_schema() {
                  "case parameter (`sweep.parameter`, below; each point its own model from "
                  "rest), changes of stability bisected on the parameter; `march`: time "
                  "integration under the speed history `speed` (keys `speed` and `march`, "
-                 "accepted only then)"),
+                 "accepted only then); `periodic`: the periodic steady state at `omega`, the "
+                 "controls and the flight condition, by Newton shooting over one revolution "
+                 "(key `periodic`); `trim`: wind-tunnel trim, the controls that give the "
+                 "thrust of `trim` with no first-harmonic flapping (keys `trim`, `periodic`)"),
       number_key("omega", "rad/s", non_negative())
           .defaults(0.0)
           .accepts(">= 0; > 0 and required with `collective_sweep`")
           .example_value("0.0")
           .optional_in_template()
-          .means("rotor speed; `equilibrium`, `eigen`, `collective_sweep` and "
-                 "`parameter_sweep` (an error with `fan_plot` and `march`)"),
+          .means("rotor speed; `equilibrium`, `eigen`, `collective_sweep`, "
+                 "`parameter_sweep`, `periodic` and `trim` (an error with `fan_plot` and "
+                 "`march`)"),
       map_key("sweep", "sweep")
           .default_is("required for `fan_plot`, `collective_sweep` and `parameter_sweep`")
           .accepts("see below")
@@ -114,6 +118,16 @@ std::vector<Section> build_schema() {
           .accepts("only with `march`")
           .optional_in_template()
           .means("time step and settings of a time march"),
+      map_key("periodic", "periodic")
+          .default_is("all defaults")
+          .accepts("only with `periodic` and `trim`")
+          .optional_in_template()
+          .means("the periodic orbit by shooting: steps per revolution and tolerances"),
+      map_key("trim", "trim")
+          .default_is("required with `trim`")
+          .accepts("only with `trim`")
+          .optional_in_template()
+          .means("wind-tunnel trim targets: the mean thrust, and no first-harmonic flapping"),
       map_key("output", "output").default_is("all defaults").accepts("see below").means(
           "results file"),
       map_key("aerodynamics", "aerodynamics")
@@ -625,6 +639,64 @@ std::vector<Section> build_schema() {
           .optional_in_template()
           .means("rigid rotors: initial values of generalized coordinates set after the start "
                  "state (a disturbance to watch grow or decay)"),
+  }});
+  // ---- periodic orbit and trim ----------------------------------------------------------
+  s.push_back({"periodic", {
+      integer_key("steps_per_revolution", 8, 100000)
+          .defaults(180)
+          .example_value("180")
+          .means("time steps of the generalized-alpha scheme per revolution (the orbit is a "
+                 "fixed point of that discrete map; its error falls as the square of the step)"),
+      number_key("rho_inf", "dimensionless", Range{0.0, 1.0, false, true})
+          .defaults(0.9)
+          .example_value("0.9")
+          .means("spectral radius at infinite frequency; below 1 (at 1 the scheme's parasitic "
+                 "multipliers sit on the unit circle at -1)"),
+      number_key("tolerance", "dimensionless", Range{0.0, 1e-3, true, false})
+          .defaults(1e-9)
+          .example_value("1.0e-9")
+          .means("periodicity: the largest entry of the state after a revolution minus the "
+                 "state before it, lengths relative to the model size L, rates to Omega L, "
+                 "accelerations to Omega^2 L, coordinates to their scale"),
+      integer_key("max_iterations", 1, 1000)
+          .defaults(20)
+          .example_value("20")
+          .means("Newton shooting iterations (one revolution each) per orbit"),
+      integer_key("settle_revolutions", 0, 1000)
+          .defaults(1)
+          .example_value("1")
+          .means("plain revolutions marched from the first guess before Newton starts"),
+      number_key("step_tolerance", "dimensionless", Range{0.0, 1e-3, true, false})
+          .defaults(1e-11)
+          .example_value("1.0e-11")
+          .means("the time step's Newton tolerance on the position error relative to L "
+                 "(below `tolerance`: the map must be computed finer than its fixed point)"),
+  }});
+  s.push_back({"trim", {
+      number_key("thrust", "N", positive())
+          .needed_when("one of `thrust` and `ct` required")
+          .example_value("3000.0")
+          .means("target mean rotor thrust along the shaft"),
+      number_key("ct", "dimensionless", positive())
+          .needed_when("one of `thrust` and `ct` required")
+          .optional_in_template()
+          .means("target thrust coefficient T / (rho pi R^2 (Omega R)^2)"),
+      choice_key("flapping", {"zero"})
+          .defaults("zero")
+          .means("blade 1's first-harmonic flapping: `zero`, beta1c = beta1s = 0 (the tip-path "
+                 "plane normal to the shaft)"),
+      number_key("tolerance", "dimensionless", Range{0.0, 1e-2, true, false})
+          .defaults(1e-8)
+          .example_value("1.0e-8")
+          .means("on the relative thrust error and on beta1c, beta1s [rad]"),
+      integer_key("max_iterations", 1, 1000)
+          .defaults(12)
+          .example_value("12")
+          .means("Newton iterations on the controls"),
+      number_key("perturbation", "rad", Range{0.0, 0.1, true, false})
+          .defaults(1e-4)
+          .example_value("1.0e-4")
+          .means("control step of the finite-difference trim Jacobian"),
   }});
   s.push_back({"march.initial[i]", {
       text_key("coordinate")

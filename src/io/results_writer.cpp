@@ -223,6 +223,39 @@ void ResultsWriter::Impl::write_point(const SweepPoint& p) {
         std::string("blade radius[m] thrust_per_length[N/m] alpha[rad] mach cl cd inflow[m/s]"));
   }
 
+  if (p.orbit.present) {  // the periodic orbit against azimuth (docs/output.md)
+    const OrbitRecord& o = p.orbit;
+    H5::Group go = g.createGroup("orbit");
+    write_attr(go, "theta0", o.theta0);
+    write_attr(go, "theta1c", o.theta1c);
+    write_attr(go, "theta1s", o.theta1s);
+    write_attr(go, "advance_ratio", o.advance_ratio);
+    write_attr(go, "forward_velocity", o.forward_velocity);
+    write_attr(go, "shaft_tilt", o.shaft_tilt);
+    write_attr(go, "steps_per_revolution", o.steps_per_revolution);
+    write_attr(go, "shooting_iterations", o.iterations);
+    write_attr(go, "revolutions", o.revolutions);
+    write_attr(go, "periodicity_residual", o.residual);
+    write_attr(go, "thrust", o.thrust);
+    write_attr(go, "power", o.power);
+    write_attr(go, "ct", o.ct);
+    write_attr(go, "cp", o.cp);
+    write_attr(go, "flap0", o.flap0);
+    write_attr(go, "flap1c", o.flap1c);
+    write_attr(go, "flap1s", o.flap1s);
+    write_attr(go, "trimmed", o.trimmed ? 1 : 0);
+    write_attr(go, "thrust_target", o.thrust_target);
+    write_attr(go, "trim_iterations", o.trim_iterations);
+    write_attr(go, "trim_residual", o.trim_residual);
+    write_attr(go, "jacobian_condition", o.jacobian_condition);
+    write_matrix(go, "azimuth", o.azimuth, 1);
+    write_matrix(go, "flap", o.flap, static_cast<hsize_t>(o.flap.cols()));
+    write_matrix(go, "tip_deflection", o.tip_deflection, 3);
+    write_matrix(go, "root_loads", o.root_loads, 6);
+    write_matrix(go, "thrust_history", o.thrust_history, 1);
+    write_matrix(go, "power_history", o.power_history, 1);
+  }
+
   const std::vector<Mode>& modes = p.modes;
   const hsize_t n = modes.size();
   const hsize_t nodes = modes.empty() ? 0 : static_cast<hsize_t>(modes[0].shape_real.rows());

@@ -85,6 +85,34 @@ nlohmann::json summary_json(const Results& r) {
                         {"inflow", number(eq.inflow)},
                         {"mach_out_of_range", eq.mach_out_of_range},
                         {"bemt_unconverged", eq.bemt_unconverged}};
+    if (p.orbit.present) {
+      const OrbitRecord& o = p.orbit;
+      const double deg = 180.0 / M_PI;
+      point["orbit"] = {{"theta0_deg", number(o.theta0 * deg)},
+                        {"theta1c_deg", number(o.theta1c * deg)},
+                        {"theta1s_deg", number(o.theta1s * deg)},
+                        {"advance_ratio", number(o.advance_ratio)},
+                        {"forward_velocity", number(o.forward_velocity)},
+                        {"shaft_tilt_deg", number(o.shaft_tilt * deg)},
+                        {"steps_per_revolution", o.steps_per_revolution},
+                        {"shooting_iterations", o.iterations},
+                        {"revolutions", o.revolutions},
+                        {"transition_revolutions", o.transition_revolutions},
+                        {"periodicity_residual", number(o.residual)},
+                        {"thrust", number(o.thrust)},
+                        {"power", number(o.power)},
+                        {"ct", number(o.ct)},
+                        {"cp", number(o.cp)},
+                        {"flap0_deg", number(o.flap0 * deg)},
+                        {"flap1c_deg", number(o.flap1c * deg)},
+                        {"flap1s_deg", number(o.flap1s * deg)}};
+      if (o.thrust_target > 0.0)
+        point["orbit"]["trim"] = {{"trimmed", o.trimmed},
+                                  {"thrust_target", number(o.thrust_target)},
+                                  {"iterations", o.trim_iterations},
+                                  {"residual", number(o.trim_residual)},
+                                  {"jacobian_condition", number(o.jacobian_condition)}};
+    }
     if (!r.parameter.empty() && r.reports_parameter)
       point["parameter"] = number(case_value(r, p.parameter));
     points.push_back(std::move(point));
@@ -175,6 +203,27 @@ std::string summary_table(const Results& r) {
       if (eq.bemt_unconverged > 0)
         s += format("  warning: %ld blade-element momentum station solves ran out of iterations\n",
                     eq.bemt_unconverged);
+    }
+    if (p.orbit.present) {
+      const OrbitRecord& o = p.orbit;
+      const double deg = 180.0 / M_PI;
+      s += format("  periodic orbit: mu %.4g (V %.4g m/s, shaft tilt %.4g deg), %d steps per "
+                  "revolution, %d shooting iterations, %d revolutions (%d with transitions), "
+                  "periodicity residual %.2e\n",
+                  o.advance_ratio, o.forward_velocity, o.shaft_tilt * deg,
+                  o.steps_per_revolution, o.iterations, o.revolutions, o.transition_revolutions,
+                  o.residual);
+      s += format("  controls: theta0 %.6g deg, theta1c %.6g deg, theta1s %.6g deg\n",
+                  o.theta0 * deg, o.theta1c * deg, o.theta1s * deg);
+      s += format("  mean thrust %.6g N, power %.6g W, CT %.5g, CP %.5g\n", o.thrust, o.power,
+                  o.ct, o.cp);
+      s += format("  blade 1 flapping: beta0 %.6g deg, beta1c %.6g deg, beta1s %.6g deg\n",
+                  o.flap0 * deg, o.flap1c * deg, o.flap1s * deg);
+      if (o.thrust_target > 0.0)
+        s += format("  trim: %s in %d iterations, thrust target %.6g N, largest target error "
+                    "%.2e, Jacobian condition %.3g\n",
+                    o.trimmed ? "trimmed" : "NOT TRIMMED", o.trim_iterations, o.thrust_target,
+                    o.trim_residual, o.jacobian_condition);
     }
     if (p.modes.empty()) {
       s += "  no modes\n";

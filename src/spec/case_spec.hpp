@@ -246,12 +246,34 @@ struct EigenSpec {
   SourceLines source;  // where its keys are in the case file (spec/source_lines.hpp)
 };
 
+// The periodic orbit by shooting (analyses periodic and trim; analysis/periodic_orbit.hpp).
+struct PeriodicSpec {
+  int steps_per_revolution = 180;
+  double rho_inf = 0.9;          // generalized-alpha; < 1 for periodic work
+  double tolerance = 1e-9;       // scaled periodicity residual
+  int max_iterations = 20;       // shooting iterations per orbit
+  int settle_revolutions = 1;    // plain revolutions before Newton
+  double step_tolerance = 1e-11; // the integrator's Newton, relative to the model size
+  SourceLines source;
+};
+
+// Wind-tunnel trim (analysis trim): the controls theta0, theta1c, theta1s found so that the
+// mean thrust is `thrust` and blade flapping has no first harmonics (beta1c = beta1s = 0:
+// the tip-path plane normal to the shaft).
+struct TrimSpec {
+  double thrust = 0.0;       // target [N] (from thrust, or ct times rho A (Omega R)^2)
+  double tolerance = 1e-8;   // on |T - T*| / T* and on |beta1c|, |beta1s| [rad]
+  int max_iterations = 12;   // Newton iterations on the controls
+  double perturbation = 1e-4;  // control step of the finite-difference Jacobian [rad]
+  SourceLines source;
+};
+
 struct CaseSpec {
   std::string path;  // the case file
   std::string text;  // its full text (copied into the results)
   std::string title;
   std::string analysis;  // "equilibrium" | "eigen" | "fan_plot" | "collective_sweep" |
-                         // "parameter_sweep" | "march"
+                         // "parameter_sweep" | "march" | "periodic" | "trim"
   double omega = 0.0;    // rotor speed for equilibrium/eigen [rad/s]
   std::vector<double> sweep_omega;       // rotor speeds of a fan plot [rad/s]
   std::vector<double> sweep_collective;  // collectives of a collective sweep [rad]
@@ -264,6 +286,8 @@ struct CaseSpec {
   EigenSpec eigen;
   SpeedSpec speed;     // march only
   MarchSpec march;     // march only
+  PeriodicSpec periodic;  // periodic and trim
+  TrimSpec trim;          // trim only
   std::string output;  // HDF5 results file ("" = none)
   SourceLines source;  // where its keys are in the case file (spec/source_lines.hpp)
 };

@@ -1,0 +1,234 @@
+#include "analysis/periodic_orbit.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "model/input_schedule.hpp"
+#include "rotor/operating_point.hpp"
+#include "solve/generalized_alpha.hpp"
+
+namespace colibri {
+
+namespace {
+
+// The inputs over a revolution at a steady operating point: azimuth Omega t, the controls
+// (set at each blade's azimuth) and the flight condition.
+class SteadySchedule final : public InputSchedule {
+ public:
+  SteadySchedule(const RotorModel& rotor, const OperatingPoint& op) : rotor_(rotor), op_(op) {}
+  void set(double t, State& state) const override {
+    state.frame = hub_motion(op_.flight, op_.omega, op_.omega * t);
+    state.flight = op_.flight;
+    state.load_factor = 1.0;
+    set_controls(rotor_, op_.controls, state);
+  }
+
+ private:
+  const RotorModel& rotor_;
+  OperatingPoint op_;
+};
+
+// y = (q, v, vdot, a) as a tangent-space vector relative to a base state: the q part is
+// kept in the State (orientations do not add), v, vdot and a as plain vectors.
+void gather_rates(const Model& model, const State& s, Eigen::Ref<Eigen::VectorXd> v) {
+  for (size_t i = 0; i < model.nodes().size(); ++i) {
+    const int k = model.first_dof(static_cast<int>(i));
+    if (k < 0) continue;
+    v.segment<3>(k) = s.nodes[i].v;
+    v.segment<3>(k + 3) = s.nodes[i].w;
+  }
+  for (size_t i = 0; i < s.scalars.size(); ++i) v[model.scalar_dof(static_cast<int>(i))] = s.scalars[i].v;
+}
+
+void scatter_rates(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& v, State& s) {
+  for (size_t i = 0; i < model.nodes().size(); ++i) {
+    const int k = model.first_dof(static_cast<int>(i));
+    if (k < 0) continue;
+    s.nodes[i].v = v.segment<3>(k);
+    s.nodes[i].w = v.segment<3>(k + 3);
+  }
+  for (size_t i = 0; i < s.scalars.size(); ++i) s.scalars[i].v = v[model.scalar_dof(static_cast<int>(i))];
+}
+
+// The typical size of every entry of y (the residual is scaled by it).
+Eigen::VectorXd entry_scales(const Model& model, double omega) {
+  const Eigen::Index n = model.dof_count();
+  const double L = model.length_scale();
+  Eigen::VectorXd q(n);
+  for (Eigen::Index d = 0; d < model.node_dof_count(); ++d) q[d] = d % 6 < 3 ? L : 1.0;
+  for (size_t i = 0; i < model.scalars().size(); ++i)
+    q[model.scalar_dof(static_cast<int>(i))] = model.scalars()[i].scale;
+  Eigen::VectorXd s(4 * n);
+  s.segment(0, n) = q;
+  s.segment(n, n) = omega * q;
+  s.segment(2 * n, n) = omega * omega * q;
+  s.segment(3 * n, n) = omega * omega * q;
+  // First-order and algebraic scalars: their "acceleration" entries hold their value.
+  for (size_t i = 0; i < model.scalars().size(); ++i) {
+    const int d = model.scalar_dof(static_cast<int>(i));
+    if (model.dof_map().second_order(d)) continue;
+    s[2 * n + d] = s[3 * n + d] = q[d];
+  }
+  return s;
+}
+
+struct Revolution {
+  bool ok = false;
+  std::string message;
+};
+
+}  // namespace
+
+PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint& op,
+                                   const OrbitStart& guess, const ShootingOptions& options,
+                                   ShootingWorkspace& workspace) {
+  const Model& model = rotor.model;
+  const Eigen::Index n = model.dof_count();
+  const int N = options.steps_per_revolution;
+  const double period = 2.0 * M_PI / op.omega, h = period / N;
+  PeriodicOrbit orbit;
+  const SteadySchedule inputs(rotor, op);
+  GeneralizedAlphaOptions ga;
+  ga.rho_inf = options.rho_inf;
+  ga.tolerance = options.step_tolerance;
+  GeneralizedAlpha integrator(model, ga);
+
+  // The start y_0: the state (q, v) and the algorithmic accelerations (vdot, a).
+  State start = guess.state;
+  start.time = 0.0;
+  Eigen::VectorXd vdot, a;
+  if (guess.accelerations.size() == n && guess.algorithmic.size() == n) {
+    inputs.set(0.0, start);
+    vdot = guess.accelerations;
+    a = guess.algorithmic;
+  } else {
+    if (!integrator.initialize(start, inputs)) {
+      orbit.message = "the mass matrix is singular: no consistent initial accelerations";
+      return orbit;
+    }
+    vdot = a = integrator.accelerations();
+  }
+
+  const Eigen::VectorXd scale = entry_scales(model, op.omega);
+  Eigen::MatrixXd P, PY;
+  State state = start;
+
+  // One revolution from (start, vdot, a); with `transitions` the product of the step
+  // transitions in P; every state in `states` when given.
+  auto revolution = [&](bool transitions, std::vector<State>* states) {
+    Revolution rev;
+    state = start;
+    state.time = 0.0;
+    integrator.set_algorithmic_state(vdot, a);
+    if (transitions) P.setIdentity(4 * n, 4 * n);
+    if (states) {
+      states->clear();
+      states->push_back(state);
+    }
+    for (int k = 1; k <= N; ++k) {
+      const double step = k == N ? period - state.time : h;
+      const StepStatus st = integrator.step(state, step, inputs);
+      orbit.step_iterations += st.iterations;
+      if (!st.converged) {
+        rev.message = st.message;
+        return rev;
+      }
+      if (transitions) {
+        if (st.substeps > 1 || !integrator.apply_last_step_transition(state, P, PY)) {
+          std::ostringstream os;
+          os << "the step at azimuth " << 360.0 * k / N
+             << " deg needed cutting (or its transition is singular): the shooting Jacobian "
+                "needs whole steps; raise periodic.steps_per_revolution (now "
+             << N << ")";
+          rev.message = os.str();
+          return rev;
+        }
+        P.swap(PY);
+      }
+      if (states) states->push_back(state);
+    }
+    ++orbit.revolutions;
+    if (transitions) ++orbit.transition_revolutions;
+    rev.ok = true;
+    return rev;
+  };
+
+  // Settling: plain revolutions, each continuing from the last (the transient decays).
+  for (int r = 0; r < options.settle_revolutions; ++r) {
+    const Revolution rev = revolution(false, nullptr);
+    if (!rev.ok) {
+      orbit.message = "settling revolution " + std::to_string(r + 1) + ": " + rev.message;
+      return orbit;
+    }
+    start = state;
+    start.time = 0.0;
+    vdot = integrator.accelerations();
+    a = integrator.algorithmic_accelerations();
+  }
+
+  Eigen::VectorXd R(4 * n), dy(4 * n), dq(n), v0(n), v1(n);
+  double previous = std::numeric_limits<double>::infinity();
+  bool fresh = !workspace.valid;  // integrate the transitions this revolution
+  for (int it = 0; it < options.max_iterations; ++it) {
+    const Revolution rev = revolution(fresh, &orbit.states);
+    if (!rev.ok) {
+      orbit.message = "shooting iteration " + std::to_string(it + 1) + ": " + rev.message;
+      return orbit;
+    }
+    ++orbit.iterations;
+    // The periodicity residual R = y_N - y_0 in the tangent space at y_0.
+    model.difference(start, state, dq);
+    gather_rates(model, start, v0);
+    gather_rates(model, state, v1);
+    R.segment(0, n) = dq;
+    R.segment(n, n) = v1 - v0;
+    R.segment(2 * n, n) = integrator.accelerations() - vdot;
+    R.segment(3 * n, n) = integrator.algorithmic_accelerations() - a;
+    const double residual = R.cwiseQuotient(scale).lpNorm<Eigen::Infinity>();
+    orbit.residual = residual;
+    if (!std::isfinite(residual)) {
+      orbit.message = "the periodicity residual is not finite";
+      return orbit;
+    }
+    if (residual <= options.tolerance) {
+      orbit.converged = true;
+      orbit.start.state = start;
+      orbit.start.accelerations = vdot;
+      orbit.start.algorithmic = a;
+      return orbit;
+    }
+    if (fresh) {
+      P.diagonal().array() -= 1.0;
+      workspace.lu.compute(P);
+      P.diagonal().array() += 1.0;
+      workspace.monodromy = P;
+      workspace.rcond = workspace.lu.rcond();
+      workspace.valid = workspace.rcond > 1e-14;
+      if (!workspace.valid) {
+        std::ostringstream os;
+        os << "Phi - I is singular (reciprocal condition " << workspace.rcond
+           << "): a multiplier at 1, a neutral motion the orbit does not fix (a free hinge "
+              "without stiffness or aerodynamic damping, an unconstrained hub)";
+        orbit.message = os.str();
+        return orbit;
+      }
+    }
+    // A chord step that contracts slowly: the next revolution rebuilds the Jacobian.
+    fresh = !fresh && residual > 0.25 * previous;
+    previous = residual;
+    dy = -workspace.lu.solve(R);
+    model.retract(start, dy.segment(0, n));
+    scatter_rates(model, v0 + dy.segment(n, n), start);
+    vdot += dy.segment(2 * n, n);
+    a += dy.segment(3 * n, n);
+  }
+  std::ostringstream os;
+  os << "the periodicity residual is " << orbit.residual << " after " << options.max_iterations
+     << " shooting iterations (tolerance " << options.tolerance
+     << "); raise periodic.max_iterations or periodic.settle_revolutions";
+  orbit.message = os.str();
+  return orbit;
+}
+
+}  // namespace colibri

@@ -1,0 +1,74 @@
+// The periodic steady state of a rotor at a given operating point ("periodic orbit"), by
+// Newton shooting on the time integrator's own discrete map over one revolution
+// (DESIGN.md: periodic trim; docs/formulation.md, "Periodic orbit by shooting").
+//
+// The unknown is the integrator's full state at azimuth 0, y = (q, v, vdot, a) (positions
+// and orientations, velocities, accelerations, the algorithmic accelerations of the
+// generalized-alpha scheme), so that the orbit is a fixed point of the very map the march
+// follows: y = F(y), F = N steps of size T/N, T = 2 pi / Omega. Newton on F(y) - y uses
+// Phi - I, Phi = dF/dy the product of the exact step transitions (GeneralizedAlpha::
+// apply_last_step_transition), dense here (4 dof_count() columns per step: the small
+// models; large ones need a reduced basis, issue 13). The residual is the tangent-space
+// difference y_N - y_0 (retract / difference for the orientations), each entry scaled by
+// its typical size (lengths by the model size L, rates by Omega L, accelerations by
+// Omega^2 L; scalars by their scale): the periodicity residual is its largest entry.
+//
+// A solve reuses the factorization of Phi - I of an earlier one (a chord iteration, no
+// transitions integrated) while the residual falls fast: the trim's control perturbations
+// and the points of a sweep pay one plain revolution per iteration.
+#pragma once
+
+#include <Eigen/Core>
+#include <Eigen/LU>
+#include <string>
+#include <vector>
+
+#include "model/state.hpp"
+#include "rotor/rotor_model.hpp"
+
+namespace colibri {
+
+struct ShootingOptions {
+  int steps_per_revolution = 180;
+  double rho_inf = 0.9;          // periodic work: < 1, or parasitic multipliers sit at -1
+  double tolerance = 1e-9;       // on the scaled periodicity residual
+  int max_iterations = 20;       // Newton (and chord) revolutions
+  int settle_revolutions = 1;    // plain revolutions marched before Newton starts
+  double step_tolerance = 1e-11; // the integrator's Newton, relative to the model size
+};
+
+// The integrator's state at azimuth 0: q and v in `state`, vdot and a beside it (empty:
+// consistent accelerations are computed from the state, a = vdot).
+struct OrbitStart {
+  State state;
+  Eigen::VectorXd accelerations;  // vdot, dof_count()
+  Eigen::VectorXd algorithmic;    // a, dof_count()
+};
+
+// The factorization of Phi - I, kept from one solve to the next (the chord iterations).
+struct ShootingWorkspace {
+  Eigen::PartialPivLU<Eigen::MatrixXd> lu;
+  bool valid = false;
+  double rcond = 0.0;  // reciprocal condition estimate of Phi - I when factored
+  Eigen::MatrixXd monodromy;  // Phi of the last revolution integrated with transitions
+};
+
+struct PeriodicOrbit {
+  bool converged = false;
+  std::string message;       // why not
+  OrbitStart start;          // the orbit's state at azimuth 0
+  std::vector<State> states; // the converged revolution: steps_per_revolution + 1 states
+  double residual = 0.0;     // scaled periodicity residual of that revolution
+  int iterations = 0;        // Newton and chord iterations
+  int revolutions = 0;       // integrated, settling included
+  int transition_revolutions = 0;  // of which with the step transitions
+  long step_iterations = 0;  // the integrator's Newton iterations, all steps
+};
+
+// The orbit at `op` from `guess` (an equilibrium frozen at azimuth 0, or a previous orbit).
+// `workspace` may carry a factorization from an earlier solve (reused while it works).
+PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint& op,
+                                   const OrbitStart& guess, const ShootingOptions& options,
+                                   ShootingWorkspace& workspace);
+
+}  // namespace colibri

@@ -1,0 +1,137 @@
+#include "analysis/periodic_point.hpp"
+
+#include <cmath>
+
+#include "analysis/equilibrium.hpp"
+#include "analysis/time_record.hpp"
+#include "rotor/operating_point.hpp"
+#include "rotor/rotor_performance.hpp"
+
+namespace colibri {
+
+ShootingOptions shooting_options(const PeriodicSpec& spec) {
+  ShootingOptions o;
+  o.steps_per_revolution = spec.steps_per_revolution;
+  o.rho_inf = spec.rho_inf;
+  o.tolerance = spec.tolerance;
+  o.max_iterations = spec.max_iterations;
+  o.settle_revolutions = spec.settle_revolutions;
+  o.step_tolerance = spec.step_tolerance;
+  return o;
+}
+
+bool orbit_guess(const CaseSpec& spec, const RotorModel& rotor, const OperatingPoint& op,
+                 const WarmStart& warm, PointWorkspace& workspace, OrbitStart& guess,
+                 Equilibrium& frozen, std::string& message) {
+  const Eigen::Index n = rotor.model.dof_count();
+  if (warm.accelerations.size() == n && warm.algorithmic.size() == n) {
+    guess.state = warm.state;
+    set_controls(rotor, op.controls, guess.state);
+    guess.accelerations = warm.accelerations;
+    guess.algorithmic = warm.algorithmic;
+    return true;
+  }
+  // The equilibrium with the azimuth frozen at 0: the blade sees the air of azimuth 0 for
+  // ever (a state, not a motion; close enough that a revolution or two settle it).
+  guess.state = warm.state;
+  guess.state.controls = op.controls;
+  guess.state.flight = op.flight;
+  const ContinuationStatus status =
+      continue_equilibrium(rotor, workspace.newton, guess.state, warm.omega, op.omega, warm.load,
+                           1.0, spec.equilibrium);
+  frozen = record_equilibrium(rotor, guess.state, op.omega, status);
+  if (!status.converged) {
+    message = "the equilibrium frozen at azimuth 0 (the orbit's first guess) did not converge: " +
+              status.message;
+    return false;
+  }
+  guess.accelerations.resize(0);
+  guess.algorithmic.resize(0);
+  return true;
+}
+
+OrbitRecord orbit_record(const RotorModel& rotor, const OperatingPoint& op,
+                         const PeriodicOrbit& orbit) {
+  OrbitRecord r;
+  r.present = true;
+  r.theta0 = op.controls.theta0;
+  r.theta1c = op.controls.theta1c;
+  r.theta1s = op.controls.theta1s;
+  r.forward_velocity = op.flight.forward_velocity;
+  r.shaft_tilt = op.flight.shaft_tilt;
+  const double tip_speed = op.omega * (rotor.aero ? rotor.aero->tip_radius : 1.0);
+  r.advance_ratio = op.flight.forward_velocity * std::cos(op.flight.shaft_tilt) / tip_speed;
+  r.iterations = orbit.iterations;
+  r.revolutions = orbit.revolutions;
+  r.transition_revolutions = orbit.transition_revolutions;
+  r.residual = orbit.residual;
+  const auto rows = static_cast<Eigen::Index>(orbit.states.size());
+  const auto blades = static_cast<Eigen::Index>(rotor.blades.size());
+  r.steps_per_revolution = static_cast<int>(rows) - 1;
+  r.azimuth.resize(rows);
+  r.flap.resize(rows, blades);
+  r.tip_deflection.resize(rows, 3);
+  r.root_loads.resize(rows, 6);
+  r.thrust_history.resize(rows);
+  r.power_history.resize(rows);
+  RootLoads root_loads(rotor);
+  TimeRecord rec;
+  const bool rigid = !rotor.blades.empty() && rotor.blades[0].nodes.empty();
+  for (Eigen::Index k = 0; k < rows; ++k) {
+    const State& s = orbit.states[static_cast<size_t>(k)];
+    const double psi = 2.0 * M_PI * static_cast<double>(k) / static_cast<double>(rows - 1);
+    fill_record(rotor, s, op.omega, psi, root_loads, rec);
+    r.azimuth[k] = psi;
+    for (Eigen::Index b = 0; b < blades; ++b) {
+      // The flap angle: of the stick from hinge to tip (rigid), of the tip seen from the
+      // shaft (elastic), above the hub plane.
+      const Vec3 tip = rigid ? Vec3(rec.positions.row(2 * b + 1) - rec.positions.row(2 * b))
+                             : Vec3(rec.positions.row(rotor.blades[static_cast<size_t>(b)].nodes.back()));
+      r.flap(k, b) = std::atan2(tip.z(), std::hypot(tip.x(), tip.y()));
+    }
+    r.tip_deflection.row(k) = rec.tip_deflection.row(0);
+    r.root_loads.row(k) = rec.root_loads.row(0);
+    const RotorPerformance p = rotor_performance(rotor, s);
+    r.thrust_history[k] = p.thrust;
+    r.power_history[k] = p.power;
+    if (k + 1 < rows) {  // means and harmonics over the N distinct azimuths
+      r.thrust += p.thrust;
+      r.power += p.power;
+      r.ct += p.ct;
+      r.cp += p.cp;
+      const double psi1 = psi + rotor.blades[0].azimuth;
+      r.flap0 += r.flap(k, 0);
+      r.flap1c += 2.0 * r.flap(k, 0) * std::cos(psi1);
+      r.flap1s += 2.0 * r.flap(k, 0) * std::sin(psi1);
+    }
+  }
+  const double N = static_cast<double>(rows - 1);
+  for (double* x : {&r.thrust, &r.power, &r.ct, &r.cp, &r.flap0, &r.flap1c, &r.flap1s}) *x /= N;
+  return r;
+}
+
+PointOutcome periodic_point(const CaseSpec& spec, const RotorModel& rotor,
+                            const OperatingPoint& op, const WarmStart& warm,
+                            PointWorkspace& workspace) {
+  PointOutcome out;
+  out.point.omega = op.omega;
+  out.point.collective = op.controls.theta0;
+  OrbitStart guess;
+  if (!orbit_guess(spec, rotor, op, warm, workspace, guess, out.point.equilibrium, out.message))
+    return out;
+  ShootingWorkspace shooting;
+  const PeriodicOrbit orbit =
+      solve_periodic_orbit(rotor, op, guess, shooting_options(spec.periodic), shooting);
+  if (!orbit.converged) {
+    out.message = "periodic orbit: " + orbit.message;
+    return out;
+  }
+  out.point.orbit = orbit_record(rotor, op, orbit);
+  out.state = orbit.start.state;
+  out.accelerations = orbit.start.accelerations;
+  out.algorithmic = orbit.start.algorithmic;
+  out.status = PointStatus::converged;
+  return out;
+}
+
+}  // namespace colibri
