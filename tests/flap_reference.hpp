@@ -436,6 +436,14 @@ inline FlapHarmonics classical_first_harmonics(double gamma, double mu, double l
 // (the speed/omega key is the caller's, so that it matches the analysis); `airfoil_path`
 // the C81 file of test::airfoil_file(0.0) (tests/hover_cases.hpp), whose lift slope must be
 // rotor.lift_slope (test::kLiftSlope).
+// Cross-check made when this was written (not a test): colibri's march of the mu = 0.3 case
+// (theta0 = 8 deg, lambda = 0.04, gamma = 8), rho_inf 0.9, 20 revolutions, last revolution
+// against flap_orbit: 9.8e-7 rad at 1000 steps per revolution, 2.45e-7 at 2000 (second order
+// in the step: only the time discretization differs); mu = 0.1: 2.6e-7, mu = 0.5: 2.3e-6 at
+// 1000 steps. Two things to know when comparing: at mu = 0.5 the march's `start:
+// equilibrium` (frozen azimuth) put blade 2 at beta = 4.91 rad and it settled 2 pi above the
+// orbit (compare angles modulo 2 pi, or start from rest); and a rigid-blade march records no
+// rotor thrust (time_march.cpp fill_record returns after fill_rigid_record: thrust 0).
 inline std::string flap_case_yaml(const FlapRotor& rotor, const FlapFlight& flight,
                                   const FlapControls& c, const std::string& airfoil_path,
                                   const std::string& analysis_block) {
