@@ -31,15 +31,21 @@ bool orbit_guess(const CaseSpec& spec, const RotorModel& rotor, const OperatingP
     guess.algorithmic = warm.algorithmic;
     return true;
   }
-  // The equilibrium with the azimuth frozen at 0: the blade sees the air of azimuth 0 for
-  // ever (a state, not a motion; close enough that a revolution or two settle it).
+  // The equilibrium in the axial part of the flight condition (its edgewise part removed):
+  // a guess that a revolution or two settle. (Frozen at an azimuth in edgewise flight, a
+  // blade of the retreating side can find a wrong equilibrium: at mu = 0.5 a rigid blade
+  // frozen at 120 deg flaps over the top, beta = 4.9 rad.)
+  FlightCondition axial;
+  axial.climb_velocity =
+      op.flight.forward_velocity * std::sin(op.flight.shaft_tilt) + op.flight.climb_velocity;
   guess.state = warm.state;
   guess.state.controls = op.controls;
-  guess.state.flight = op.flight;
+  guess.state.flight = axial;
   const ContinuationStatus status =
       continue_equilibrium(rotor, workspace.newton, guess.state, warm.omega, op.omega, warm.load,
                            1.0, spec.equilibrium);
   frozen = record_equilibrium(rotor, guess.state, op.omega, status);
+  guess.state.flight = op.flight;
   if (!status.converged) {
     message = "the equilibrium frozen at azimuth 0 (the orbit's first guess) did not converge: " +
               status.message;

@@ -1,0 +1,176 @@
+// The periodic orbit by shooting and the wind-tunnel trim (analyses periodic and trim,
+// issue 13) against the independent flap reference of tests/flap_reference.hpp: a rigid
+// articulated blade (e = 0, uniform rod, linear lift, no drag, the inflow set through the
+// freestream), Lock number 8, theta0 = 8 deg, lambda = 0.04, solved there by RK4 with 4000
+// steps per revolution and Newton shooting on the RK4 map; here by colibri from a case file,
+// Newton shooting on the generalized-alpha map (360 steps per revolution, rho_inf 0.9).
+// The time discretization is the only difference: second order, about 2e-6 of the flap
+// amplitude at 360 steps (the reference's header: 9.8e-7 rad at 1000 steps, mu = 0.3), so
+// the stated tolerance 1e-4 relative has a margin of about 50.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include "aero/airfoil_table.hpp"
+#include "aero/c81.hpp"
+#include "analysis/analysis_registry.hpp"
+#include "analysis/sweep.hpp"
+#include "flap_reference.hpp"
+#include "hover_cases.hpp"
+#include "io/case_reader.hpp"
+
+using namespace colibri;
+using namespace colibri::test;
+
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kLambda = 0.04;
+constexpr int kSteps = 360;
+
+// The reference's rotor with the lift of the very table the product reads (its Akima spline
+// rounds the corner at +-90 deg, which reverse flow crosses).
+FlapRotor lock8_rotor(const AirfoilTable& table) {
+  FlapRotor r;
+  r.set_lock_number(8.0);
+  r.lift = [&table](double alpha) { return table.evaluate(alpha, 0.0).cl; };
+  return r;
+}
+
+const AirfoilTable& product_table() {
+  static const AirfoilTable table(read_c81(airfoil_file(0.0)), "linear test airfoil");
+  return table;
+}
+
+// Runs `analysis_block` + the rotor through the case reader and the one sweep.
+SweepPoint run_case(const FlapRotor& rotor, const FlapFlight& flight, const FlapControls& c,
+                    const std::string& analysis_block, const std::string& name) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("colibri_periodic_" + name + ".yaml")).string();
+  {
+    std::string text = flap_case_yaml(rotor, flight, c, airfoil_file(0.0), analysis_block);
+    // Without cyclic the keys are left out (an equilibrium refuses them).
+    if (c.theta1c == 0.0 && c.theta1s == 0.0)
+      for (const char* key : {"  cyclic_cos_deg: 0\n", "  cyclic_sin_deg: 0\n"})
+        text.erase(text.find(key), std::string(key).size());
+    std::ofstream out(path);
+    out << text;
+  }
+  const CaseSpec spec = read_case(path);
+  const Results r = run_sweep(spec, case_analysis(spec), nullptr);
+  EXPECT_EQ(r.points.size(), 1u);
+  return r.points.at(0);
+}
+
+std::string periodic_block(double omega) {
+  std::ostringstream os;
+  os.precision(17);
+  os << "analysis: periodic\nomega: " << omega << "\nperiodic: {steps_per_revolution: " << kSteps
+     << "}\n";
+  return os.str();
+}
+
+}  // namespace
+
+// The orbit against the reference at mu = 0.1, 0.3 and 0.5 (at 0.5 the stations inboard of
+// 0.5 R on the retreating side are in reverse flow): blade 1's flap angle at every step,
+// the thrust and the harmonics, within 1e-4 of the flap amplitude (relative for the thrust).
+TEST(PeriodicOrbit, RigidFlappingBladeMatchesTheIndependentSolution) {
+  const FlapRotor rotor = lock8_rotor(product_table());
+  const FlapControls controls{8.0 * kDeg, 0.0, 0.0};
+  for (const double mu : {0.1, 0.3, 0.5}) {
+    const FlapFlight flight = FlapFlight::from_ratios(rotor, mu, kLambda);
+    const FlapReference ref(rotor, flight, controls);
+    const FlapOrbit exact = flap_orbit(ref);
+    const SweepPoint p = run_case(rotor, flight, controls, periodic_block(rotor.omega),
+                                  "mu" + std::to_string(static_cast<int>(10 * mu)));
+    const OrbitRecord& o = p.orbit;
+    ASSERT_TRUE(o.present);
+    ASSERT_EQ(o.azimuth.size(), kSteps + 1);
+    double amplitude = 0.0, error = 0.0;
+    for (Eigen::Index k = 0; k <= kSteps; ++k) {
+      const double beta = exact.state_at(ref, o.azimuth[k])[0];
+      amplitude = std::max(amplitude, std::abs(beta));
+      error = std::max(error, std::abs(o.flap(k, 0) - beta));
+    }
+    std::printf("mu %.1f: flap max |beta| %.5f rad, orbit vs reference %.3e rad (%.2e relative); "
+                "thrust %.6g N vs %.6g N; beta1c %.6f vs %.6f, beta1s %.6f vs %.6f rad; "
+                "%d shooting iterations, residual %.2e\n",
+                mu, amplitude, error, error / amplitude, o.thrust, exact.thrust, o.flap1c,
+                exact.beta1c, o.flap1s, exact.beta1s, o.iterations, o.residual);
+    EXPECT_LE(error, 1e-4 * amplitude) << "mu " << mu;
+    EXPECT_NEAR(o.thrust, exact.thrust, 1e-4 * exact.thrust) << "mu " << mu;
+    EXPECT_NEAR(o.flap0, exact.beta0, 1e-4 * amplitude);
+    EXPECT_NEAR(o.flap1c, exact.beta1c, 1e-4 * amplitude);
+    EXPECT_NEAR(o.flap1s, exact.beta1s, 1e-4 * amplitude);
+    EXPECT_LE(o.residual, 1e-9);  // periodic.tolerance, the default
+    EXPECT_NEAR(o.advance_ratio, mu, 1e-12);
+    // Every blade flies the same orbit, shifted by its place (120 deg).
+    for (Eigen::Index k = 0; k < kSteps; ++k) {
+      const Eigen::Index shifted = (k + kSteps / 3) % kSteps;
+      EXPECT_NEAR(o.flap(k, 1), o.flap(shifted, 0), 1e-6 * amplitude);
+    }
+  }
+}
+
+// Hover limit: at mu = 0 the orbit is the static equilibrium (the same model, analysis
+// equilibrium) to 1e-9 rad, and the coning agrees with the reference's steady root.
+TEST(PeriodicOrbit, InHoverItIsTheStaticEquilibrium) {
+  const FlapRotor rotor = lock8_rotor(product_table());
+  const FlapControls controls{8.0 * kDeg, 0.0, 0.0};
+  const FlapFlight flight = FlapFlight::from_ratios(rotor, 0.0, kLambda);
+  const SweepPoint orbit = run_case(rotor, flight, controls, periodic_block(rotor.omega), "hover");
+  std::ostringstream eq;
+  eq.precision(17);
+  eq << "analysis: equilibrium\nomega: " << rotor.omega
+     << "\nequilibrium: {tolerance: 1.0e-13}\n";
+  const SweepPoint statics = run_case(rotor, flight, controls, eq.str(), "hover_eq");
+  const double coning = statics.equilibrium.coning;
+  const FlapReference ref(rotor, flight, controls);
+  std::printf("hover: equilibrium coning %.12f rad, orbit %.12f .. %.12f, reference %.12f\n",
+              coning, orbit.orbit.flap.col(0).minCoeff(), orbit.orbit.flap.col(0).maxCoeff(),
+              hover_coning(ref));
+  for (Eigen::Index k = 0; k < orbit.orbit.flap.rows(); ++k)
+    for (Eigen::Index b = 0; b < orbit.orbit.flap.cols(); ++b)
+      EXPECT_NEAR(orbit.orbit.flap(k, b), coning, 1e-9);
+  EXPECT_NEAR(coning, hover_coning(ref), 1e-9);
+  EXPECT_NEAR(orbit.orbit.thrust, statics.equilibrium.thrust, 1e-9 * statics.equilibrium.thrust);
+}
+
+// Wind-tunnel trim to beta1c = beta1s = 0 at 30 kN, from the case's controls (the hover
+// collective, no cyclic: a cold start): the controls against the reference's trim within
+// 1e-4 rad, in at most 8 Newton iterations.
+TEST(Trim, RigidFlappingBladeCyclicMatchesTheIndependentTrim) {
+  const FlapRotor rotor = lock8_rotor(product_table());
+  const double thrust = 30000.0;
+  for (const double mu : {0.1, 0.3}) {
+    const FlapFlight flight = FlapFlight::from_ratios(rotor, mu, kLambda);
+    const FlapControls guess{8.0 * kDeg, 0.0, 0.0};
+    const FlapTrim exact = flap_trim(rotor, flight, thrust, guess, 1000);  // RK4: 1e-9 rad
+    std::ostringstream block;
+    block.precision(17);
+    block << periodic_block(rotor.omega) << "trim: {thrust: " << thrust << "}\n";
+    std::string text = block.str();
+    text.replace(text.find("analysis: periodic"), 18, "analysis: trim");
+    const SweepPoint p =
+        run_case(rotor, flight, guess, text, "trim" + std::to_string(static_cast<int>(10 * mu)));
+    const OrbitRecord& o = p.orbit;
+    std::printf("mu %.1f trim: theta0 %.8f (reference %.8f), theta1c %.8f (%.8f), theta1s %.8f "
+                "(%.8f) rad; %d trim iterations, %d revolutions (%d with transitions), "
+                "condition %.3g\n",
+                mu, o.theta0, exact.controls.theta0, o.theta1c, exact.controls.theta1c,
+                o.theta1s, exact.controls.theta1s, o.trim_iterations, o.revolutions,
+                o.transition_revolutions, o.jacobian_condition);
+    ASSERT_TRUE(o.trimmed);
+    EXPECT_LE(o.trim_iterations, 8);
+    EXPECT_NEAR(o.theta0, exact.controls.theta0, 1e-4);
+    EXPECT_NEAR(o.theta1c, exact.controls.theta1c, 1e-4);
+    EXPECT_NEAR(o.theta1s, exact.controls.theta1s, 1e-4);
+    EXPECT_NEAR(o.thrust, thrust, 1e-8 * thrust);
+    EXPECT_LE(std::abs(o.flap1c), 1e-8);
+    EXPECT_LE(std::abs(o.flap1s), 1e-8);
+  }
+}
