@@ -73,6 +73,22 @@ Eigen::VectorXd entry_scales(const Model& model, double omega) {
   return s;
 }
 
+// The entries of y that the orbit fixes: all but the rates of algebraic states and
+// multipliers (the trapezoidal rule's rate of a state without a rate equation: it feeds
+// nothing, and flips sign every step, so over a revolution of N steps its transition is
+// (-1)^N, a multiplier at 1 for even N, and its periodicity cannot be asked for).
+std::vector<int> fixed_entries(const Model& model) {
+  const int n = model.dof_count();
+  std::vector<int> kept;
+  for (int part = 0; part < 4; ++part)
+    for (int d = 0; d < n; ++d) {
+      const DofKind kind = model.dof_map().kind(d);
+      if (part == 1 && (kind == DofKind::algebraic || kind == DofKind::multiplier)) continue;
+      kept.push_back(part * n + d);
+    }
+  return kept;
+}
+
 struct Revolution {
   bool ok = false;
   std::string message;
@@ -110,7 +126,8 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
     vdot = a = integrator.accelerations();
   }
 
-  const Eigen::VectorXd scale = entry_scales(model, op.omega);
+  const std::vector<int> kept = fixed_entries(model);
+  const Eigen::VectorXd scale = entry_scales(model, op.omega)(kept);
   Eigen::MatrixXd P, PY;
   State state = start;
 
@@ -185,7 +202,8 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
     R.segment(n, n) = v1 - v0;
     R.segment(2 * n, n) = integrator.accelerations() - vdot;
     R.segment(3 * n, n) = integrator.algorithmic_accelerations() - a;
-    const double residual = R.cwiseQuotient(scale).lpNorm<Eigen::Infinity>();
+    const Eigen::VectorXd Rk = R(kept);
+    const double residual = Rk.cwiseQuotient(scale).lpNorm<Eigen::Infinity>();
     orbit.residual = residual;
     if (!std::isfinite(residual)) {
       orbit.message = "the periodicity residual is not finite";
@@ -199,9 +217,9 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
       return orbit;
     }
     if (fresh) {
-      P.diagonal().array() -= 1.0;
-      workspace.lu.compute(P);
-      P.diagonal().array() += 1.0;
+      Eigen::MatrixXd A = P(kept, kept);
+      A.diagonal().array() -= 1.0;
+      workspace.lu.compute(A);
       workspace.monodromy = P;
       workspace.rcond = workspace.lu.rcond();
       workspace.valid = workspace.rcond > 1e-14;
@@ -217,7 +235,8 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
     // A chord step that contracts slowly: the next revolution rebuilds the Jacobian.
     fresh = !fresh && residual > 0.25 * previous;
     previous = residual;
-    dy = -workspace.lu.solve(R);
+    dy.setZero();
+    dy(kept) = -workspace.lu.solve(Rk);
     model.retract(start, dy.segment(0, n));
     scatter_rates(model, v0 + dy.segment(n, n), start);
     vdot += dy.segment(2 * n, n);

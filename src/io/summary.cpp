@@ -181,18 +181,22 @@ std::string summary_table(const Results& r) {
       s += format("  %s = %.9g %s\n", r.parameter.c_str(), case_value(r, p.parameter),
                   case_unit(r).c_str());
     s += format(
-        "  equilibrium: %s, %d continuation step%s, %d Newton iteration%s, "
+        "  %s: %s, %d continuation step%s, %d Newton iteration%s, "
         "residual %.3e\n",
+        p.orbit.present ? "first guess (the equilibrium in the axial flight condition)"
+                        : "equilibrium",
         eq.converged ? "converged" : "NOT CONVERGED", eq.continuation_steps,
         eq.continuation_steps == 1 ? "" : "s", eq.newton_iterations,
         eq.newton_iterations == 1 ? "" : "s", eq.residual_norm);
-    if (eq.tip_deflection.norm() > 0.0)
+    if (p.orbit.present) {
+      // the orbit's own lines follow
+    } else if (eq.tip_deflection.norm() > 0.0)
       s += format("  blade 1 tip: axial %.4g m, lag %.4g m, flap %.4g m; coning %.4g deg\n",
                   eq.tip_deflection.x(), eq.tip_deflection.y(), eq.tip_deflection.z(),
                   eq.coning * 180.0 / M_PI);
     else if (eq.coning != 0.0)
       s += format("  blade 1 flap hinge angle (coning) %.4g deg\n", eq.coning * 180.0 / M_PI);
-    if (eq.aero) {
+    if (eq.aero && !p.orbit.present) {
       s += format(
           "  rotor: thrust %.6g N, torque %.6g N m, power %.6g W, CT %.5g, CP %.5g, FM %.4f, "
           "inflow %.5g m/s\n",
@@ -226,7 +230,7 @@ std::string summary_table(const Results& r) {
                     o.trim_residual, o.jacobian_condition);
     }
     if (p.modes.empty()) {
-      s += "  no modes\n";
+      if (!p.orbit.present) s += "  no modes\n";
       continue;
     }
     s += "  mode  freq [rad/s]   freq [Hz]  per-rev     damping  label            flap   lag  "
