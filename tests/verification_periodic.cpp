@@ -174,3 +174,20 @@ TEST(Trim, RigidFlappingBladeCyclicMatchesTheIndependentTrim) {
     EXPECT_LE(std::abs(o.flap1s), 1e-8);
   }
 }
+
+// A thrust the rotor cannot reach (30 times the stall-free range of this blade): the trim
+// stops with a failure naming the target that failed, never a silent answer.
+TEST(Trim, AnUnreachableThrustNamesTheTarget) {
+  const FlapRotor rotor = lock8_rotor(product_table());
+  const FlapFlight flight = FlapFlight::from_ratios(rotor, 0.3, kLambda);
+  const FlapControls guess{8.0 * kDeg, 0.0, 0.0};
+  std::string text = periodic_block(rotor.omega) + "trim: {thrust: 1.0e6, max_iterations: 6}\n";
+  text.replace(text.find("analysis: periodic"), 18, "analysis: trim");
+  try {
+    run_case(rotor, flight, guess, text, "trim_unreachable");
+    FAIL() << "an unreachable thrust was trimmed";
+  } catch (const std::runtime_error& e) {
+    std::printf("unreachable: %s\n", e.what());
+    EXPECT_NE(std::string(e.what()).find("trim.thrust"), std::string::npos) << e.what();
+  }
+}
