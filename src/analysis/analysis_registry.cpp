@@ -63,8 +63,8 @@ void refuse_cyclic(const CaseSpec& c) {
     if (c.rotor.source.has(key))
       fail_at(c.rotor.source, key,
               "cyclic pitch makes the rotor periodic in every frame (no equilibrium "
-              "or eigen analysis is right for it: trim and Floquet analysis are not "
-              "there yet); expected analysis march");
+              "or eigen analysis is right for it; Floquet analysis is not there yet); "
+              "expected analysis march, periodic or trim");
 }
 
 // In edgewise flight the freestream turns with the blades: the linearized rotor is periodic
@@ -75,8 +75,8 @@ void refuse_edgewise_flight(const CaseSpec& c) {
             "found forward flight with analysis " + c.analysis +
                 ": the rotor's equations are periodic in edgewise flight (the freestream "
                 "turns with the blades), so modes at a frozen azimuth would be wrong; Floquet "
-                "analysis is not there yet; expected analysis march or equilibrium, or no "
-                "edgewise freestream");
+                "analysis is not there yet; expected analysis march, periodic, trim or "
+                "equilibrium, or no edgewise freestream");
 }
 
 // Which coordinates make the linearized rotor time-invariant, so that an eigen analysis is
