@@ -28,7 +28,7 @@ foreach(case ${COLIBRI_CASES})
   colibri_cli_test(cli_case_${name}
     COMMAND $<TARGET_FILE:colibri> run ${case} --quiet --output ${CMAKE_CURRENT_BINARY_DIR}/${name}.h5
             --summary ${CMAKE_CURRENT_BINARY_DIR}/${name}.json
-    EXPECT_RC 0 EXPECT_REGEX "equilibrium: converged|analysis: march, completed" EXPECT_STREAM stdout)
+    EXPECT_RC 0 EXPECT_REGEX "equilibrium: converged|analysis: march, completed|periodic orbit: mu" EXPECT_STREAM stdout)
 endforeach()
 # A failing analysis (the roll-up with too few continuation steps allowed) exits with 1,
 # says why, and keeps the file.
