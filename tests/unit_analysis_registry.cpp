@@ -22,7 +22,8 @@ TEST(AnalysisRegistry, EveryAnalysisHasOneRowAndUnknownNamesNone) {
     EXPECT_NE(row.admissible, nullptr) << row.name;
   }
   EXPECT_EQ(names, (std::set<std::string>{"equilibrium", "eigen", "fan_plot", "collective_sweep",
-                                          "parameter_sweep", "march", "periodic", "trim"}));
+                                          "parameter_sweep", "march", "periodic", "trim",
+                                          "trim_sweep"}));
   EXPECT_EQ(find_analysis("floquet"), nullptr);
 }
 

@@ -222,6 +222,20 @@ void admit_trim(CaseSpec& c) {
             "analysis trim needs a thrust target; expected trim.thrust [N] or trim.ct > 0");
 }
 
+// A trim at every value of sweep.parameter (an advance-ratio or forward-speed sweep: one
+// model, each point continued from the previous trim).
+void admit_trim_sweep(CaseSpec& c) {
+  admit_trim(c);
+  const SweepParameter& p = *find_sweep_parameter(c.sweep_parameter);
+  if (!p.applies(c))
+    fail_at(c.source, "sweep.parameter",
+            "found parameter " + p.name + "; it needs " + p.needs + " in the case");
+  if (p.name == "aerodynamics.flight.advance_ratio" && !(std::cos(c.aero.shaft_tilt) > 1e-6))
+    fail_at(c.aero.source, "flight.shaft_tilt_deg",
+            "an advance-ratio sweep needs a shaft not along the flight path; expected "
+            "shaft_tilt_deg in (-90, 90)");
+}
+
 }  // namespace
 
 const std::vector<AnalysisRow>& analyses() {
@@ -245,6 +259,8 @@ const std::vector<AnalysisRow>& analyses() {
       {"periodic", SweepKeys::none, false, admit_periodic, periodic_point, "", false, false,
        AnalysisOutput::points, true, false},
       {"trim", SweepKeys::none, false, admit_trim, trim_point, "", false, false,
+       AnalysisOutput::points, true, true},
+      {"trim_sweep", SweepKeys::parameter, false, admit_trim_sweep, trim_point, "", false, true,
        AnalysisOutput::points, true, true},
   };
   return rows;

@@ -108,6 +108,10 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
   GeneralizedAlphaOptions ga;
   ga.rho_inf = options.rho_inf;
   ga.tolerance = options.step_tolerance;
+  // The step's Newton runs to a tolerance far below a march's (the map must be finer than
+  // its fixed point): with the reused iteration matrix it contracts linearly, so it may
+  // need more iterations than a march allows before the step is cut.
+  ga.max_iterations = 40;
   GeneralizedAlpha integrator(model, ga);
 
   // The start y_0: the state (q, v) and the algorithmic accelerations (vdot, a).
@@ -184,38 +188,83 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
     a = integrator.algorithmic_accelerations();
   }
 
-  Eigen::VectorXd R(4 * n), dy(4 * n), dq(n), v0(n), v1(n);
-  double previous = std::numeric_limits<double>::infinity();
+  // Newton with a backtracking line search. `base` is the last accepted iterate (its
+  // residual decreased), `step` the Newton step from it, taken times `lambda`.
+  Eigen::VectorXd R(4 * n), step(4 * n), dq(n), v0(n), v1(n);
+  State base = start;
+  Eigen::VectorXd base_vdot = vdot, base_a = a;
+  double base_residual = std::numeric_limits<double>::infinity(), lambda = 1.0;
+  bool have_base = false, step_fresh = false, rebuilding = false;
   bool fresh = !workspace.valid;  // integrate the transitions this revolution
+  std::string failure;
+  auto take_step = [&](double scale_of_step) {
+    start = base;
+    vdot = base_vdot;
+    a = base_a;
+    const Eigen::VectorXd dy = scale_of_step * step;
+    gather_rates(model, start, v0);
+    model.retract(start, dy.segment(0, n));
+    scatter_rates(model, v0 + dy.segment(n, n), start);
+    vdot += dy.segment(2 * n, n);
+    a += dy.segment(3 * n, n);
+  };
   for (int it = 0; it < options.max_iterations; ++it) {
     const Revolution rev = revolution(fresh, &orbit.states);
-    if (!rev.ok) {
-      orbit.message = "shooting iteration " + std::to_string(it + 1) + ": " + rev.message;
-      return orbit;
-    }
     ++orbit.iterations;
-    // The periodicity residual R = y_N - y_0 in the tangent space at y_0.
-    model.difference(start, state, dq);
-    gather_rates(model, start, v0);
-    gather_rates(model, state, v1);
-    R.segment(0, n) = dq;
-    R.segment(n, n) = v1 - v0;
-    R.segment(2 * n, n) = integrator.accelerations() - vdot;
-    R.segment(3 * n, n) = integrator.algorithmic_accelerations() - a;
-    const Eigen::VectorXd Rk = R(kept);
-    const double residual = Rk.cwiseQuotient(scale).lpNorm<Eigen::Infinity>();
-    orbit.residual = residual;
-    if (!std::isfinite(residual)) {
-      orbit.message = "the periodicity residual is not finite";
-      return orbit;
+    double residual = std::numeric_limits<double>::infinity();
+    Eigen::VectorXd Rk;
+    if (rev.ok) {
+      // The periodicity residual R = y_N - y_0 in the tangent space at y_0.
+      model.difference(start, state, dq);
+      gather_rates(model, start, v0);
+      gather_rates(model, state, v1);
+      R.segment(0, n) = dq;
+      R.segment(n, n) = v1 - v0;
+      R.segment(2 * n, n) = integrator.accelerations() - vdot;
+      R.segment(3 * n, n) = integrator.algorithmic_accelerations() - a;
+      Rk = R(kept);
+      residual = Rk.cwiseQuotient(scale).lpNorm<Eigen::Infinity>();
+      if (!std::isfinite(residual)) residual = std::numeric_limits<double>::infinity();
     }
-    if (residual <= options.tolerance) {
+    if (rev.ok && residual <= options.tolerance) {
+      orbit.residual = residual;
       orbit.converged = true;
       orbit.start.state = start;
       orbit.start.accelerations = vdot;
       orbit.start.algorithmic = a;
       return orbit;
     }
+    if (have_base && !rebuilding && !(residual < base_residual)) {
+      // No decrease: a step from a reused Jacobian goes back and rebuilds it at the base;
+      // a step from a fresh one is halved.
+      if (!step_fresh) {
+        take_step(0.0);
+        fresh = rebuilding = true;
+        continue;
+      }
+      lambda *= 0.5;
+      if (lambda < 1.0 / 64.0) {
+        failure = "no Newton step decreases the periodicity residual (" +
+                  std::to_string(base_residual) + "; the last revolution: " +
+                  (rev.ok ? std::string("a larger residual") : rev.message) + ")";
+        break;
+      }
+      take_step(lambda);
+      fresh = false;
+      continue;
+    }
+    if (!rev.ok) {
+      orbit.message = "shooting iteration " + std::to_string(it + 1) + ": " + rev.message;
+      return orbit;
+    }
+    // Accepted. A reused Jacobian that contracted slowly is rebuilt at the next iterate.
+    const bool slow = have_base && !fresh && residual > 0.25 * base_residual;
+    base = start;
+    base_vdot = vdot;
+    base_a = a;
+    base_residual = orbit.residual = residual;
+    have_base = true;
+    rebuilding = false;
     if (fresh) {
       Eigen::MatrixXd A = P(kept, kept);
       A.diagonal().array() -= 1.0;
@@ -232,15 +281,16 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
         return orbit;
       }
     }
-    // A chord step that contracts slowly: the next revolution rebuilds the Jacobian.
-    fresh = !fresh && residual > 0.25 * previous;
-    previous = residual;
-    dy.setZero();
-    dy(kept) = -workspace.lu.solve(Rk);
-    model.retract(start, dy.segment(0, n));
-    scatter_rates(model, v0 + dy.segment(n, n), start);
-    vdot += dy.segment(2 * n, n);
-    a += dy.segment(3 * n, n);
+    step_fresh = fresh;
+    step.setZero();
+    step(kept) = -workspace.lu.solve(Rk);
+    lambda = 1.0;
+    take_step(1.0);
+    fresh = slow;
+  }
+  if (!failure.empty()) {
+    orbit.message = failure;
+    return orbit;
   }
   std::ostringstream os;
   os << "the periodicity residual is " << orbit.residual << " after " << options.max_iterations

@@ -44,12 +44,22 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
   const ShootingOptions shooting = shooting_options(spec.periodic);
   const TrimSpec& trim = spec.trim;
   ShootingWorkspace factor;
+  Eigen::Matrix3d J = Eigen::Matrix3d::Zero();  // d(errors)/d(controls)
+  bool have_jacobian = false;
   int shooting_iterations = 0, revolutions = 0, transition_revolutions = 0;
 
+  // A Jacobian column's orbit needs no more than its difference resolves: its error over
+  // the control step stays below 1e-3 of the derivative.
+  ShootingOptions column_shooting = shooting;
+  column_shooting.tolerance = std::max(shooting.tolerance, 1e-3 * trim.perturbation);
+  column_shooting.settle_revolutions = 0;
+  ShootingOptions iterate_shooting = shooting;
+  iterate_shooting.settle_revolutions = 0;  // continued from a converged orbit
   // The orbit at `op` from `start`, its record and errors; false if it does not converge.
-  auto solve = [&](const OperatingPoint& op, const OrbitStart& start, Iterate& it) {
+  auto solve = [&](const OperatingPoint& op, const OrbitStart& start, Iterate& it,
+                   const ShootingOptions& options) {
     it.op = op;
-    it.orbit = solve_periodic_orbit(rotor, op, start, shooting, factor);
+    it.orbit = solve_periodic_orbit(rotor, op, start, options, factor);
     shooting_iterations += it.orbit.iterations;
     revolutions += it.orbit.revolutions;
     transition_revolutions += it.orbit.transition_revolutions;
@@ -73,6 +83,7 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
     out.state = it.orbit.start.state;
     out.accelerations = it.orbit.start.accelerations;
     out.algorithmic = it.orbit.start.algorithmic;
+    if (have_jacobian) out.trim_jacobian = J;
     if (trimmed) out.status = PointStatus::converged;
   };
   auto worst_target = [](const Eigen::Vector3d& e) {
@@ -81,13 +92,17 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
     return k;
   };
 
+  // In a sweep, the previous trim's controls and Jacobian start this one.
+  OperatingPoint start_op = op0;
+  const bool warm_orbit = guess.accelerations.size() > 0;
+  if (warm_orbit) start_op.controls = warm.state.controls;
   Iterate current;
-  if (!solve(op0, guess, current)) {
+  if (!solve(start_op, guess, current, warm_orbit ? iterate_shooting : shooting)) {
     out.message = "periodic orbit at the starting controls: " + current.orbit.message;
     return out;
   }
-  Eigen::Matrix3d J;
-  bool have_jacobian = false;
+  have_jacobian = warm_orbit && warm.trim_jacobian.rows() == 3 && warm.trim_jacobian.cols() == 3;
+  if (have_jacobian) J = warm.trim_jacobian;
   double condition = 0.0;
   for (int iteration = 0;; ++iteration) {
     if (current.errors.lpNorm<Eigen::Infinity>() <= trim.tolerance) {
@@ -103,7 +118,7 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
         OperatingPoint op = current.op;
         op.controls = moved(op.controls, du);
         Iterate column;
-        if (!solve(op, current.orbit.start, column)) {
+        if (!solve(op, current.orbit.start, column, column_shooting)) {
           finish(current, false, iteration, condition);
           out.message = "trim Jacobian: periodic orbit with a perturbed control: " +
                         column.orbit.message;
@@ -135,7 +150,7 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
     for (int halving = 0; halving < 4 && !progress; ++halving, du *= 0.5) {
       OperatingPoint op = current.op;
       op.controls = moved(op.controls, du);
-      if (!solve(op, current.orbit.start, next)) continue;
+      if (!solve(op, current.orbit.start, next, iterate_shooting)) continue;
       progress = next.errors.lpNorm<Eigen::Infinity>() < current.errors.lpNorm<Eigen::Infinity>();
       if (progress) {
         // Broyden's update of J with the step taken.

@@ -1324,10 +1324,7 @@ CaseSpec read_case(const std::string& path) {
   if (m.has("aerodynamics")) {
     c.aero = read_aero(m.at("aerodynamics"), std::filesystem::path(path).parent_path(), c.rotor);
     // The tip radius of a straight blade; a cut-out at or beyond it leaves no airfoil.
-    const RigidBladeSpec& rb = c.rotor.rigid_blade;
-    const double tip = rb.enabled ? rb.hinge_offset + rb.length
-                                  : c.rotor.hub_radius +
-                                        c.rotor.blade.length * std::cos(c.rotor.precone);
+    const double tip = tip_radius(c.rotor);
     if (c.aero.source.has("root_cutout") && !(c.aero.root_cutout < tip))
       fail_at(c.aero.source, "root_cutout",
               "found '" + format(c.aero.root_cutout) +
@@ -1344,10 +1341,7 @@ CaseSpec read_case(const std::string& path) {
     m.at("trim").fail("found 'trim' with analysis " + c.analysis +
                       "; expected it only with analysis trim");
   if (analysis.trim) {
-    const RigidBladeSpec& rb = c.rotor.rigid_blade;
-    const double tip = rb.enabled ? rb.hinge_offset + rb.length
-                                  : c.rotor.hub_radius +
-                                        c.rotor.blade.length * std::cos(c.rotor.precone);
+    const double tip = tip_radius(c.rotor);
     c.trim = read_trim(m.get("trim", map_with_keys("trim") + " (required by analysis " +
                                          c.analysis + ")"),
                        c.omega, tip, c.aero.density);

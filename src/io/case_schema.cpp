@@ -80,7 +80,9 @@ std::vector<Section> build_schema() {
                  "accepted only then); `periodic`: the periodic steady state at `omega`, the "
                  "controls and the flight condition, by Newton shooting over one revolution "
                  "(key `periodic`); `trim`: wind-tunnel trim, the controls that give the "
-                 "thrust of `trim` with no first-harmonic flapping (keys `trim`, `periodic`)"),
+                 "thrust of `trim` with no first-harmonic flapping (keys `trim`, `periodic`); "
+                 "`trim_sweep`: a trim at every value of `sweep.parameter` (an advance ratio "
+                 "or forward-speed sweep), each continued from the previous trim"),
       number_key("omega", "rad/s", non_negative())
           .defaults(0.0)
           .accepts(">= 0; > 0 and required with `collective_sweep`")

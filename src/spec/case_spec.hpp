@@ -7,6 +7,8 @@
 // axial, lag shear, flap shear, torsion, flap bending (about 2), lag bending (about 3).
 #pragma once
 
+#include <cmath>
+
 #include <string>
 #include <utility>
 #include <vector>
@@ -245,6 +247,12 @@ struct EigenSpec {
   double neutral_damping_ratio = 0.0;
   SourceLines source;  // where its keys are in the case file (spec/source_lines.hpp)
 };
+
+// The blade tip's distance from the shaft, of a straight blade [m].
+inline double tip_radius(const RotorSpec& r) {
+  return r.rigid_blade.enabled ? r.rigid_blade.hinge_offset + r.rigid_blade.length
+                               : r.hub_radius + r.blade.length * std::cos(r.precone);
+}
 
 // The periodic orbit by shooting (analyses periodic and trim; analysis/periodic_orbit.hpp).
 struct PeriodicSpec {
