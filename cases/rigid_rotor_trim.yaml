@@ -20,9 +20,11 @@ analysis: trim
 omega: 30.0                  # rad/s
 periodic:
   steps_per_revolution: 180
+  tolerance: 1.0e-11        # periodicity (scaled): the trim below resolves 1e-10
 trim:
   thrust: 8000.0             # N, mean over the revolution
   flapping: zero             # beta1c = beta1s = 0
+  tolerance: 1.0e-10
 rotor:
   blades: 3
   collective_deg: 6.0        # the starting guess of the trim
