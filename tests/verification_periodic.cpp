@@ -191,3 +191,28 @@ TEST(Trim, AnUnreachableThrustNamesTheTarget) {
     EXPECT_NE(std::string(e.what()).find("trim.thrust"), std::string::npos) << e.what();
   }
 }
+
+// Hover limit of the trim: at mu = 0 the trimmed cyclic vanishes and the trimmed collective
+// is the hover equilibrium's for the same thrust (the equilibrium at that collective gives
+// the target thrust to 1e-8).
+TEST(Trim, InHoverTheCollectiveIsTheEquilibriumOne) {
+  const FlapRotor rotor = lock8_rotor(product_table());
+  const double thrust = 30000.0;
+  const FlapFlight flight = FlapFlight::from_ratios(rotor, 0.0, kLambda);
+  const FlapControls guess{8.0 * kDeg, 0.0, 0.0};
+  std::string text = periodic_block(rotor.omega) + "trim: {thrust: 30000.0, tolerance: 1.0e-11}\n";
+  text.replace(text.find("analysis: periodic"), 18, "analysis: trim");
+  const OrbitRecord o = run_case(rotor, flight, guess, text, "trim_hover").orbit;
+  ASSERT_TRUE(o.trimmed);
+  EXPECT_LE(std::abs(o.theta1c), 1e-9);
+  EXPECT_LE(std::abs(o.theta1s), 1e-9);
+  std::ostringstream eq;
+  eq.precision(17);
+  eq << "analysis: equilibrium\nomega: " << rotor.omega << "\nequilibrium: {tolerance: 1.0e-13}\n";
+  const SweepPoint statics =
+      run_case(rotor, flight, FlapControls{o.theta0, 0.0, 0.0}, eq.str(), "trim_hover_eq");
+  std::printf("hover trim: theta0 %.10f rad, theta1c %.2e, theta1s %.2e; equilibrium at that "
+              "collective: thrust %.10g N\n",
+              o.theta0, o.theta1c, o.theta1s, statics.equilibrium.thrust);
+  EXPECT_NEAR(statics.equilibrium.thrust, thrust, 1e-8 * thrust);
+}

@@ -195,7 +195,7 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
   Eigen::VectorXd base_vdot = vdot, base_a = a;
   double base_residual = std::numeric_limits<double>::infinity(), lambda = 1.0;
   bool have_base = false, step_fresh = false, rebuilding = false;
-  bool fresh = !workspace.valid;  // integrate the transitions this revolution
+  bool fresh = options.newton && !workspace.valid;  // integrate the transitions
   std::string failure;
   auto take_step = [&](double scale_of_step) {
     start = base;
@@ -233,6 +233,18 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
       orbit.start.accelerations = vdot;
       orbit.start.algorithmic = a;
       return orbit;
+    }
+    if (!options.newton) {  // march on: the end of this revolution starts the next
+      if (!rev.ok) {
+        orbit.message = "revolution " + std::to_string(it + 1) + ": " + rev.message;
+        return orbit;
+      }
+      orbit.residual = residual;
+      start = state;
+      start.time = 0.0;
+      vdot = integrator.accelerations();
+      a = integrator.algorithmic_accelerations();
+      continue;
     }
     if (have_base && !rebuilding && !(residual < base_residual)) {
       // No decrease: a step from a reused Jacobian goes back and rebuilds it at the base;

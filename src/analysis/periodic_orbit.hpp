@@ -35,6 +35,9 @@ struct ShootingOptions {
   int max_iterations = 20;       // Newton (and chord) revolutions
   int settle_revolutions = 1;    // plain revolutions marched before Newton starts
   double step_tolerance = 1e-11; // the integrator's Newton, relative to the model size
+  // false: no Newton, the march goes on revolution by revolution until the same residual
+  // is met (the march to settlement that shooting replaces: benchmarks compare the two).
+  bool newton = true;
 };
 
 // The integrator's state at azimuth 0: q and v in `state`, vdot and a beside it (empty:
