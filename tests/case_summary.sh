@@ -5,8 +5,10 @@
 # rounding floor (residual_norm); the count of station evaluations past a table's Mach range
 # over a march (mach_out_of_range: stations on the edge flip with rounding); the MAC, track
 # and energy shares of modes in repeated roots (identical blades: any basis of the shared
-# space is an answer); the Newton iterations an equilibrium point took (the path to the
-# same converged numbers: rounding in the reference geometry moves it by one).
+# space is an answer); the Newton iterations and continuation steps an equilibrium point
+# took (the path to the same converged numbers: rounding in the reference geometry moves the
+# iterations by one; a point of a sweep over the operating point continued from the previous
+# point takes fewer of both than from rest).
 # usage: case_summary.sh COLIBRI SOURCE_DIR CASE_NAME WORKDIR
 set -eu
 colibri=$1
@@ -18,4 +20,4 @@ cd "$source_dir"
 "$colibri" run "cases/$name.yaml" --quiet --output "$work/$name.h5" --summary "$work/$name.json" >/dev/null
 exec /usr/bin/python3 tests/compare_summaries.py "tests/data/summaries/$name.json" "$work/$name.json" \
   --rtol 1e-7 --atol 1e-9 --ignore seconds colibri_version residual_norm mach_out_of_range \
-  newton_iterations --repeated-roots
+  newton_iterations continuation_steps --repeated-roots

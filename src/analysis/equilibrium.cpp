@@ -10,33 +10,80 @@
 
 namespace colibri {
 
+namespace {
+
+// A value along the path at t, the end value itself at t = 1 (controls and flight
+// condition: the state at the end of the path carries exactly the target's).
+double along(double from, double to, double t) { return t >= 1.0 ? to : from + t * (to - from); }
+
+Controls along(const Controls& from, const Controls& to, double t) {
+  Controls c;
+  c.theta0 = along(from.theta0, to.theta0, t);
+  c.theta1c = along(from.theta1c, to.theta1c, t);
+  c.theta1s = along(from.theta1s, to.theta1s, t);
+  return c;
+}
+
+FlightCondition along(const FlightCondition& from, const FlightCondition& to, double t) {
+  FlightCondition f;
+  f.forward_velocity = along(from.forward_velocity, to.forward_velocity, t);
+  f.shaft_tilt = along(from.shaft_tilt, to.shaft_tilt, t);
+  f.climb_velocity = along(from.climb_velocity, to.climb_velocity, t);
+  return f;
+}
+
+bool same(const Controls& a, const Controls& b) {
+  return a.theta0 == b.theta0 && a.theta1c == b.theta1c && a.theta1s == b.theta1s;
+}
+
+}  // namespace
+
 ContinuationStatus continue_equilibrium(const RotorModel& rotor, NewtonSolver& newton, State& state,
                                         double omega_from, double omega_to, double load_from,
                                         double load_to, const EquilibriumSpec& options) {
+  ContinuationPath path;
+  path.from = {omega_from, state.controls, state.flight};
+  path.to = {omega_to, state.controls, state.flight};
+  path.load_from = load_from;
+  path.load_to = load_to;
+  return continue_equilibrium(rotor, newton, state, path, options);
+}
+
+ContinuationStatus continue_equilibrium(const RotorModel& rotor, NewtonSolver& newton, State& state,
+                                        const ContinuationPath& path,
+                                        const EquilibriumSpec& options) {
   const Model& model = rotor.model;
+  const double omega_from = path.from.omega, omega_to = path.to.omega;
+  const double load_from = path.load_from, load_to = path.load_to;
   // Blades on hinges: the speed first, then the loads. A hinged blade's only stiffness in
   // flap and lag is its centrifugal tension, absent from the unloaded reference state, where
   // a first Newton step under aerodynamic loads would swing it far off (to the unstable
   // branch at 90 deg coning).
   if (has_constraints(model) && omega_from != omega_to && load_from != load_to) {
-    ContinuationStatus spin = continue_equilibrium(rotor, newton, state, omega_from, omega_to,
-                                                   load_from, load_from, options);
+    ContinuationPath spin_path = path;
+    spin_path.to = path.from;
+    spin_path.to.omega = omega_to;
+    spin_path.load_to = load_from;
+    ContinuationStatus spin = continue_equilibrium(rotor, newton, state, spin_path, options);
     if (!spin.converged) return spin;
-    ContinuationStatus load =
-        continue_equilibrium(rotor, newton, state, omega_to, omega_to, load_from, load_to, options);
+    ContinuationPath load_path = path;
+    load_path.from = spin_path.to;
+    ContinuationStatus load = continue_equilibrium(rotor, newton, state, load_path, options);
     load.steps += spin.steps;
     load.iterations += spin.iterations;
     return load;
   }
+  // The controls and flight condition along the path (unchanged on a path that moves only
+  // the speed and the load: the state's own, untouched).
+  const bool controls_move = !same(path.from.controls, path.to.controls);
+  const bool flight_moves = path.from.flight.forward_velocity != path.to.flight.forward_velocity ||
+                            path.from.flight.shaft_tilt != path.to.flight.shaft_tilt ||
+                            path.from.flight.climb_velocity != path.to.flight.climb_velocity;
   ContinuationStatus status;
   // Force scale: the residual of the reference configuration under the target loads.
   double force_scale = 0.0;
   {
-    OperatingPoint op;
-    op.omega = omega_to;
-    op.controls = state.controls;
-    op.flight = state.flight;
-    State probe = operating_state(rotor, op);
+    State probe = operating_state(rotor, path.to);
     probe.load_factor = load_to;
     Eigen::VectorXd r(model.dof_count());
     newton.assembler().assemble(probe, JacobianCoefficients{0.0, 0.0, 0.0}, r, nullptr);
@@ -66,6 +113,7 @@ ContinuationStatus continue_equilibrium(const RotorModel& rotor, NewtonSolver& n
       return status;
     }
     const double t_next = std::min(1.0, t + dt);
+    if (flight_moves) state.flight = along(path.from.flight, path.to.flight, t_next);
     state.frame = hub_motion(state.flight, omega_from + t_next * (omega_to - omega_from));
     state.load_factor = load_from + t_next * (load_to - load_from);
     saved.nodes = state.nodes;
@@ -74,6 +122,15 @@ ContinuationStatus continue_equilibrium(const RotorModel& rotor, NewtonSolver& n
       model.difference(previous, state, dq);
       dq *= (t_next - t) / (t - t_previous);
       model.retract(state, dq);
+    }
+    if (controls_move) {
+      // The controls at t_next (set after the frame: set_controls reads its azimuth), the
+      // first step predicted by the blades turned rigidly by the change of pitch; the later
+      // steps by the secant above, which carries the turn.
+      const Controls controls = along(path.from.controls, path.to.controls, t_next);
+      if (t_previous < 0.0)
+        turn_blades(rotor, along(path.from.controls, path.to.controls, t), controls, state);
+      set_controls(rotor, controls, state);
     }
     const NewtonStatus ns = newton.solve(state, newton_options, force_scale, length_scale);
     status.iterations += ns.iterations;
@@ -94,7 +151,9 @@ ContinuationStatus continue_equilibrium(const RotorModel& rotor, NewtonSolver& n
       std::ostringstream os;
       os << "Newton failed at " << 100.0 * t_next << " % of the path (omega "
          << omega_from + t_next * (omega_to - omega_from) << " rad/s, load factor "
-         << state.load_factor << ") even with a step of 1e-6: " << ns.message;
+         << state.load_factor;
+      if (controls_move) os << ", collective " << state.controls.theta0 * 180.0 / M_PI << " deg";
+      os << ") even with a step of 1e-6: " << ns.message;
       status.message = os.str();
       return status;
     }

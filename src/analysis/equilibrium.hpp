@@ -1,6 +1,7 @@
-// Static equilibrium in the rotating hub frame, by Newton with continuation: the rotor
-// speed and the load factor move linearly from a start to a target in steps; a step whose
-// Newton fails is halved and retried, so the path is followed as far as it exists.
+// Static equilibrium in the rotating hub frame, by Newton with continuation: the operating
+// point (rotor speed, controls, flight condition) and the load factor move linearly from a
+// start to a target in steps; a step whose Newton fails is halved and retried, so the path
+// is followed as far as it exists.
 #pragma once
 
 #include <string>
@@ -20,7 +21,22 @@ struct ContinuationStatus {
   std::string message;  // when it failed: where and why, and what to change
 };
 
-// Moves `state` from (omega_from, load_from) to (omega_to, load_to).
+// Where a continuation starts and ends: the operating point and the load factor at each
+// end; every one of them moves linearly along the path.
+struct ContinuationPath {
+  OperatingPoint from, to;
+  double load_from = 0.0, load_to = 1.0;
+};
+
+// Moves `state`, in equilibrium at path.from (its controls and flight condition those of
+// path.from), to path.to. When the controls move, the first step's predictor turns each blade
+// rigidly about its pitch axis by the change of pitch (turn_blades, rotor/operating_point.hpp).
+ContinuationStatus continue_equilibrium(const RotorModel& rotor, NewtonSolver& newton, State& state,
+                                        const ContinuationPath& path,
+                                        const EquilibriumSpec& options);
+
+// Moves `state` from (omega_from, load_from) to (omega_to, load_to) at the state's controls
+// and flight condition.
 ContinuationStatus continue_equilibrium(const RotorModel& rotor, NewtonSolver& newton, State& state,
                                         double omega_from, double omega_to, double load_from,
                                         double load_to, const EquilibriumSpec& options);

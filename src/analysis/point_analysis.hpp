@@ -16,7 +16,8 @@ namespace colibri {
 class NewtonSolver;
 
 // Where a point starts: a state and the rotor speed and load factor it is in equilibrium
-// at (a state at rest: speed and load 0, from operating_state).
+// at (a state at rest: speed and load 0, from operating_state); its controls and flight
+// condition are the state's own (the previous point's in a sweep over the operating point).
 struct WarmStart {
   State state;
   double omega = 0.0;  // [rad/s]
@@ -38,7 +39,7 @@ struct PointOutcome {
 };
 
 // `spec` carries the analysis settings (equilibrium, eigen); `op` the operating point the
-// point is computed at (its speed op.omega). Continues from `warm` to op.omega at full load.
+// point is computed at (its speed op.omega). Continues from `warm` to `op` at full load.
 using PointAnalysis = PointOutcome (*)(const CaseSpec& spec, const RotorModel& rotor,
                                        const OperatingPoint& op, const WarmStart& warm,
                                        PointWorkspace& workspace);

@@ -58,22 +58,25 @@ class Sweep {
     }
   }
 
-  // Along the rotor speed a point continues from the previous one; a parameter point starts
-  // from rest.
-  bool continued() const { return parameter_ == nullptr; }
+  // Whether the sweep is along the rotor speed (or a parameter).
+  bool along_speed() const { return parameter_ == nullptr; }
+  // Whether a point continues from the previous point of its chain: along the rotor speed
+  // and along a parameter of the operating point (one model); a parameter that changes the
+  // model starts each point from rest on its own model.
+  bool continues() const { return along_speed() || parameter_->operating_point; }
   const std::vector<double>& values() const { return values_; }
   int count() const { return static_cast<int>(values_.size()); }
 
   // The swept value of a computed point (SI).
   double value_of(const SweepPoint& point) const {
-    return continued() ? point.omega : point.parameter;
+    return along_speed() ? point.omega : point.parameter;
   }
 
-  // The point analysis at `value` (SI), continued from `warm` along the rotor speed, from
-  // rest when `warm` is null or the value is a parameter's.
+  // The point analysis at `value` (SI), continued from `warm` (the previous point's
+  // equilibrium, when continues()), from rest when `warm` is null.
   PointOutcome point_at(double value, const WarmStart* warm) const {
     PointWorkspace workspace{newton_};
-    if (continued()) {
+    if (along_speed()) {
       OperatingPoint op = rotor_.case_point;
       op.omega = value;
       PointOutcome out =
@@ -93,7 +96,15 @@ class Sweep {
     const RotorModel& model = own ? *own : rotor_;
     PointWorkspace own_workspace{own ? *own_newton : newton_};
     const OperatingPoint op = case_operating_point(point_spec);
-    PointOutcome out = analysis_.point(point_spec, model, op, rest(model, op), own_workspace);
+    // Along the operating point: the controls or flight condition moved from the previous
+    // point's to this one's (analysis/equilibrium.hpp), a few Newton iterations where the
+    // start from rest takes tens; from rest when that fails (a fold the path cannot pass).
+    // Both end at the same equilibrium, to the rounding floor of the final polish.
+    PointOutcome out;
+    if (warm && parameter_->operating_point)
+      out = analysis_.point(point_spec, model, op, *warm, own_workspace);
+    if (!warm || !parameter_->operating_point || out.status != PointStatus::converged)
+      out = analysis_.point(point_spec, model, op, rest(model, op), own_workspace);
     out.point.collective = point_spec.rotor.collective;
     out.point.parameter = value;
     return out;
@@ -102,14 +113,14 @@ class Sweep {
   // Where a point is, for messages: "omega = 12 rad/s" or "rotor.hub.damping = 300" (in the
   // case's unit; `fixed`: six decimals).
   std::string where(double value, bool fixed) const {
-    const double shown = continued() ? value : value / parameter_->to_si;
+    const double shown = along_speed() ? value : value / parameter_->to_si;
     std::ostringstream os;
-    os << (continued() ? std::string("omega") : parameter_->name) << " = ";
+    os << (along_speed() ? std::string("omega") : parameter_->name) << " = ";
     if (fixed)
       os << std::to_string(shown);
     else
       os << shown;
-    if (continued()) os << " rad/s";
+    if (along_speed()) os << " rad/s";
     return os.str();
   }
 
@@ -117,7 +128,7 @@ class Sweep {
   std::string not_converged(double value, int p, const std::string& message) const {
     std::ostringstream os;
     os << "equilibrium at " << where(value, false);
-    if (continued()) os << " (point " << p + 1 << " of " << count() << ")";
+    if (along_speed()) os << " (point " << p + 1 << " of " << count() << ")";
     os << " did not converge: " << message;
     return os.str();
   }
@@ -138,30 +149,30 @@ class Sweep {
       if (ua == ub) continue;
       double lo = value_of(a), hi = value_of(b);
       WarmStart start;
-      if (continued()) start = {states[static_cast<size_t>(p - begin)], lo, 1.0};
+      if (along_speed()) start = {states[static_cast<size_t>(p - begin)], lo, 1.0};
       // Closed to 1e-7 relative: of the current upper speed along the rotor speed, of the
       // first bracket for a parameter (as the summaries in tests/data/summaries were made).
       const double first_scale = std::max({1.0, std::abs(lo), std::abs(hi)});
       auto open = [&] {
-        return std::abs(hi - lo) > 1e-7 * (continued() ? std::max(1.0, hi) : first_scale);
+        return std::abs(hi - lo) > 1e-7 * (along_speed() ? std::max(1.0, hi) : first_scale);
       };
       std::string label;
       while (open()) {
         const double mid = 0.5 * (lo + hi);
-        const PointOutcome trial = point_at(mid, continued() ? &start : nullptr);
+        const PointOutcome trial = point_at(mid, along_speed() ? &start : nullptr);
         if (trial.status != PointStatus::converged) break;
         const Mode* worst = nullptr;
         const bool u = unstable(trial.point.modes, &worst, neutral);
         if (u && worst) label = worst->label;
         if (u == ua) {
           lo = mid;
-          if (continued()) start = {trial.state, mid, 1.0};
+          if (along_speed()) start = {trial.state, mid, 1.0};
         } else {
           hi = mid;
         }
       }
       StabilityBoundary boundary;
-      if (continued()) {
+      if (along_speed()) {
         boundary.omega = 0.5 * (lo + hi);
       } else {
         boundary.omega = spec_.omega;
@@ -242,11 +253,11 @@ Results run_sweep(const CaseSpec& spec, const AnalysisRow& analysis,
         mine.error = sweep.not_converged(value, p, out.message);
         break;
       }
-      if (sweep.continued()) {
+      if (sweep.continues()) {
         warm = {out.state, out.point.omega, 1.0};
         warm_started = true;
-        states.push_back(std::move(out.state));
       }
+      if (sweep.along_speed()) states.push_back(std::move(out.state));
       SweepPoint& point = out.point;
       point.seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -7,13 +7,15 @@
 // - Chains: the points in chains of consecutive points, each chain started from rest, so
 //   that every point is computed alike by one process or by K (the same numbers, to the last
 //   bit); each MPI rank takes a block of whole chains (analysis/sweep_ranks.hpp).
-// - Continuation: along the rotor speed, each point starts from the previous point's
-//   equilibrium of its chain. A parameter point starts from rest at its own operating point;
-//   a parameter of the operating point (controls, flight condition) is an input of the one
-//   model built for the case, any other builds the model for the point.
+// - Continuation: along the rotor speed and along a parameter of the operating point
+//   (controls, flight condition: inputs of the one model built for the case), each point
+//   starts from the previous point's equilibrium of its chain, the speed or the operating
+//   point moved along the path from the previous point's to its own; a continued point that
+//   fails is computed again from rest. Any other parameter builds the model for the point,
+//   and the point starts from rest.
 // - Bisection: every change of stability between two points is located by one bisection on
 //   the swept value, each trial a point analysis (continued along the rotor speed from the
-//   bracket's stable-side equilibrium).
+//   bracket's stable-side equilibrium; from rest along a parameter).
 // - MAC tracking of the modes from point to point (analysis/mode_tracking.hpp).
 #pragma once
 

@@ -43,22 +43,28 @@ void set_controls(const RotorModel& rotor, const Controls& controls, State& stat
   }
 }
 
+void turn_blades(const RotorModel& rotor, const Controls& from, const Controls& to,
+                 State& state) {
+  for (const BladeNodes& b : rotor.blades) {
+    const double psi = state.frame.azimuth + b.azimuth;
+    const double theta = to.pitch(psi) - from.pitch(psi);
+    if (b.pitched_from < 0 || theta == 0.0) continue;  // (untouched: not even rounded)
+    const Mat3 P = exp_so3(theta * b.pitch_axis);
+    for (int i = b.pitched_from; i <= b.pitched_to; ++i) {
+      NodeState& node = state.nodes[static_cast<size_t>(i)];
+      node.x = b.pitch_point + P * (node.x - b.pitch_point);
+      node.R = P * node.R;
+    }
+  }
+}
+
 State operating_state(const RotorModel& rotor, const OperatingPoint& op) {
   State s = rotor.model.reference_state();
   s.flight = op.flight;
   s.frame = hub_motion(op.flight, op.omega);
   s.controls = op.controls;
   // Each blade turned rigidly by its pitch at azimuth 0 about its pitch axis.
-  for (const BladeNodes& b : rotor.blades) {
-    const double theta = op.controls.pitch(b.azimuth);
-    if (b.pitched_from < 0 || theta == 0.0) continue;  // (untouched: not even rounded)
-    const Mat3 P = exp_so3(theta * b.pitch_axis);
-    for (int i = b.pitched_from; i <= b.pitched_to; ++i) {
-      NodeState& node = s.nodes[static_cast<size_t>(i)];
-      node.x = b.pitch_point + P * (node.x - b.pitch_point);
-      node.R = P * node.R;
-    }
-  }
+  turn_blades(rotor, Controls{}, op.controls, s);
   set_controls(rotor, op.controls, s);
   // The momentum inflow's starting guess for this collective (the one place it is made:
   // the builder records only what it needs, RotorModel::inflow_guess).

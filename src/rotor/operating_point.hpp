@@ -25,6 +25,14 @@ OperatingPoint case_operating_point(const CaseSpec& spec);
 // cyclic pitch on a blade with no pitch bearing).
 void set_controls(const RotorModel& rotor, const Controls& controls, State& state);
 
+// Turns each blade rigidly about its pitch axis (through its pitch point) by the change of
+// its pitch from the controls `from` to `to`, taken at the state's frame azimuth; the
+// controls of the state are left as they are (set_controls sets them). The starting guess
+// of a blade at new controls: operating_state turns the unstrained blade from zero pitch,
+// the continuation of analysis/equilibrium.hpp turns the previous equilibrium.
+void turn_blades(const RotorModel& rotor, const Controls& from, const Controls& to,
+                 State& state);
+
 // The reference state at an operating point, at rest: the flight condition, the frame at
 // op.omega (azimuth 0) and the controls set; every blade turned rigidly by the collective
 // about its pitch axis (so that Newton starts from the pitched, unstrained blade); the
