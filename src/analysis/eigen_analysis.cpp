@@ -1,6 +1,7 @@
 #include "analysis/eigen_analysis.hpp"
 
 #include "analysis/constraint_reduction.hpp"
+#include "analysis/solver_runtime.hpp"
 #include "analysis/zero_roots.hpp"
 
 #include <slepceps.h>
@@ -348,6 +349,7 @@ std::vector<EigenPair> eigen_pairs_connected(const LinearizedSystem& sys, const 
   RowSparse A(2 * n, 2 * n), B(2 * n, 2 * n);
   A.setFromTriplets(ta.begin(), ta.end());
   B.setFromTriplets(tb.begin(), tb.end());
+  start_solver_runtime();  // SLEPc when first needed (analysis/solver_runtime.hpp)
   Mat pa = to_petsc(A), pb = to_petsc(B);
 
   // Small pencils (rigid-blade rotors, multiblade systems): every root, densely (LAPACK on

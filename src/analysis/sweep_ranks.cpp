@@ -7,13 +7,15 @@
 #include <cstring>
 #include <stdexcept>
 
+#include "analysis/solver_runtime.hpp"
+
 namespace colibri {
 
 Ranks Ranks::world() {
   Ranks r;
-  PetscBool up = PETSC_FALSE;
-  PetscInitialized(&up);
-  if (!up) return r;
+  // A process not launched by mpirun is rank 0 of 1 and starts no MPI for it.
+  if (!launched_by_mpirun()) return r;
+  start_solver_runtime();
   MPI_Comm_rank(PETSC_COMM_WORLD, &r.rank);
   MPI_Comm_size(PETSC_COMM_WORLD, &r.size);
   return r;

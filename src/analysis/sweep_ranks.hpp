@@ -1,6 +1,6 @@
 // Sweep points spread over MPI ranks (PETSc's MPI, PETSC_COMM_WORLD): each rank takes a
 // contiguous block of the points, the results are gathered on every rank in sweep order.
-// With one process (or before PETSc is initialized) everything runs on rank 0 of 1.
+// A process not launched by mpirun runs everything on rank 0 of 1, without MPI.
 #pragma once
 
 #include <string>
@@ -13,7 +13,9 @@ namespace colibri {
 struct Ranks {
   int rank = 0;
   int size = 1;
-  static Ranks world();  // PETSC_COMM_WORLD, or {0, 1} when PETSc is not initialized
+  // PETSC_COMM_WORLD under mpirun (started here if not yet: analysis/solver_runtime.hpp),
+  // else {0, 1}.
+  static Ranks world();
   // The block [begin, end) of `count` points that this rank computes (the first
   // count % size ranks take one more).
   void block(int count, int& begin, int& end) const;

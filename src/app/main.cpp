@@ -5,15 +5,13 @@
 //   colibri template
 //   colibri schema [DOC]
 // Exit status: 0 success, 1 an analysis failed (results so far are kept), 2 bad input.
-#include <slepcsys.h>
-
-#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "analysis/solver_runtime.hpp"
 #include "analysis/sweep_ranks.hpp"
 #include "io/analysis_output.hpp"
 #include "io/case_reader.hpp"
@@ -103,21 +101,18 @@ int main(int argc, char** argv) {
           return usage_error("more than one case file given");
       }
       if (case_path.empty()) return usage_error("run needs a case file");
-      // PETSc/SLEPc only for analyses; no PETSc options are read from the command line.
-      // A lone process skips Open MPI's singleton server start-up (about 0.2 s).
-      setenv("OMPI_MCA_ess_singleton_isolated", "1", 0);
-      int pargc = 1;
-      char** pargv = argv;
-      SlepcInitialize(&pargc, &pargv, nullptr, nullptr);
+      // MPI, PETSc and SLEPc start when an analysis needs them (analysis/solver_runtime.hpp):
+      // under mpirun here, on every rank (Ranks::world); in a lone process at the first
+      // eigenproblem, if any.
       g_rank = colibri::Ranks::world().rank;
       int status = 1;
       try {
         status = run(case_path, output, summary, quiet);
       } catch (...) {
-        SlepcFinalize();
+        colibri::stop_solver_runtime();
         throw;
       }
-      SlepcFinalize();
+      colibri::stop_solver_runtime();
       return status;
     }
     return usage_error("unknown command '" + command + "'");
