@@ -51,10 +51,16 @@ void write_attr(H5::H5Object& obj, const std::string& name, const std::string& v
   a.write(t, value);
 }
 
+H5::DSetMemXferPropList string_transfer() {
+  H5::DSetMemXferPropList p;
+  p.setBuffer(4096, nullptr, nullptr);
+  return p;
+}
+
 void write_string(H5::Group& g, const std::string& name, const std::string& value) {
   H5::StrType t = vlen_string();
   H5::DataSet d = g.createDataSet(name, t, H5::DataSpace());
-  d.write(value, t);
+  d.write(value, t, H5::DataSpace::ALL, H5::DataSpace::ALL, string_transfer());
 }
 
 }  // namespace colibri::hdf5

@@ -18,6 +18,12 @@ std::string describe(const H5::Exception& e);
 // Variable-length UTF-8 string type.
 H5::StrType vlen_string();
 
+// The transfer settings of a string dataset write: HDF5 converts variable-length strings
+// through a type-conversion buffer, by default 1 MiB allocated and zeroed at every write
+// (about 1 ms each, most of a small results file's writing time); a few strings need a
+// few bytes of it, so 4 KiB (HDF5 converts larger data in pieces).
+H5::DSetMemXferPropList string_transfer();
+
 // Scalar attributes.
 void write_attr(H5::H5Object& obj, const std::string& name, double value);
 void write_attr(H5::H5Object& obj, const std::string& name, int value);
