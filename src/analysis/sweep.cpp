@@ -36,9 +36,16 @@ bool unstable(const std::vector<Mode>& modes, const Mode** least_stable, double 
 
 namespace {
 
-// Sweep chains: at most kMaxChains, each at least kMinChainLength points.
+// Sweep chains: at most kMaxChains, each at least kMinChainLength points, or
+// kMinOperatingPointChain along a parameter of the operating point. There a chain's start
+// from rest costs about four continued points (hover_collective_sweep: 22 to 47 Newton
+// iterations against 8), so chains of 3: 6 points make 2 chains (2 starts from rest, on up
+// to 2 ranks), not 3. Along the rotor speed chains of 3 would move the near-zero real parts
+// of the fan plots' undamped modes by a few 1e-9, beyond their recorded summaries (rounding:
+// another path to the same equilibrium), so they stay at 2.
 constexpr int kMaxChains = 16;
 constexpr int kMinChainLength = 2;
+constexpr int kMinOperatingPointChain = 3;
 
 // What a sweep varies, and the point analysis at each value, on the model built for the case.
 class Sweep {
@@ -230,7 +237,9 @@ Results run_sweep(const CaseSpec& spec, const AnalysisRow& analysis,
   // The sweep in chains of consecutive points, the same for any number of processes; each
   // rank takes a block of whole chains.
   const Ranks ranks = Ranks::world();
-  const int chain = std::max(kMinChainLength, (count + kMaxChains - 1) / kMaxChains);
+  const int min_chain =
+      sweep.continues() && !sweep.along_speed() ? kMinOperatingPointChain : kMinChainLength;
+  const int chain = std::max(min_chain, (count + kMaxChains - 1) / kMaxChains);
   const int chains = (count + chain - 1) / chain;
   int first_chain = 0, end_chain = chains;
   ranks.block(chains, first_chain, end_chain);
