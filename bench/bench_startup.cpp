@@ -48,9 +48,10 @@ int main(int argc, char** argv) {
     SlepcFinalize();
   else
     colibri::stop_solver_runtime();
-  std::printf("%s: start %.4f s wall (%.4f s CPU), stop %.4f s wall (%.4f s CPU), "
-              "library loading %.4f s CPU\n",
-              before ? "before" : "solver_runtime", start_wall, start_cpu, since(t0),
-              cpu_seconds() - c0, cpu_loading);
+  std::printf(
+      "%s: start %.4f s wall (%.4f s CPU), stop %.4f s wall (%.4f s CPU), "
+      "library loading %.4f s CPU\n",
+      before ? "before" : "solver_runtime", start_wall, start_cpu, since(t0), cpu_seconds() - c0,
+      cpu_loading);
   return 0;
 }

@@ -258,7 +258,8 @@ void ResultsWriter::Impl::write_point(const SweepPoint& p) {
   const hsize_t dims[1] = {n};
   H5::DataSpace space(1, dims);
   H5::DataSet d = gm.createDataSet("label", t, space);
-  if (n > 0) d.write(labels.data(), t, H5::DataSpace::ALL, H5::DataSpace::ALL, hdf5::string_transfer());
+  if (n > 0)
+    d.write(labels.data(), t, H5::DataSpace::ALL, H5::DataSpace::ALL, hdf5::string_transfer());
 }
 
 // Row `points` of every /sweep dataset, NaN-padded to the current number of columns. When this

@@ -43,8 +43,7 @@ void set_controls(const RotorModel& rotor, const Controls& controls, State& stat
   }
 }
 
-void turn_blades(const RotorModel& rotor, const Controls& from, const Controls& to,
-                 State& state) {
+void turn_blades(const RotorModel& rotor, const Controls& from, const Controls& to, State& state) {
   for (const BladeNodes& b : rotor.blades) {
     const double psi = state.frame.azimuth + b.azimuth;
     const double theta = to.pitch(psi) - from.pitch(psi);

@@ -30,8 +30,7 @@ void set_controls(const RotorModel& rotor, const Controls& controls, State& stat
 // controls of the state are left as they are (set_controls sets them). The starting guess
 // of a blade at new controls: operating_state turns the unstrained blade from zero pitch,
 // the continuation of analysis/equilibrium.hpp turns the previous equilibrium.
-void turn_blades(const RotorModel& rotor, const Controls& from, const Controls& to,
-                 State& state);
+void turn_blades(const RotorModel& rotor, const Controls& from, const Controls& to, State& state);
 
 // The reference state at an operating point, at rest: the flight condition, the frame at
 // op.omega (azimuth 0) and the controls set; every blade turned rigidly by the collective
