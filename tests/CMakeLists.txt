@@ -38,11 +38,12 @@ colibri_cli_test(cli_run_failure_is_reported
   EXPECT_RC 1 EXPECT_REGEX "error: equilibrium at omega = 0 rad/s .*did not converge" EXPECT_STREAM stderr)
 
 # Sweeps spread over MPI ranks give one process's numbers (rotor issue): a ground-resonance
-# sweep with bisection (multiblade route) and an aeroelastic fan plot (continuation chains).
+# sweep with bisection (multiblade route), an aeroelastic fan plot (continuation chains), a
+# collective sweep (continued along the operating point) and a trim sweep (orbits gathered).
 find_program(COLIBRI_MPIRUN NAMES mpirun mpiexec)
 if(COLIBRI_MPIRUN)
   foreach(case hammond1974_ground_resonance_undamped hover_aeroelastic_fan_plot
-          ground_resonance_damper_sweep)
+          ground_resonance_damper_sweep hover_collective_sweep rigid_rotor_trim_sweep)
     add_test(NAME cli_mpi_same_numbers_${case}
       COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/mpi_same_numbers.sh $<TARGET_FILE:colibri>
               ${CMAKE_SOURCE_DIR}/cases/${case}.yaml ${CMAKE_CURRENT_BINARY_DIR}/mpi)

@@ -29,9 +29,6 @@ struct WarmStart {
   // A periodic orbit's algorithmic state at azimuth 0 (vdot, a; empty otherwise): a periodic
   // point continues from it (analysis/periodic_orbit.hpp).
   Eigen::VectorXd accelerations, algorithmic;
-  // A trim's Jacobian d(targets)/d(controls) at the warm start (3 x 3; empty otherwise): the
-  // next trim of a sweep starts its Newton with it (analysis/trim_point.hpp).
-  Eigen::MatrixXd trim_jacobian;
 };
 
 // The state's solver scratch, allocated once per model (STYLE.md: model, state, workspace).
@@ -46,7 +43,6 @@ struct PointOutcome {
   SweepPoint point;     // omega and the equilibrium set; modes when the analysis has them
   State state;          // the equilibrium reached (the warm start of the next point)
   Eigen::VectorXd accelerations, algorithmic;  // periodic points: the orbit's vdot, a
-  Eigen::MatrixXd trim_jacobian;               // trim points: the last trim Jacobian
   std::string message;  // why it did not converge
 };
 

@@ -89,7 +89,7 @@ class Sweep {
       PointOutcome out =
           warm ? analysis_.point(spec_, rotor_, op, *warm, workspace)
                : analysis_.point(spec_, rotor_, op, rest(rotor_, rotor_.case_point), workspace);
-      out.point.collective = spec_.rotor.collective;
+      if (!out.point.orbit.present) out.point.collective = spec_.rotor.collective;
       return out;
     }
     CaseSpec point_spec = spec_;
@@ -112,7 +112,7 @@ class Sweep {
       out = analysis_.point(point_spec, model, op, *warm, own_workspace);
     if (!warm || !parameter_->operating_point || out.status != PointStatus::converged)
       out = analysis_.point(point_spec, model, op, rest(model, op), own_workspace);
-    out.point.collective = point_spec.rotor.collective;
+    if (!out.point.orbit.present) out.point.collective = point_spec.rotor.collective;
     out.point.parameter = value;
     return out;
   }
@@ -134,7 +134,7 @@ class Sweep {
   // Why point p (of count) did not converge.
   std::string not_converged(double value, int p, const std::string& message) const {
     std::ostringstream os;
-    os << "equilibrium at " << where(value, false);
+    os << (analysis_.periodic ? "the periodic point at " : "equilibrium at ") << where(value, false);
     if (along_speed()) os << " (point " << p + 1 << " of " << count() << ")";
     os << " did not converge: " << message;
     return os.str();
@@ -264,6 +264,9 @@ Results run_sweep(const CaseSpec& spec, const AnalysisRow& analysis,
       }
       if (sweep.continues()) {
         warm = {out.state, out.point.omega, 1.0};
+        // A periodic point's orbit starts the next one.
+        warm.accelerations = std::move(out.accelerations);
+        warm.algorithmic = std::move(out.algorithmic);
         warm_started = true;
       }
       if (sweep.along_speed()) states.push_back(std::move(out.state));

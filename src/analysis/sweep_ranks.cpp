@@ -135,6 +135,23 @@ std::string pack_point(const SweepPoint& p) {
     w.put(m.track);
     w.put(m.mac);
   }
+  const OrbitRecord& o = p.orbit;  // periodic and trim points
+  w.put(static_cast<int>(o.present));
+  if (o.present) {
+    for (double x : {o.theta0, o.theta1c, o.theta1s, o.forward_velocity, o.shaft_tilt,
+                     o.advance_ratio, o.residual, o.thrust, o.power, o.ct, o.cp, o.flap0,
+                     o.flap1c, o.flap1s, o.thrust_target, o.trim_residual, o.jacobian_condition})
+      w.put(x);
+    for (int x : {o.steps_per_revolution, o.iterations, o.revolutions, o.transition_revolutions,
+                  o.trim_iterations, static_cast<int>(o.trimmed)})
+      w.put(x);
+    w.put_matrix(o.azimuth);
+    w.put_matrix(o.flap);
+    w.put_matrix(o.tip_deflection);
+    w.put_matrix(o.root_loads);
+    w.put_matrix(o.thrust_history);
+    w.put_matrix(o.power_history);
+  }
   return w.bytes;
 }
 
@@ -173,6 +190,25 @@ SweepPoint unpack_point(const std::string& bytes, size_t& offset) {
     m.track = r.get<int>();
     m.mac = r.get<double>();
     p.modes.push_back(std::move(m));
+  }
+  OrbitRecord& o = p.orbit;
+  o.present = r.get<int>() != 0;
+  if (o.present) {
+    for (double* x : {&o.theta0, &o.theta1c, &o.theta1s, &o.forward_velocity, &o.shaft_tilt,
+                      &o.advance_ratio, &o.residual, &o.thrust, &o.power, &o.ct, &o.cp,
+                      &o.flap0, &o.flap1c, &o.flap1s, &o.thrust_target, &o.trim_residual,
+                      &o.jacobian_condition})
+      *x = r.get<double>();
+    for (int* x : {&o.steps_per_revolution, &o.iterations, &o.revolutions,
+                   &o.transition_revolutions, &o.trim_iterations})
+      *x = r.get<int>();
+    o.trimmed = r.get<int>() != 0;
+    r.get_matrix(o.azimuth);
+    r.get_matrix(o.flap);
+    r.get_matrix(o.tip_deflection);
+    r.get_matrix(o.root_loads);
+    r.get_matrix(o.thrust_history);
+    r.get_matrix(o.power_history);
   }
   return p;
 }

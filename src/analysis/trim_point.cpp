@@ -83,7 +83,6 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
     out.state = it.orbit.start.state;
     out.accelerations = it.orbit.start.accelerations;
     out.algorithmic = it.orbit.start.algorithmic;
-    if (have_jacobian) out.trim_jacobian = J;
     if (trimmed) out.status = PointStatus::converged;
   };
   auto worst_target = [](const Eigen::Vector3d& e) {
@@ -92,7 +91,9 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
     return k;
   };
 
-  // In a sweep, the previous trim's controls and Jacobian start this one.
+  // In a sweep, the previous trim's controls start this one (its Jacobian does not: a
+  // fresh difference Jacobian converged in fewer iterations than Broyden's update of the
+  // previous point's, measured on cases/rigid_rotor_trim_sweep.yaml).
   OperatingPoint start_op = op0;
   const bool warm_orbit = guess.accelerations.size() > 0;
   if (warm_orbit) start_op.controls = warm.state.controls;
@@ -101,8 +102,6 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
     out.message = "periodic orbit at the starting controls: " + current.orbit.message;
     return out;
   }
-  have_jacobian = warm_orbit && warm.trim_jacobian.rows() == 3 && warm.trim_jacobian.cols() == 3;
-  if (have_jacobian) J = warm.trim_jacobian;
   double condition = 0.0;
   for (int iteration = 0;; ++iteration) {
     if (current.errors.lpNorm<Eigen::Infinity>() <= trim.tolerance) {
