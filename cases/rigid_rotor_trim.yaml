@@ -6,7 +6,7 @@
 # map over one revolution (180 steps), nested in a Newton on the controls theta0, theta1c,
 # theta1s that gives a mean thrust of 8 kN with no first-harmonic flapping (the tip-path
 # plane normal to the shaft).
-# What to expect: trimmed in 5 Newton iterations from the hover collective (6 deg), about
+# What to expect: trimmed in 6 Newton iterations from the hover collective (6 deg), about
 # 0.3 s; theta0 6.20 deg, theta1c 1.34 deg (lateral: against the coning's 1/rev tilt),
 # theta1s -3.73 deg (forward stick: against the advancing blade's lift), coning beta0 3.39
 # deg, beta1c and beta1s below 1e-8 deg, power 59 kW; periodicity residual 2e-10.

@@ -442,8 +442,9 @@ inline FlapHarmonics classical_first_harmonics(double gamma, double mu, double l
 // in the step: only the time discretization differs); mu = 0.1: 2.6e-7, mu = 0.5: 2.3e-6 at
 // 1000 steps. Two things to know when comparing: at mu = 0.5 the march's `start:
 // equilibrium` (frozen azimuth) put blade 2 at beta = 4.91 rad and it settled 2 pi above the
-// orbit (compare angles modulo 2 pi, or start from rest); and a rigid-blade march records no
-// rotor thrust (time_march.cpp fill_record returns after fill_rigid_record: thrust 0).
+// orbit (compare angles modulo 2 pi, or start from rest; the periodic analysis starts from
+// the axial-flight equilibrium instead); and a rigid-blade march recorded no rotor thrust
+// then (fixed since: analysis/time_record.cpp).
 inline std::string flap_case_yaml(const FlapRotor& rotor, const FlapFlight& flight,
                                   const FlapControls& c, const std::string& airfoil_path,
                                   const std::string& analysis_block) {

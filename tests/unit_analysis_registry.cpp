@@ -23,8 +23,8 @@ TEST(AnalysisRegistry, EveryAnalysisHasOneRowAndUnknownNamesNone) {
   }
   EXPECT_EQ(names, (std::set<std::string>{"equilibrium", "eigen", "fan_plot", "collective_sweep",
                                           "parameter_sweep", "march", "periodic", "trim",
-                                          "trim_sweep"}));
-  EXPECT_EQ(find_analysis("floquet"), nullptr);
+                                          "trim_sweep", "floquet", "floquet_sweep"}));
+  EXPECT_EQ(find_analysis("floquet_of_nothing"), nullptr);
 }
 
 TEST(AnalysisRegistry, OnlyTheTimeMarchHasNoPointAnalysis) {

@@ -3,10 +3,10 @@
 // articulated blade (e = 0, uniform rod, linear lift, no drag, the inflow set through the
 // freestream), Lock number 8, theta0 = 8 deg, lambda = 0.04, solved there by RK4 with 4000
 // steps per revolution and Newton shooting on the RK4 map; here by colibri from a case file,
-// Newton shooting on the generalized-alpha map (360 steps per revolution, rho_inf 0.9).
-// The time discretization is the only difference: second order, about 2e-6 of the flap
-// amplitude at 360 steps (the reference's header: 9.8e-7 rad at 1000 steps, mu = 0.3), so
-// the stated tolerance 1e-4 relative has a margin of about 50.
+// Newton shooting on the generalized-alpha map (720 steps per revolution, rho_inf 0.9).
+// The time discretization is the only difference: second order, measured 1.7e-5, 3.8e-5
+// and 5.8e-5 of the flap amplitude at 360 steps for mu = 0.1, 0.3 and 0.5, a quarter of that
+// at 720, so the stated tolerance 1e-4 relative has a margin of about 7 at mu = 0.5.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -29,7 +29,7 @@ namespace {
 
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kLambda = 0.04;
-constexpr int kSteps = 360;
+constexpr int kSteps = 720;
 
 // The reference's rotor with the lift of the very table the product reads (its Akima spline
 // rounds the corner at +-90 deg, which reverse flow crosses).
@@ -215,4 +215,109 @@ TEST(Trim, InHoverTheCollectiveIsTheEquilibriumOne) {
               "collective: thrust %.10g N\n",
               o.theta0, o.theta1c, o.theta1s, statics.equilibrium.thrust);
   EXPECT_NEAR(statics.equilibrium.thrust, thrust, 1e-8 * thrust);
+}
+
+namespace {
+
+// The flap multipliers of the reference's RK4 map at its orbit: eigenvalues of the 2 x 2
+// Jacobian of one revolution (central differences in (beta, beta_dot)).
+Eigen::Vector2cd reference_multipliers(const FlapReference& ref, const FlapOrbit& orbit) {
+  const Eigen::Vector2d x0(orbit.beta[0], orbit.beta_dot[0]);
+  Eigen::Matrix2d J;
+  for (int j = 0; j < 2; ++j) {
+    const double h = j == 0 ? 1e-6 : 1e-6 * ref.rotor().omega;
+    Eigen::Vector2d a = x0, b = x0;
+    a[j] += h;
+    b[j] -= h;
+    J.col(j) = (ref.revolution(a, orbit.steps) - ref.revolution(b, orbit.steps)) / (2.0 * h);
+  }
+  return Eigen::EigenSolver<Eigen::Matrix2d>(J).eigenvalues();
+}
+
+}  // namespace
+
+// Floquet analysis of the rigid flapping blade. Hover: the characteristic exponents are the
+// eigenvalues of the eigen analysis of the same model (time-invariant: the frequency resolved
+// by the harmonic content is the eigen frequency, not modulo Omega), within the scheme's
+// error at 360 steps (2e-5 of the frequency). Forward flight, mu = 0.3 and 0.5: the
+// multipliers' modulus and the damping (Re eta) against the reference's RK4 monodromy.
+TEST(Floquet, RigidFlappingBladeMatchesEigenInHoverAndTheReferenceInForwardFlight) {
+  const FlapRotor rotor = lock8_rotor(product_table());
+  const FlapControls controls{8.0 * kDeg, 0.0, 0.0};
+  const double period = 2.0 * M_PI / rotor.omega;
+  std::string floquet = periodic_block(rotor.omega);
+  floquet.replace(floquet.find("analysis: periodic"), 18, "analysis: floquet");
+  {
+    const FlapFlight flight = FlapFlight::from_ratios(rotor, 0.0, kLambda);
+    const SweepPoint f = run_case(rotor, flight, controls, floquet, "floquet_hover");
+    std::ostringstream eigen;
+    eigen.precision(17);
+    eigen << "analysis: eigen\nomega: " << rotor.omega << "\neigen: {modes: 6}\n";
+    const SweepPoint e = run_case(rotor, flight, controls, eigen.str(), "floquet_hover_eigen");
+    ASSERT_EQ(f.modes.size(), 3u);  // one of each conjugate pair, three blades
+    ASSERT_GE(e.modes.size(), 3u);
+    for (size_t i = 0; i < 3; ++i) {
+      std::printf("hover mode %zu: Floquet %.8f %+.8fi, eigen %.8f %+.8fi 1/s\n", i,
+                  f.modes[i].real, f.modes[i].imag, e.modes[i].real, e.modes[i].imag);
+      EXPECT_NEAR(f.modes[i].imag, e.modes[i].imag, 2e-4 * e.modes[i].frequency);
+      EXPECT_NEAR(f.modes[i].real, e.modes[i].real, 2e-4 * e.modes[i].frequency);
+    }
+  }
+  for (const double mu : {0.3, 0.5}) {
+    const FlapFlight flight = FlapFlight::from_ratios(rotor, mu, kLambda);
+    const FlapReference ref(rotor, flight, controls);
+    const FlapOrbit exact = flap_orbit(ref);
+    const Eigen::Vector2cd z = reference_multipliers(ref, exact);
+    const SweepPoint f = run_case(rotor, flight, controls, floquet,
+                                  "floquet_mu" + std::to_string(static_cast<int>(10 * mu)));
+    ASSERT_EQ(f.modes.size(), 3u) << "mu " << mu;
+    const double ref_real = std::log(std::abs(z[0])) / period;
+    for (const Mode& m : f.modes) {
+      std::printf("mu %.1f: Floquet Re eta %.8f, Im %.6f 1/s; reference |z| %.8f %.8f, Re eta "
+                  "%.8f\n",
+                  mu, m.real, m.imag, std::abs(z[0]), std::abs(z[1]), ref_real);
+      EXPECT_NEAR(m.real, ref_real, 2e-4 * rotor.omega) << "mu " << mu;
+      // The frequency agrees with the reference's arg(z) / T modulo Omega (either member of
+      // the pair).
+      const double ref_imag = std::arg(z[0]) / period;
+      const double off = std::min(std::abs(std::remainder(m.imag - ref_imag, rotor.omega)),
+                                  std::abs(std::remainder(m.imag + ref_imag, rotor.omega)));
+      EXPECT_LE(off, 2e-4 * rotor.omega) << "mu " << mu;
+    }
+    EXPECT_NEAR(std::abs(z[0]), std::abs(z[1]), 1e-9);  // a complex pair
+  }
+}
+
+// Flap instability at high advance ratio (the reverse-flow region covers most of the
+// retreating side): at theta0 = 0 and mu = 1.3 the flap root of each blade has split into
+// two real multipliers below -1 and above it (locked to 1/2 rev), one of them unstable.
+// Both against the reference's RK4 monodromy (damping within 2e-4 Omega), and the sweep's
+// verdict: unstable.
+TEST(Floquet, FlapInstabilityAtHighAdvanceRatioMatchesTheReference) {
+  const FlapRotor rotor = lock8_rotor(product_table());
+  const FlapControls controls{0.0, 0.0, 0.0};
+  const double period = 2.0 * M_PI / rotor.omega, mu = 1.3;
+  const FlapFlight flight = FlapFlight::from_ratios(rotor, mu, kLambda);
+  const FlapReference ref(rotor, flight, controls);
+  const FlapOrbit exact = flap_orbit(ref);
+  const Eigen::Vector2cd z = reference_multipliers(ref, exact);
+  std::string floquet = periodic_block(rotor.omega);
+  floquet.replace(floquet.find("analysis: periodic"), 18, "analysis: floquet");
+  const SweepPoint f = run_case(rotor, flight, controls, floquet, "floquet_mu13");
+  std::printf("mu 1.3: reference multipliers %.6f%+.6fi, %.6f%+.6fi\n", z[0].real(), z[0].imag(),
+              z[1].real(), z[1].imag());
+  ASSERT_EQ(f.modes.size(), 6u);  // two real multipliers per blade
+  for (const Mode& m : f.modes) {
+    const double ref0 = std::log(std::abs(z[0])) / period, ref1 = std::log(std::abs(z[1])) / period;
+    std::printf("  Floquet Re eta %.6f, frequency %.6f rad/s; reference Re eta %.6f, %.6f\n",
+                m.real, m.imag, ref0, ref1);
+    EXPECT_LE(std::min(std::abs(m.real - ref0), std::abs(m.real - ref1)), 2e-4 * rotor.omega);
+    EXPECT_NEAR(m.imag, 0.5 * rotor.omega, 1e-9 * rotor.omega);  // negative real multipliers
+  }
+  for (int i = 0; i < 2; ++i) {  // real and negative: locked to 1/2 rev
+    EXPECT_LT(z[i].real(), 0.0);
+    EXPECT_EQ(z[i].imag(), 0.0);
+  }
+  EXPECT_GT(std::max(std::abs(z[0]), std::abs(z[1])), 1.0);  // unstable
+  EXPECT_TRUE(unstable(f.modes));
 }

@@ -6,6 +6,7 @@
 
 #include "analysis/eigen_point.hpp"
 #include "analysis/equilibrium_point.hpp"
+#include "analysis/floquet_point.hpp"
 #include "analysis/periodic_point.hpp"
 #include "analysis/trim_point.hpp"
 #include "spec/input_error.hpp"
@@ -187,12 +188,35 @@ void admit_parameter_sweep(CaseSpec& c) {
   }
 }
 
+// Blade-element momentum is a hover and axial-flight model: refused with an edgewise
+// freestream at the case's flight condition or at any value a sweep gives it.
+void refuse_bemt_in_edgewise_flight(const CaseSpec& c) {
+  if (!c.aero.enabled || c.aero.inflow != "bemt") return;
+  std::vector<CaseSpec> points = {c};
+  const SweepParameter* p =
+      c.sweep_parameter.empty() ? nullptr : find_sweep_parameter(c.sweep_parameter);
+  if (p && p->operating_point)
+    for (const double v : c.sweep_values) {
+      points.push_back(c);
+      p->apply(points.back(), v);
+    }
+  for (const CaseSpec& point : points)
+    if (point.aero.forward_velocity * std::cos(point.aero.shaft_tilt) > 1e-9)
+      fail_at(c.aero.source, "inflow",
+              "found inflow bemt with an edgewise flight speed (" +
+                  format(point.aero.forward_velocity) +
+                  " m/s): blade-element momentum is a hover and axial-flight model; expected "
+                  "inflow uniform, linear or pitt_peters (or none, with the inflow set through "
+                  "the freestream)");
+}
+
 // A periodic orbit integrates the rotor over a revolution: it needs the rotor turning.
 void admit_periodic(CaseSpec& c) {
   if (!(c.omega > 0.0))
     fail_at(c.source, "omega",
             "found omega = " + format(c.omega) + " with analysis " + c.analysis +
                 "; expected a rotor speed > 0 [rad/s] (the orbit is one revolution long)");
+  refuse_bemt_in_edgewise_flight(c);
   resolve_frame(c);
 }
 
@@ -203,11 +227,6 @@ void admit_trim(CaseSpec& c) {
     fail_at(c.source, "",
             "analysis trim needs an 'aerodynamics' section (the thrust and flapping it trims "
             "come from the air loads)");
-  if (c.aero.inflow == "bemt" && c.aero.forward_velocity > 0.0)
-    fail_at(c.aero.source, "inflow",
-            "found inflow bemt with a forward speed: blade-element momentum is a hover and "
-            "axial-flight model; expected inflow uniform, linear or pitt_peters (or none, "
-            "with the inflow set through the freestream)");
   if (c.rotor.rigid_blade.enabled && c.rotor.rigid_blade.hinge != "flap")
     fail_at(c.rotor.source, "rigid_blade",
             "found rigid blades on a " + c.rotor.rigid_blade.hinge +
@@ -222,11 +241,26 @@ void admit_trim(CaseSpec& c) {
             "analysis trim needs a thrust target; expected trim.thrust [N] or trim.ct > 0");
 }
 
+// Floquet analysis at every value of sweep.parameter (an advance ratio, a damper), changes
+// of stability bisected.
+void admit_floquet_sweep(CaseSpec& c) {
+  admit_periodic(c);
+  const SweepParameter& p = *find_sweep_parameter(c.sweep_parameter);
+  if (!p.applies(c))
+    fail_at(c.source, "sweep.parameter",
+            "found parameter " + p.name + "; it needs " + p.needs + " in the case");
+}
+
 // A trim at every value of sweep.parameter (an advance-ratio or forward-speed sweep: one
 // model, each point continued from the previous trim).
 void admit_trim_sweep(CaseSpec& c) {
   admit_trim(c);
   const SweepParameter& p = *find_sweep_parameter(c.sweep_parameter);
+  if (p.name == "rotor.collective_deg")
+    fail_at(c.source, "sweep.parameter",
+            "found parameter rotor.collective_deg with a trim sweep: the trim sets the "
+            "collective itself; expected a flight condition (aerodynamics.flight.*) or a "
+            "parameter of the rotor");
   if (!p.applies(c))
     fail_at(c.source, "sweep.parameter",
             "found parameter " + p.name + "; it needs " + p.needs + " in the case");
@@ -262,6 +296,10 @@ const std::vector<AnalysisRow>& analyses() {
        AnalysisOutput::points, true, true},
       {"trim_sweep", SweepKeys::parameter, false, admit_trim_sweep, trim_point, "", false, true,
        AnalysisOutput::points, true, true},
+      {"floquet", SweepKeys::none, false, admit_periodic, floquet_point, "", false, false,
+       AnalysisOutput::points, true, false},
+      {"floquet_sweep", SweepKeys::parameter, false, admit_floquet_sweep, floquet_point, "",
+       true, true, AnalysisOutput::points, true, false},
   };
   return rows;
 }

@@ -51,8 +51,12 @@ void scatter_rates(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& 
   for (size_t i = 0; i < s.scalars.size(); ++i) s.scalars[i].v = v[model.scalar_dof(static_cast<int>(i))];
 }
 
-// The typical size of every entry of y (the residual is scaled by it).
-Eigen::VectorXd entry_scales(const Model& model, double omega) {
+// The size every entry of y is measured against: lengths against the model size L
+// (rotations against 1, scalars against their scale), rates against L / h and
+// accelerations against L / h^2, h the time step: the changes of the positions that an error
+// in them makes within one step, which is what the step's Newton resolves (its tolerance is
+// on the positions), so that periodic.tolerance and periodic.step_tolerance compare.
+Eigen::VectorXd entry_scales(const Model& model, double h) {
   const Eigen::Index n = model.dof_count();
   const double L = model.length_scale();
   Eigen::VectorXd q(n);
@@ -61,9 +65,9 @@ Eigen::VectorXd entry_scales(const Model& model, double omega) {
     q[model.scalar_dof(static_cast<int>(i))] = model.scalars()[i].scale;
   Eigen::VectorXd s(4 * n);
   s.segment(0, n) = q;
-  s.segment(n, n) = omega * q;
-  s.segment(2 * n, n) = omega * omega * q;
-  s.segment(3 * n, n) = omega * omega * q;
+  s.segment(n, n) = q / h;
+  s.segment(2 * n, n) = q / (h * h);
+  s.segment(3 * n, n) = q / (h * h);
   // First-order and algebraic scalars: their "acceleration" entries hold their value.
   for (size_t i = 0; i < model.scalars().size(); ++i) {
     const int d = model.scalar_dof(static_cast<int>(i));
@@ -73,10 +77,8 @@ Eigen::VectorXd entry_scales(const Model& model, double omega) {
   return s;
 }
 
-// The entries of y that the orbit fixes: all but the rates of algebraic states and
-// multipliers (the trapezoidal rule's rate of a state without a rate equation: it feeds
-// nothing, and flips sign every step, so over a revolution of N steps its transition is
-// (-1)^N, a multiplier at 1 for even N, and its periodicity cannot be asked for).
+}  // namespace
+
 std::vector<int> fixed_entries(const Model& model) {
   const int n = model.dof_count();
   std::vector<int> kept;
@@ -87,6 +89,20 @@ std::vector<int> fixed_entries(const Model& model) {
       kept.push_back(part * n + d);
     }
   return kept;
+}
+
+namespace {
+
+// The integrator of a revolution: the shooting's settings (the step's Newton runs to a
+// tolerance far below a march's, since the map must be finer than its fixed point; with the
+// reused iteration matrix it contracts linearly, so it may need more iterations than a
+// march allows before the step is cut).
+GeneralizedAlphaOptions revolution_options(const ShootingOptions& options) {
+  GeneralizedAlphaOptions ga;
+  ga.rho_inf = options.rho_inf;
+  ga.tolerance = options.step_tolerance;
+  ga.max_iterations = 40;
+  return ga;
 }
 
 struct Revolution {
@@ -105,14 +121,7 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
   const double period = 2.0 * M_PI / op.omega, h = period / N;
   PeriodicOrbit orbit;
   const SteadySchedule inputs(rotor, op);
-  GeneralizedAlphaOptions ga;
-  ga.rho_inf = options.rho_inf;
-  ga.tolerance = options.step_tolerance;
-  // The step's Newton runs to a tolerance far below a march's (the map must be finer than
-  // its fixed point): with the reused iteration matrix it contracts linearly, so it may
-  // need more iterations than a march allows before the step is cut.
-  ga.max_iterations = 40;
-  GeneralizedAlpha integrator(model, ga);
+  GeneralizedAlpha integrator(model, revolution_options(options));
 
   // The start y_0: the state (q, v) and the algorithmic accelerations (vdot, a).
   State start = guess.state;
@@ -131,7 +140,7 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
   }
 
   const std::vector<int> kept = fixed_entries(model);
-  const Eigen::VectorXd scale = entry_scales(model, op.omega)(kept);
+  const Eigen::VectorXd scale = entry_scales(model, h)(kept);
   Eigen::MatrixXd P, PY;
   State state = start;
 
@@ -143,9 +152,9 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
     state.time = 0.0;
     integrator.set_algorithmic_state(vdot, a);
     if (transitions) P.setIdentity(4 * n, 4 * n);
-    if (states) {
-      states->clear();
-      states->push_back(state);
+    if (states) {  // sized once: copies into existing states allocate nothing
+      states->resize(static_cast<size_t>(N) + 1, state);
+      (*states)[0] = state;
     }
     for (int k = 1; k <= N; ++k) {
       const double step = k == N ? period - state.time : h;
@@ -167,7 +176,7 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
         }
         P.swap(PY);
       }
-      if (states) states->push_back(state);
+      if (states) (*states)[static_cast<size_t>(k)] = state;
     }
     ++orbit.revolutions;
     if (transitions) ++orbit.transition_revolutions;
@@ -224,7 +233,14 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
       R.segment(3 * n, n) = integrator.algorithmic_accelerations() - a;
       Rk = R(kept);
       residual = Rk.cwiseQuotient(scale).lpNorm<Eigen::Infinity>();
-      if (!std::isfinite(residual)) residual = std::numeric_limits<double>::infinity();
+      if (!std::isfinite(residual)) {
+        if (!have_base) {
+          orbit.message = "the periodicity residual of the first revolution is not finite (a "
+                          "NaN in the state: check the case's loads and properties)";
+          return orbit;
+        }
+        residual = std::numeric_limits<double>::infinity();
+      }
     }
     if (rev.ok && residual <= options.tolerance) {
       orbit.residual = residual;
@@ -310,6 +326,49 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
      << "); raise periodic.max_iterations or periodic.settle_revolutions";
   orbit.message = os.str();
   return orbit;
+}
+
+bool propagate_along_orbit(const RotorModel& rotor, const OperatingPoint& op,
+                           const OrbitStart& start, const ShootingOptions& options,
+                           const Eigen::MatrixXd& Y, Eigen::MatrixXd& PhiY,
+                           std::vector<Eigen::MatrixXd>* history, std::string& message) {
+  const Model& model = rotor.model;
+  const Eigen::Index n = model.dof_count();
+  const int N = options.steps_per_revolution;
+  const double period = 2.0 * M_PI / op.omega, h = period / N;
+  if (Y.rows() != 4 * n || start.accelerations.size() != n || start.algorithmic.size() != n) {
+    message = "propagate_along_orbit: a start with its accelerations and 4 dof_count() rows";
+    return false;
+  }
+  const SteadySchedule inputs(rotor, op);
+  GeneralizedAlpha integrator(model, revolution_options(options));
+  State state = start.state;
+  state.time = 0.0;
+  inputs.set(0.0, state);
+  integrator.set_algorithmic_state(start.accelerations, start.algorithmic);
+  Eigen::MatrixXd next;
+  PhiY = Y;
+  if (history) {
+    history->clear();
+    history->push_back(PhiY);
+  }
+  for (int k = 1; k <= N; ++k) {
+    const double step = k == N ? period - state.time : h;
+    const StepStatus st = integrator.step(state, step, inputs);
+    if (!st.converged || st.substeps > 1 ||
+        !integrator.apply_last_step_transition(state, PhiY, next)) {
+      std::ostringstream os;
+      os << "the step at azimuth " << 360.0 * k / N << " deg "
+         << (st.converged ? "needed cutting (its transition is a product of sub-steps)"
+                          : "did not converge: " + st.message)
+         << "; raise periodic.steps_per_revolution (now " << N << ")";
+      message = os.str();
+      return false;
+    }
+    PhiY.swap(next);
+    if (history) history->push_back(PhiY);
+  }
+  return true;
 }
 
 }  // namespace colibri

@@ -10,12 +10,14 @@
 // apply_last_step_transition), dense here (4 dof_count() columns per step: the small
 // models; large ones need a reduced basis, issue 13). The residual is the tangent-space
 // difference y_N - y_0 (retract / difference for the orientations), each entry scaled by
-// its typical size (lengths by the model size L, rates by Omega L, accelerations by
-// Omega^2 L; scalars by their scale): the periodicity residual is its largest entry.
+// the size the time step resolves (lengths by the model size L, rates by L / h,
+// accelerations by L / h^2, h the step; scalars by their scale): the periodicity residual is
+// its largest entry.
 //
-// A solve reuses the factorization of Phi - I of an earlier one (a chord iteration, no
-// transitions integrated) while the residual falls fast: the trim's control perturbations
-// and the points of a sweep pay one plain revolution per iteration.
+// A solve reuses the factorization of Phi - I that its workspace holds from an earlier solve
+// (a chord iteration, no transitions integrated) while the residual falls fast: the trim's
+// control perturbations and iterates pay plain revolutions (each point of a sweep starts a
+// workspace of its own).
 #pragma once
 
 #include <Eigen/Core>
@@ -73,5 +75,18 @@ struct PeriodicOrbit {
 PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint& op,
                                    const OrbitStart& guess, const ShootingOptions& options,
                                    ShootingWorkspace& workspace);
+
+// The entries of y that an orbit fixes, as indices into y = (q, v, vdot, a) of 4 dof_count()
+// entries: all but the rates of algebraic states and multipliers (see the .cpp).
+std::vector<int> fixed_entries(const Model& model);
+
+// The linearized revolution along a converged orbit: PhiY = Phi Y, Phi the product of the
+// step transitions from `start` over one revolution (the monodromy: Floquet analysis), and
+// in `history` (when given) the products after 0, 1, .., N steps. False (with `message`)
+// when a step fails or needs cutting.
+bool propagate_along_orbit(const RotorModel& rotor, const OperatingPoint& op,
+                           const OrbitStart& start, const ShootingOptions& options,
+                           const Eigen::MatrixXd& Y, Eigen::MatrixXd& PhiY,
+                           std::vector<Eigen::MatrixXd>* history, std::string& message);
 
 }  // namespace colibri

@@ -29,6 +29,10 @@ bool orbit_guess(const CaseSpec& spec, const RotorModel& rotor, const OperatingP
     set_controls(rotor, op.controls, guess.state);
     guess.accelerations = warm.accelerations;
     guess.algorithmic = warm.algorithmic;
+    // The first guess is the previous point's orbit (a converged state, not an equilibrium).
+    ContinuationStatus previous;
+    previous.converged = true;
+    frozen = record_equilibrium(rotor, guess.state, op.omega, previous);
     return true;
   }
   // The equilibrium in the axial part of the flight condition (its edgewise part removed):

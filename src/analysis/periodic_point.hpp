@@ -11,9 +11,10 @@ namespace colibri {
 
 ShootingOptions shooting_options(const PeriodicSpec& spec);
 
-// The orbit's first guess at `op`: the warm start's orbit when it has one, else the
-// equilibrium at azimuth 0 continued from the warm start. False (with `message`) when that
-// equilibrium does not converge.
+// The orbit's first guess at `op`: the warm start's orbit when it has one (recorded in
+// `frozen` as converged), else the equilibrium in the axial part of the flight condition
+// continued from the warm start. False (with `message`) when that equilibrium does not
+// converge.
 bool orbit_guess(const CaseSpec& spec, const RotorModel& rotor, const OperatingPoint& op,
                  const WarmStart& warm, PointWorkspace& workspace, OrbitStart& guess,
                  Equilibrium& frozen, std::string& message);

@@ -260,6 +260,15 @@ Results run_sweep(const CaseSpec& spec, const AnalysisRow& analysis,
       if (out.status != PointStatus::converged) {
         mine.failed_point = p;
         mine.error = sweep.not_converged(value, p, out.message);
+        // A trim that failed keeps its best iterate (orbit.trimmed false): written too.
+        if (out.point.orbit.present) {
+          out.point.seconds =
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+          mine.points.push_back(std::move(out.point));
+          mine.indices.push_back(p);
+          mine.failed_point = p + 1;
+          if (ranks.rank == 0 && observer) observer(mine.points.back(), p, count);
+        }
         break;
       }
       if (sweep.continues()) {

@@ -11,7 +11,7 @@ namespace colibri {
 namespace {
 
 constexpr double kMaxControlStep = 5.0 * M_PI / 180.0;  // per Newton step [rad]
-const char* const kTargetNames[3] = {"trim.thrust (mean thrust)",
+const char* const kTargetNames[3] = {"the thrust target (trim.thrust or trim.ct)",
                                      "beta1c = 0 (longitudinal flapping)",
                                      "beta1s = 0 (lateral flapping)"};
 
@@ -146,10 +146,14 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
     // The step, halved while it makes no progress (at most 3 times).
     Iterate next;
     bool progress = false;
+    std::string orbit_failure;  // why the last orbit of a step did not converge
     for (int halving = 0; halving < 4 && !progress; ++halving, du *= 0.5) {
       OperatingPoint op = current.op;
       op.controls = moved(op.controls, du);
-      if (!solve(op, current.orbit.start, next, iterate_shooting)) continue;
+      if (!solve(op, current.orbit.start, next, iterate_shooting)) {
+        orbit_failure = next.orbit.message;
+        continue;
+      }
       progress = next.errors.lpNorm<Eigen::Infinity>() < current.errors.lpNorm<Eigen::Infinity>();
       if (progress) {
         // Broyden's update of J with the step taken.
@@ -168,6 +172,7 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
             "thrust beyond stall, or a flapping it cannot cancel); worst target "
          << kTargetNames[worst_target(current.errors)] << ", error "
          << current.errors[worst_target(current.errors)];
+      if (!orbit_failure.empty()) os << "; the orbit of the last step tried: " << orbit_failure;
       out.message = os.str();
       return out;
     }

@@ -84,7 +84,9 @@ std::vector<Section> build_schema() {
                  "(key `periodic`); `trim`: wind-tunnel trim, the controls that give the "
                  "thrust of `trim` with no first-harmonic flapping (keys `trim`, `periodic`); "
                  "`trim_sweep`: a trim at every value of `sweep.parameter` (an advance ratio "
-                 "or forward-speed sweep), each continued from the previous trim"),
+                 "or forward-speed sweep), each continued from the previous trim; `floquet`: the "
+                 "periodic orbit, then the Floquet multipliers of its monodromy and the modes "
+                 "(characteristic exponents, frequencies resolved by harmonic content)"),
       number_key("omega", "rad/s", non_negative())
           .defaults(0.0)
           .accepts(">= 0; > 0 and required with `collective_sweep`")
@@ -646,7 +648,7 @@ std::vector<Section> build_schema() {
   }});
   // ---- periodic orbit and trim ----------------------------------------------------------
   s.push_back({"periodic", {
-      integer_key("steps_per_revolution", 8, 100000)
+      integer_key("steps_per_revolution", 8, 20000)
           .defaults(180)
           .example_value("180")
           .means("time steps of the generalized-alpha scheme per revolution (the orbit is a "
@@ -660,8 +662,9 @@ std::vector<Section> build_schema() {
           .defaults(1e-9)
           .example_value("1.0e-9")
           .means("periodicity: the largest entry of the state after a revolution minus the "
-                 "state before it, lengths relative to the model size L, rates to Omega L, "
-                 "accelerations to Omega^2 L, coordinates to their scale"),
+                 "state before it, lengths relative to the model size L, rates to L/h, "
+                 "accelerations to L/h^2 (h the time step: what a step resolves), "
+                 "coordinates to their scale"),
       integer_key("max_iterations", 1, 1000)
           .defaults(20)
           .example_value("20")

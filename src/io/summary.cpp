@@ -183,7 +183,7 @@ std::string summary_table(const Results& r) {
     s += format(
         "  %s: %s, %d continuation step%s, %d Newton iteration%s, "
         "residual %.3e\n",
-        p.orbit.present ? "first guess (the equilibrium in the axial flight condition)"
+        p.orbit.present ? "first guess (an axial-flight equilibrium, or the previous orbit)"
                         : "equilibrium",
         eq.converged ? "converged" : "NOT CONVERGED", eq.continuation_steps,
         eq.continuation_steps == 1 ? "" : "s", eq.newton_iterations,

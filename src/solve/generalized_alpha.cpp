@@ -286,7 +286,8 @@ StepStatus GeneralizedAlpha::step(State& state, double h, const InputSchedule& i
   os << "Newton did not converge at t = " << t_end << " s even with the step cut to h/"
      << (1 << opt_.max_halvings) << "; largest residual " << r_.cwiseAbs().maxCoeff() << " at "
      << where << (status.message.empty() ? "" : "; " + status.message)
-     << ". Reduce march.dt, or check the loads and stiffness near that node";
+     << ". Reduce the time step (march.dt; periodic.steps_per_revolution of a periodic "
+        "orbit), or check the loads and stiffness near that node";
   status.message = os.str();
   return status;
 }

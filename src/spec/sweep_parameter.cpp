@@ -28,7 +28,7 @@ const std::vector<SweepParameter>& sweep_parameters() {
        "flight speed (in the shaft plane, less the shaft tilt; edgewise flight needs a march: "
        "its modes are periodic)", "an aerodynamics section", aero,
        [](CaseSpec& c, double v) { c.aero.forward_velocity = v; }, true},
-      {"aerodynamics.flight.advance_ratio", "dimensionless", 1.0, 0.0, 1.0, false,
+      {"aerodynamics.flight.advance_ratio", "dimensionless", 1.0, 0.0, 5.0, false,
        "advance ratio mu = V cos(alpha_s) / (Omega R): sets the forward velocity at the case's "
        "omega and shaft tilt", "an aerodynamics section", aero,
        [](CaseSpec& c, double mu) {
