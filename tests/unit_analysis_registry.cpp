@@ -23,7 +23,8 @@ TEST(AnalysisRegistry, EveryAnalysisHasOneRowAndUnknownNamesNone) {
   }
   EXPECT_EQ(names, (std::set<std::string>{"equilibrium", "eigen", "fan_plot", "collective_sweep",
                                           "parameter_sweep", "march", "periodic", "trim",
-                                          "trim_sweep", "floquet", "floquet_sweep"}));
+                                          "trim_sweep", "floquet", "floquet_sweep",
+                                          "floquet_fan_plot"}));
   EXPECT_EQ(find_analysis("floquet_of_nothing"), nullptr);
 }
 

@@ -321,3 +321,79 @@ TEST(Floquet, FlapInstabilityAtHighAdvanceRatioMatchesTheReference) {
   EXPECT_GT(std::max(std::abs(z[0]), std::abs(z[1])), 1.0);  // unstable
   EXPECT_TRUE(unstable(f.modes));
 }
+
+namespace {
+
+// A 4-blade ground-resonance rotor (rigid lag-hinged blades on a hub on springs) at
+// 20 rad/s, in the unstable range, as a case text with `analysis` and `extra` given.
+std::string ground_resonance_case(const std::string& analysis, const std::string& hub,
+                                  const std::string& extra) {
+  return "analysis: " + analysis +
+         "\nomega: 20.0\n" + extra +
+         "rotor:\n  blades: 4\n"
+         "  rigid_blade: {hinge: lag, hinge_offset: 0.3, length: 5.0, mass: 50.0, damper: 1000.0}\n"
+         "  hub: " + hub + "\n";
+}
+
+std::vector<Mode> run_text(const std::string& text, const std::string& name) {
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("colibri_floquet_" + name + ".yaml")).string();
+  {
+    std::ofstream out(path);
+    out << text;
+  }
+  const CaseSpec spec = read_case(path);
+  const Results r = run_sweep(spec, case_analysis(spec), nullptr);
+  return r.points.at(0).modes;
+}
+
+}  // namespace
+
+// Floquet analysis of systems the eigen analysis also solves, with hub dofs and lag
+// dampers: (1) isotropic hub, blade 2's damper failed (dissimilar blades, time-invariant in
+// the rotating frame): every exponent equals the eigenvalue of the rotating-frame eigen
+// analysis, frequencies included; (2) anisotropic hub (written in the fixed frame),
+// identical blades: the decay rates equal those of the multiblade eigen analysis (a decay
+// rate does not depend on the frame; frequencies do). Within the scheme's error at 360
+// steps per revolution, 2e-4 of the frequency. Ground resonance is unstable at this speed
+// in both: the verdicts agree.
+TEST(Floquet, GroundResonanceMatchesTheEigenAnalysis) {
+  const std::string iso = "{mass: 1800.0, stiffness: 3.2e5, damping: 2530.0}";
+  const std::string failed = "  blade_changes:\n    - {blade: 2, damper: 0.0}\n";
+  const std::string periodic = "periodic: {steps_per_revolution: 360}\n";
+  const std::vector<Mode> f1 =
+      run_text(ground_resonance_case("floquet", iso, periodic) + failed, "failed");
+  const std::vector<Mode> e1 =
+      run_text(ground_resonance_case("eigen", iso, "eigen: {modes: 12}\n") + failed, "failed_e");
+  ASSERT_EQ(f1.size(), 6u);
+  ASSERT_EQ(e1.size(), f1.size());
+  for (size_t i = 0; i < f1.size(); ++i) {
+    std::printf("damper failed, mode %zu: Floquet %.6f %+.6fi, eigen %.6f %+.6fi\n", i,
+                f1[i].real, f1[i].imag, e1[i].real, e1[i].imag);
+    EXPECT_NEAR(f1[i].real, e1[i].real, 2e-4 * e1[i].frequency);
+    EXPECT_NEAR(f1[i].imag, e1[i].imag, 2e-4 * e1[i].frequency);
+  }
+  EXPECT_TRUE(unstable(f1));
+  EXPECT_TRUE(unstable(e1));
+
+  const std::string aniso = "{mass: [1800.0, 2600.0], stiffness: [3.2e5, 4.0e5], damping: "
+                            "[2530.0, 2530.0]}";
+  const std::vector<Mode> f2 = run_text(ground_resonance_case("floquet", aniso, periodic), "aniso");
+  const std::vector<Mode> e2 = run_text(
+      ground_resonance_case("eigen", aniso, "eigen: {modes: 12, frame: multiblade}\n"), "aniso_e");
+  ASSERT_EQ(f2.size(), 6u);
+  ASSERT_EQ(e2.size(), f2.size());
+  std::vector<double> rf, re;
+  for (size_t i = 0; i < f2.size(); ++i) {
+    rf.push_back(f2[i].real);
+    re.push_back(e2[i].real);
+  }
+  std::sort(rf.begin(), rf.end());
+  std::sort(re.begin(), re.end());
+  for (size_t i = 0; i < rf.size(); ++i) {
+    std::printf("anisotropic hub: decay rate %zu Floquet %.6f, multiblade eigen %.6f 1/s\n", i,
+                rf[i], re[i]);
+    EXPECT_NEAR(rf[i], re[i], 2e-4 * 20.0);
+  }
+  EXPECT_EQ(unstable(f2), unstable(e2));
+}

@@ -64,8 +64,8 @@ void refuse_cyclic(const CaseSpec& c) {
     if (c.rotor.source.has(key))
       fail_at(c.rotor.source, key,
               "cyclic pitch makes the rotor periodic in every frame (no equilibrium "
-              "or eigen analysis is right for it; Floquet analysis is not there yet); "
-              "expected analysis march, periodic or trim");
+              "or eigen analysis is right for it); expected analysis march, periodic, trim "
+              "or floquet");
 }
 
 // In edgewise flight the freestream turns with the blades: the linearized rotor is periodic
@@ -75,9 +75,9 @@ void refuse_edgewise_flight(const CaseSpec& c) {
     fail_at(c.aero.source, "flight.forward_velocity",
             "found forward flight with analysis " + c.analysis +
                 ": the rotor's equations are periodic in edgewise flight (the freestream "
-                "turns with the blades), so modes at a frozen azimuth would be wrong; Floquet "
-                "analysis is not there yet; expected analysis march, periodic, trim or "
-                "equilibrium, or no edgewise freestream");
+                "turns with the blades), so modes at a frozen azimuth would be wrong; "
+                "expected analysis floquet (the modes of the periodic orbit), march, "
+                "periodic, trim or equilibrium, or no edgewise freestream");
 }
 
 // Which coordinates make the linearized rotor time-invariant, so that an eigen analysis is
@@ -89,18 +89,18 @@ void resolve_stability_frame(CaseSpec& c) {
   const bool anisotropic = anisotropic_hub(rotor);
   const std::string floquet =
       ": its equations are periodic in every frame, so no eigen analysis is right for it; "
-      "it needs Floquet analysis, which colibri does not have yet";
+      "expected analysis floquet or floquet_fan_plot (Floquet analysis of its periodic "
+      "orbit), or";
   if (anisotropic && !rotor.identical_blades()) {
     fail_at_change(rotor, "blade " + std::to_string(first_difference(rotor).blade) +
                               " differs from the others on an anisotropic hub" + floquet +
-                              "; expected identical blades (remove blade_changes) or an "
-                              "isotropic hub");
+                              " identical blades (remove blade_changes), or an isotropic hub");
   }
   if (anisotropic && rotor.blades < 3)
     fail_at(rotor.source, "blades",
             "found " + std::to_string(rotor.blades) + " blades on an anisotropic hub" + floquet +
-                " (multiblade coordinates are time-invariant from 3 blades); expected at least "
-                "3 blades or an isotropic hub");
+                " at least 3 blades (multiblade coordinates are time-invariant from 3 blades), "
+                "or an isotropic hub");
   // At eigen.frame when it is given, else at the rotor.
   auto fail_frame = [&](const std::string& what) {
     if (c.eigen.source.has("frame")) fail_at(c.eigen.source, "frame", what);
@@ -183,8 +183,8 @@ void admit_parameter_sweep(CaseSpec& c) {
                   format(point.aero.forward_velocity) + " m/s at shaft tilt " +
                   format(point.aero.shaft_tilt / kDegree) +
                   " deg): its modes are periodic and a frozen azimuth would give wrong "
-                  "numbers; Floquet analysis is not there yet; expected values with no "
-                  "edgewise component (shaft_tilt_deg 90 or -90, or forward_velocity 0)");
+                  "numbers; expected analysis floquet_sweep, or values with no edgewise "
+                  "component (shaft_tilt_deg 90 or -90, or forward_velocity 0)");
   }
 }
 
@@ -251,6 +251,18 @@ void admit_floquet_sweep(CaseSpec& c) {
             "found parameter " + p.name + "; it needs " + p.needs + " in the case");
 }
 
+// Floquet analysis at every rotor speed of sweep.omega (each orbit continued from the
+// previous speed's), changes of stability bisected: the rotor needs to turn at every speed.
+void admit_floquet_fan_plot(CaseSpec& c) {
+  for (const double w : c.sweep_omega)
+    if (!(w > 0.0))
+      fail_at(c.source, "sweep",
+              "found a rotor speed of " + format(w) + " rad/s with analysis " + c.analysis +
+                  "; expected speeds > 0 (a periodic orbit is one revolution long)");
+  refuse_bemt_in_edgewise_flight(c);
+  resolve_frame(c);
+}
+
 // A trim at every value of sweep.parameter (an advance-ratio or forward-speed sweep: one
 // model, each point continued from the previous trim).
 void admit_trim_sweep(CaseSpec& c) {
@@ -300,6 +312,8 @@ const std::vector<AnalysisRow>& analyses() {
        AnalysisOutput::points, true, false},
       {"floquet_sweep", SweepKeys::parameter, false, admit_floquet_sweep, floquet_point, "",
        true, true, AnalysisOutput::points, true, false},
+      {"floquet_fan_plot", SweepKeys::rotor_speed, false, admit_floquet_fan_plot, floquet_point,
+       "", true, false, AnalysisOutput::points, true, false},
   };
   return rows;
 }

@@ -86,7 +86,10 @@ std::vector<Section> build_schema() {
                  "`trim_sweep`: a trim at every value of `sweep.parameter` (an advance ratio "
                  "or forward-speed sweep), each continued from the previous trim; `floquet`: the "
                  "periodic orbit, then the Floquet multipliers of its monodromy and the modes "
-                 "(characteristic exponents, frequencies resolved by harmonic content)"),
+                 "(characteristic exponents, frequencies resolved by harmonic content); "
+                 "`floquet_sweep`: that at every value of `sweep.parameter`, "
+                 "`floquet_fan_plot`: at every rotor speed of `sweep` (changes of stability "
+                 "bisected in both)"),
       number_key("omega", "rad/s", non_negative())
           .defaults(0.0)
           .accepts(">= 0; > 0 and required with `collective_sweep`")
