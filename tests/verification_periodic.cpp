@@ -18,6 +18,7 @@
 #include "aero/c81.hpp"
 #include "analysis/analysis_registry.hpp"
 #include "analysis/sweep.hpp"
+#include "analysis/time_march.hpp"
 #include "flap_reference.hpp"
 #include "hover_cases.hpp"
 #include "io/case_reader.hpp"
@@ -396,4 +397,51 @@ TEST(Floquet, GroundResonanceMatchesTheEigenAnalysis) {
     EXPECT_NEAR(rf[i], re[i], 2e-4 * 20.0);
   }
   EXPECT_EQ(unstable(f2), unstable(e2));
+}
+
+// Two routes, one answer, on elastic blades (node positions and orientations in the
+// unknowns): the shooting orbit of cases/articulated_rotor_cyclic_periodic.yaml against a
+// time march of the same rotor from its equilibrium with the same step (T/120) and rho_inf,
+// compared over the 40th revolution: blade 1's tip elevation within 1e-4 of the flap
+// amplitude (measured 5.4e-5: the march's slowest transient still decays, by 2 every 19
+// revolutions, so the march needs over 100 more revolutions to reach the orbit's 1e-9;
+// the orbit took 8).
+TEST(PeriodicOrbit, ElasticBladesUnderCyclicEqualALongMarch) {
+  const CaseSpec periodic = read_case("cases/articulated_rotor_cyclic_periodic.yaml");
+  const Results r = run_sweep(periodic, case_analysis(periodic), nullptr);
+  ASSERT_EQ(r.points.size(), 1u);
+  const OrbitRecord& o = r.points[0].orbit;
+  const int N = o.steps_per_revolution, revolutions = 40;
+  CaseSpec march = periodic;
+  march.analysis = "march";
+  march.speed.profile = "constant";
+  march.speed.omega = periodic.omega;
+  march.march.dt = 2.0 * M_PI / periodic.omega / N;
+  march.march.t_end = revolutions * N * march.march.dt;
+  march.march.rho_inf = periodic.periodic.rho_inf;
+  march.march.tolerance = 1e-11;
+  march.march.start = "equilibrium";
+  std::vector<double> elevation;
+  int tip = -1;
+  const MarchSummary m = run_march(
+      march,
+      [&](const std::vector<std::vector<int>>& blades, const std::vector<std::string>&) {
+        tip = blades[0].back();
+      },
+      [&](const TimeRecord& rec, int, int) {
+        const Eigen::Vector3d x = rec.positions.row(tip).transpose();
+        elevation.push_back(std::atan2(x.z(), std::hypot(x.x(), x.y())));
+      });
+  ASSERT_TRUE(m.completed) << m.message;
+  ASSERT_EQ(static_cast<int>(elevation.size()), revolutions * N + 1);
+  const double amplitude = o.flap.col(0).cwiseAbs().maxCoeff();
+  double error = 0.0;
+  for (int k = 0; k <= N; ++k)
+    error = std::max(error, std::abs(elevation[static_cast<size_t>((revolutions - 1) * N + k)] -
+                                     o.flap(k, 0)));
+  std::printf("elastic orbit: %d shooting iterations, %d revolutions; march over revolution "
+              "%d: %.3e of the flap amplitude %.5f rad\n",
+              o.iterations, o.revolutions, revolutions, error / amplitude, amplitude);
+  EXPECT_LE(error, 1e-4 * amplitude);
+  EXPECT_LE(o.residual, 1e-9);
 }

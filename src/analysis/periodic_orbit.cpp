@@ -294,7 +294,9 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
     have_base = true;
     rebuilding = false;
     if (fresh) {
-      Eigen::MatrixXd A = P(kept, kept);
+      // Factored in the scaled entries (S^-1 (Phi - I) S, S the entry sizes): unscaled, the
+      // stiff modes' entries span many decades and the condition estimate means nothing.
+      Eigen::MatrixXd A = scale.cwiseInverse().asDiagonal() * P(kept, kept) * scale.asDiagonal();
       A.diagonal().array() -= 1.0;
       workspace.lu.compute(A);
       workspace.monodromy = P;
@@ -311,7 +313,7 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
     }
     step_fresh = fresh;
     step.setZero();
-    step(kept) = -workspace.lu.solve(Rk);
+    step(kept) = -scale.cwiseProduct(workspace.lu.solve(Rk.cwiseQuotient(scale)));
     lambda = 1.0;
     take_step(1.0);
     fresh = slow;

@@ -50,7 +50,8 @@ struct OrbitStart {
   Eigen::VectorXd algorithmic;    // a, dof_count()
 };
 
-// The factorization of Phi - I, kept from one solve to the next (the chord iterations).
+// The factorization of Phi - I (in the scaled entries), kept from one solve to the next
+// (the chord iterations).
 struct ShootingWorkspace {
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   bool valid = false;
