@@ -115,6 +115,19 @@ int main() {
     std::printf("   %-36s %zu point%s, %.3f s, %d trim iterations, %d revolutions\n", path,
                 r.points.size(), r.points.size() == 1 ? " " : "s", s, iterations, revolutions);
   }
+  std::printf("\n4. elastic articulated rotor under cyclic (cases/articulated_rotor_cyclic_periodic"
+              ".yaml), 120 steps per revolution, to a periodicity residual of 1e-9:\n");
+  {
+    const CaseSpec e = read_case("cases/articulated_rotor_cyclic_periodic.yaml");
+    const auto elastic = build_rotor_model(e);
+    const Orbit shoot_e = orbit(e, *elastic, elastic->case_point, 120, true, 20);
+    const Orbit settle_e = orbit(e, *elastic, elastic->case_point, 120, false, 3000);
+    std::printf("   shooting: %d revolutions, %.2f s; march to settlement: %d revolutions, %.2f s "
+                "(%s); %.1fx\n",
+                shoot_e.record.revolutions, shoot_e.seconds, settle_e.record.revolutions,
+                settle_e.seconds, settle_e.converged ? "settled" : "NOT settled",
+                settle_e.seconds / shoot_e.seconds);
+  }
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   std::printf("\npeak RSS %.1f MB\n", usage.ru_maxrss / 1024.0);
