@@ -5,7 +5,6 @@
 #include "analysis/equilibrium.hpp"
 #include "analysis/time_record.hpp"
 #include "rotor/operating_point.hpp"
-#include "rotor/rotor_performance.hpp"
 
 namespace colibri {
 
@@ -101,14 +100,11 @@ OrbitRecord orbit_record(const RotorModel& rotor, const OperatingPoint& op,
     }
     r.tip_deflection.row(k) = rec.tip_deflection.row(0);
     r.root_loads.row(k) = rec.root_loads.row(0);
-    const RotorPerformance p = rotor_performance(rotor, s);
-    r.thrust_history[k] = p.thrust;
-    r.power_history[k] = p.power;
+    r.thrust_history[k] = rec.thrust;  // the record's rotor performance
+    r.power_history[k] = rec.power;
     if (k + 1 < rows) {  // means and harmonics over the N distinct azimuths
-      r.thrust += p.thrust;
-      r.power += p.power;
-      r.ct += p.ct;
-      r.cp += p.cp;
+      r.thrust += rec.thrust;
+      r.power += rec.power;
       const double psi1 = psi + rotor.blades[0].azimuth;
       r.flap0 += r.flap(k, 0);
       r.flap1c += 2.0 * r.flap(k, 0) * std::cos(psi1);
@@ -116,7 +112,12 @@ OrbitRecord orbit_record(const RotorModel& rotor, const OperatingPoint& op,
     }
   }
   const double N = static_cast<double>(rows - 1);
-  for (double* x : {&r.thrust, &r.power, &r.ct, &r.cp, &r.flap0, &r.flap1c, &r.flap1s}) *x /= N;
+  for (double* x : {&r.thrust, &r.power, &r.flap0, &r.flap1c, &r.flap1s}) *x /= N;
+  if (rotor.aero) {  // coefficients of the means, as rotor_performance makes them
+    const double R = rotor.aero->tip_radius, A = M_PI * R * R, V = op.omega * R;
+    r.ct = r.thrust / (rotor.aero->density * A * V * V);
+    r.cp = r.power / (rotor.aero->density * A * V * V * V);
+  }
   return r;
 }
 
