@@ -2,6 +2,8 @@
 // constant-lift-slope airfoil written to a temporary C81 file (tests/aero_support.hpp).
 #pragma once
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -24,13 +26,18 @@ struct HoverRotor {
   int elements = 10, stations = 3;
 };
 
+// Several test processes write and read this file at once (ctest -j): each writes its own
+// copy and renames it into place, so that a reader never sees a half-written table.
 inline std::string airfoil_file(double cd0) {
-  const std::string path =
-      (std::filesystem::temp_directory_path() / ("colibri_linear_" + std::to_string(cd0) + ".c81"))
-          .string();
-  std::ofstream out(path);
-  write_c81(test::linear_airfoil(kLiftSlope, cd0)->data(), out);
-  return path;
+  const std::filesystem::path path =
+      std::filesystem::temp_directory_path() / ("colibri_linear_" + std::to_string(cd0) + ".c81");
+  const std::filesystem::path mine = path.string() + "." + std::to_string(::getpid());
+  {
+    std::ofstream out(mine);
+    write_c81(test::linear_airfoil(kLiftSlope, cd0)->data(), out);
+  }
+  std::filesystem::rename(mine, path);
+  return path.string();
 }
 
 inline CaseSpec hover_case(const HoverRotor& h) {
