@@ -73,21 +73,23 @@ PointOutcome floquet_point(const CaseSpec& spec, const RotorModel& rotor, const 
   for (size_t c = 0; c < chosen.size(); ++c) {
     const std::complex<double> z = es.eigenvalues()[chosen[c]];
     const std::complex<double> eta = std::log(z) / period;
-    // Amplitude of harmonic k of the periodic part over the positions (the first n entries).
+    // The periodic part p(t_s) = e^(-eta t_s) x(t_s) over the positions (the first n
+    // entries), formed once; then the amplitude of each harmonic k of it.
+    Eigen::MatrixXcd p(n, N);
+    for (int s = 0; s < N; ++s) {
+      const Eigen::MatrixXd& X = history[static_cast<size_t>(s)];
+      const std::complex<double> decay = std::exp(-eta * (period * s / N));
+      p.col(s) = decay * (X.col(static_cast<Eigen::Index>(2 * c)).head(n).cast<std::complex<double>>() +
+                          std::complex<double>(0.0, 1.0) *
+                              X.col(static_cast<Eigen::Index>(2 * c + 1)).head(n).cast<std::complex<double>>());
+    }
+    Eigen::VectorXcd phase(N);
     int best_k = 0;
     double best = -1.0;
     for (int k = -harmonics; k <= harmonics; ++k) {
-      Eigen::VectorXcd sum = Eigen::VectorXcd::Zero(n);
-      for (int s = 0; s < N; ++s) {
-        const double t = period * s / N;
-        const Eigen::MatrixXd& X = history[static_cast<size_t>(s)];
-        const Eigen::VectorXcd x =
-            X.col(static_cast<Eigen::Index>(2 * c)).head(n).cast<std::complex<double>>() +
-            std::complex<double>(0.0, 1.0) *
-                X.col(static_cast<Eigen::Index>(2 * c + 1)).head(n).cast<std::complex<double>>();
-        sum += std::exp(-(eta + std::complex<double>(0.0, k * op.omega)) * t) * x;
-      }
-      const double amplitude = sum.norm();
+      for (int s = 0; s < N; ++s)
+        phase[s] = std::exp(std::complex<double>(0.0, -k * op.omega * period * s / N));
+      const double amplitude = (p * phase).norm();
       if (amplitude > best * (1.0 + 1e-9)) {
         best = amplitude;
         best_k = k;
