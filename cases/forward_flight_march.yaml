@@ -7,10 +7,10 @@
 # What to expect: thrust about 39 kN (more than the 30 kN of hover: the forward speed adds
 # to the advancing side's dynamic pressure), strong 1/rev flapping (tip flap 1.2-2.2 m
 # around the azimuth: no trim, the collective and cyclic are fixed, so the rotor is not in
-# moment balance). Newton needs about 8 iterations per step here (1-3 in hover) and cuts
-# some steps: stations crossing the reverse-flow boundary, where the relative velocity
-# vanishes and the angle of attack sweeps through 180 deg, slow it (a known hard case,
-# not yet improved).
+# moment balance). Newton needs about 6 iterations per step here (1-3 in hover) and cuts
+# one step: without `aerodynamics.pitch_rate` the blade's torsion has no damping and the
+# tip rattles in torsion under the strong flapping (see cases/forward_flight_periodic.yaml,
+# where the pitch-rate terms damp it and the periodic orbit is found by shooting).
 # Run:  colibri run cases/forward_flight_march.yaml
 # Plot: /usr/bin/python3 postproc/time_history.py forward_flight_march.h5 --x revs
 title: "Forward flight, mu = 0.1, 4-blade elastic rotor, time march"

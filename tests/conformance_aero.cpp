@@ -9,6 +9,7 @@
 #include "aero_support.hpp"
 #include "allocation_counter.hpp"
 #include "model/assembly.hpp"
+#include "structure/beam_interpolation.hpp"
 #include "structure/finite_volume_beam.hpp"
 #include "test_support.hpp"
 
@@ -24,13 +25,14 @@ struct StripFixture {
   const StripAerodynamics* strip = nullptr;
   const Element* momentum = nullptr;  // the inflow states' own element
 
-  StripFixture(InflowModel inflow, bool tip_loss) {
+  StripFixture(InflowModel inflow, bool tip_loss, bool pitch_rate = false) {
     env->density = 1.2;
     env->speed_of_sound = 100.0;  // Mach 0.3..0.6: inside one Mach interval of the table
     env->blades = 4;
     env->tip_radius = 5.5;
     env->inflow = inflow;
     env->tip_loss = tip_loss;
+    env->pitch_rate = pitch_rate;
     env->kx = 1.1;
     env->ky = -0.3;
     const double h = 0.8;  // half element length
@@ -133,10 +135,10 @@ void check_jacobians(const Element& e, const State& s, double tol) {
   EXPECT_LT(relative_difference(Jc, expect), tol) << e.label() << " scalar coefficients";
 }
 
-class StripJacobian : public ::testing::TestWithParam<std::tuple<InflowModel, bool>> {};
+class StripJacobian : public ::testing::TestWithParam<std::tuple<InflowModel, bool, bool>> {};
 
 TEST_P(StripJacobian, MatchesFiniteDifferences) {
-  const StripFixture f(std::get<0>(GetParam()), std::get<1>(GetParam()));
+  const StripFixture f(std::get<0>(GetParam()), std::get<1>(GetParam()), std::get<2>(GetParam()));
   for (unsigned seed : {1u, 2u, 3u}) {
     const State s = f.random_state(seed);
     // The loads are real: the rotor carries thrust.
@@ -148,12 +150,60 @@ TEST_P(StripJacobian, MatchesFiniteDifferences) {
 
 INSTANTIATE_TEST_SUITE_P(
     InflowModels, StripJacobian,
-    ::testing::Values(std::make_tuple(InflowModel::none, false),
-                      std::make_tuple(InflowModel::uniform, false),
-                      std::make_tuple(InflowModel::linear, false),
-                      std::make_tuple(InflowModel::blade_element_momentum, false),
-                      std::make_tuple(InflowModel::blade_element_momentum, true),
-                      std::make_tuple(InflowModel::pitt_peters, false)));
+    ::testing::Values(std::make_tuple(InflowModel::none, false, false),
+                      std::make_tuple(InflowModel::uniform, false, false),
+                      std::make_tuple(InflowModel::linear, false, false),
+                      std::make_tuple(InflowModel::blade_element_momentum, false, false),
+                      std::make_tuple(InflowModel::blade_element_momentum, true, false),
+                      std::make_tuple(InflowModel::pitt_peters, false, false),
+                      // with the pitch-rate terms (three-quarter chord, pitch damping)
+                      std::make_tuple(InflowModel::none, false, true),
+                      std::make_tuple(InflowModel::uniform, false, true),
+                      std::make_tuple(InflowModel::blade_element_momentum, true, true),
+                      std::make_tuple(InflowModel::pitt_peters, false, true)));
+
+// The pitch-rate terms against quasi-steady thin-airfoil theory (Theodorsen with C(k) = 1,
+// the a.c. at the quarter chord, the acceleration terms left out): a section pitching at
+// omega_1 about its span axis in a uniform stream sees the angle of attack of the
+// three-quarter chord, alpha + (c/2) omega_1 / U (small angles: u3 + (c/2) omega_1), and
+// carries the moment -(pi/8) rho U c^3 omega_1 per unit span about the a.c.
+TEST(StripAerodynamics, PitchRateTermsFollowQuasiSteadyTheory) {
+  const StripFixture still(InflowModel::none, false, false);
+  const StripFixture pitching(InflowModel::none, false, true);
+  State s = still.model.reference_state();
+  s.frame.omega.setZero();
+  s.frame.air_velocity = Vec3(0.0, -60.0, 0.0);  // onto the leading edges (axis 2 = +y)
+  const double rate = 3.0;                        // omega_1 [rad/s]
+  for (auto& n : s.nodes) n.w = rate * n.R.col(0);
+  const std::vector<StationResult> a = still.strip->evaluate(s);
+  const std::vector<StationResult> b = pitching.strip->evaluate(s);
+  ASSERT_EQ(a.size(), b.size());
+  const double rho = still.env->density;
+  const std::array<const NodeState*, 3> n = {&s.nodes[0], &s.nodes[1], &s.nodes[2]};
+  for (size_t i = 0; i < a.size(); ++i) {
+    const AeroStation& st = pitching.strip->stations()[i];
+    BeamPointKinematics k;
+    interpolate_beam(n, st.xi, 0.8, false, k, false);
+    const Vec3 e1 = k.R.col(0);
+    const std::array<double, 3> N = FiniteVolumeBeam::shape(st.xi);
+    const Vec3 w = N[0] * n[0]->w + N[1] * n[1]->w + N[2] * n[2]->w;
+    const double omega_1 = e1.dot(w);
+    ASSERT_NEAR(omega_1, rate, 1e-2 * rate);
+    // Air at the a.c. (it moves with w x b), then at the three-quarter chord.
+    const Vec3 b_ac = k.R * Vec3(0.0, st.ac_offset, 0.0);
+    const Vec3 u_S = k.R.transpose() * (s.frame.air_velocity - w.cross(b_ac));
+    const double c = st.chord, u2 = u_S[1], u3 = u_S[2] + 0.5 * c * omega_1;
+    const double U = std::hypot(u2, u3);
+    EXPECT_NEAR(b[i].alpha, std::atan2(u3, -u2), 1e-12) << "station " << i;
+    EXPECT_NEAR(a[i].alpha, std::atan2(u_S[2], -u2), 1e-12) << "station " << i;
+    // Moment about the span axis: the table's cm at that angle plus the pitch damping.
+    const double damping = -M_PI / 8.0 * rho * U * c * c * c * omega_1;
+    const double m_table = 0.5 * rho * U * U * c * c * b[i].cm;
+    EXPECT_NEAR(b[i].moment.dot(e1), m_table + damping, 1e-10 * std::abs(damping))
+        << "station " << i;
+    EXPECT_LT(damping, -0.1);  // the term is there and opposes the rate
+  }
+}
 
 TEST(StripAerodynamics, AssemblesWithoutAllocating) {
   if (!COLIBRI_COUNT_ALLOCATIONS) GTEST_SKIP() << "allocation count unavailable under ASan";

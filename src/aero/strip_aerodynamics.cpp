@@ -47,7 +47,14 @@ void station_loads(const std::array<const NodeState*, 3>& n, const HubFrameMotio
   out.p = k.p;
   out.u_H = frame.air_velocity + i_H - V_H;
   const Vec3 u_S = k.R.transpose() * out.u_H;
-  const double u2 = u_S[1], u3 = u_S[2];
+  // Pitch-rate terms (env.pitch_rate): the normal velocity at the three-quarter chord,
+  // u3 + (c/2) omega_1, with omega_1 = e1 . (Omega + w) the section's rate of rotation
+  // about its span axis (nose up positive; e1 = R e_1), and the quasi-steady pitch damping
+  // moment -(pi/8) rho U c^3 omega_1 per unit span about the a.c. (Theodorsen's quasi-steady
+  // moment about the quarter chord; docs/formulation.md, "Pitch-rate terms").
+  const Vec3 e1 = k.R.col(0);
+  const double omega_1 = env.pitch_rate ? e1.dot(Omega + w) : 0.0;
+  const double u2 = u_S[1], u3 = u_S[2] + 0.5 * st.chord * omega_1;
   const double U2 = u2 * u2 + u3 * u3;
   const double U = std::sqrt(U2);
   out.loaded = U > 1e-9;
@@ -73,9 +80,11 @@ void station_loads(const std::array<const NodeState*, 3>& n, const HubFrameMotio
   const SectionAirloads L =
       section_airloads(a, u2, u3, kq, st.chord, env.speed_of_sound, linearize);
   const Vec3 f_S(0.0, L.f2, L.f3);
-  const double m1 = L.m;
+  // Pitch damping: m_q = -(pi/4) k c^2 U omega_1 (k = rho c w / 2).
+  const double kd = -0.25 * M_PI * kq * st.chord * st.chord;
+  const double m1 = L.m + kd * U * omega_1;
   out.force = k.R * f_S;
-  const Vec3 Ma = k.R.col(0) * m1;
+  const Vec3 Ma = e1 * m1;
   out.moment = Ma + b.cross(out.force);
   if (!linearize) return;
 
@@ -85,7 +94,7 @@ void station_loads(const std::array<const NodeState*, 3>& n, const HubFrameMotio
   D(1, 2) = L.f2_3;
   D(2, 1) = L.f3_2;
   D(2, 2) = L.f3_3;
-  Eigen::Matrix<double, 1, 3> Dm(0.0, L.m_2, L.m_3);
+  Eigen::Matrix<double, 1, 3> Dm(0.0, L.m_2 + kd * omega_1 * u2 / U, L.m_3 + kd * omega_1 * u3 / U);
 
   // d u_H: -[Omega x] dp + ([Omega x] + [w x]) [b x] dtheta - dv + [b x] dw.
   const Mat3 bx = skew(b);
@@ -103,16 +112,25 @@ void station_loads(const std::array<const NodeState*, 3>& n, const HubFrameMotio
   duS_q.noalias() = Rt * (du_q + skew(out.u_H) * k.d_theta);
   Mat3x18 duS_v;
   duS_v.noalias() = Rt * du_v;
+  // omega_1 = e1 . (Omega + w): d omega_1 = (e1 x (Omega + w)) . dtheta + e1 . dw.
+  Row18 dw1_q = Row18::Zero(), dw1_v = Row18::Zero();
+  if (env.pitch_rate) {
+    dw1_q.noalias() = e1.cross(Omega + w).transpose() * k.d_theta;
+    for (int i = 0; i < 3; ++i)
+      dw1_v.segment<3>(6 * i + 3) = N[static_cast<size_t>(i)] * e1.transpose();
+    duS_q.row(2).noalias() += 0.5 * st.chord * dw1_q;
+    duS_v.row(2).noalias() += 0.5 * st.chord * dw1_v;
+  }
 
   // F = R f_S: dF = -[F x] dtheta + R D du_S;  Ma = R e1 m1: dMa = -[Ma x] dtheta + R e1 Dm du_S;
   // d(b x F) = [b x] dF + [F x][b x] dtheta.
   const Mat3 RD = k.R * D;
-  const Vec3 e1 = k.R.col(0);
   Mat3x18 dF_q, dMa_q;
   dF_q.noalias() = RD * duS_q;
   dF_q.noalias() -= skew(out.force) * k.d_theta;
   dMa_q.noalias() = e1 * (Dm * duS_q);
   dMa_q.noalias() -= skew(Ma) * k.d_theta;
+  if (env.pitch_rate) dMa_q.noalias() += (kd * U) * e1 * dw1_q;
   out.d_q.topRows<3>() = dF_q;
   out.d_q.bottomRows<3>() = dMa_q;
   out.d_q.bottomRows<3>().noalias() += bx * dF_q;
@@ -121,6 +139,7 @@ void station_loads(const std::array<const NodeState*, 3>& n, const HubFrameMotio
   dF_v.noalias() = RD * duS_v;
   out.d_v.topRows<3>() = dF_v;
   out.d_v.bottomRows<3>().noalias() = e1 * (Dm * duS_v);
+  if (env.pitch_rate) out.d_v.bottomRows<3>().noalias() += (kd * U) * e1 * dw1_v;
   out.d_v.bottomRows<3>().noalias() += bx * dF_v;
   const Mat3 dF_u = RD * Rt;
   out.d_u.topRows<3>() = dF_u;

@@ -51,6 +51,9 @@ struct RotorAeroEnvironment {
   double tip_radius = 1.0;  // R, distance of the blade tip from the shaft [m]
   InflowModel inflow = InflowModel::uniform;
   bool tip_loss = false;  // Prandtl, blade-element momentum only
+  // Quasi-steady pitch-rate terms: normal velocity at the three-quarter chord and the pitch
+  // damping moment (beams only).
+  bool pitch_rate = false;
   // Linear inflow v_i = v_0 (1 + kx x/R + ky y/R), x downstream, y to the advancing side
   // in the disc plane (Glauert: kx = 1.2, ky = 0).
   double kx = 1.2;

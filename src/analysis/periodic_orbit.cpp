@@ -96,12 +96,14 @@ namespace {
 // The integrator of a revolution: the shooting's settings (the step's Newton runs to a
 // tolerance far below a march's, since the map must be finer than its fixed point; with the
 // reused iteration matrix it contracts linearly, so it may need more iterations than a
-// march allows before the step is cut).
+// march allows before the step is cut; the exact tangent of exp keeps its fresh matrices
+// exact, without which forward-flight orbits of flapping elastic blades cut steps).
 GeneralizedAlphaOptions revolution_options(const ShootingOptions& options) {
   GeneralizedAlphaOptions ga;
   ga.rho_inf = options.rho_inf;
   ga.tolerance = options.step_tolerance;
   ga.max_iterations = 40;
+  ga.exact_rotation_tangent = true;
   return ga;
 }
 

@@ -1148,6 +1148,11 @@ AeroSpec read_aero(const Value& value, const std::filesystem::path& case_directo
             "Prandtl tip loss is applied in the annulus momentum balance; "
             "expected it with inflow: bemt (found inflow: " +
             a.inflow + ")");
+  a.pitch_rate = m.flag("pitch_rate");
+  if (a.pitch_rate && rigid)
+    m.at("pitch_rate")
+        .fail("the pitch-rate terms are built for the strips of elastic blades only; expected "
+              "pitch_rate: false with rotor.rigid_blade");
   a.stations = m.integer("stations");
   a.root_cutout = m.number("root_cutout");
   if (m.has("air")) {

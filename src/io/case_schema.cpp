@@ -790,6 +790,14 @@ std::vector<Section> build_schema() {
           .defaults("false")
           .accepts("`true` only with `inflow: bemt`")
           .means("Prandtl's tip-loss factor in the annulus momentum balance"),
+      flag_key("pitch_rate")
+          .defaults("false")
+          .accepts("`true` only with elastic blades (`rotor.blade`)")
+          .means("quasi-steady pitch-rate terms: the angle of attack at the three-quarter "
+                 "chord and the pitch damping moment -(pi/8) rho U c^3 omega_1 per unit span "
+                 "(omega_1 the section's rate about its span axis); the aerodynamic damping of "
+                 "torsion, which forward flight and Floquet analyses of elastic blades need "
+                 "(docs/formulation.md, \"Pitch-rate terms\")"),
       integer_key("stations", 1, kMaxStations)
           .defaults(2)
           .example_value("2")

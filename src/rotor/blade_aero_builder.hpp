@@ -36,6 +36,7 @@ class BladeAeroBuilder {
                   : a_.inflow == "pitt_peters" ? InflowModel::pitt_peters
                                                : InflowModel::blade_element_momentum;
     env->tip_loss = a_.tip_loss;
+    env->pitch_rate = a_.pitch_rate;
     env->kx = a_.kx;
     env->ky = a_.ky;
     rotor.aero = env;

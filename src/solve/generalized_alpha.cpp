@@ -11,6 +11,8 @@ namespace colibri {
 
 namespace {
 
+constexpr double kSlowContraction = 0.5;  // theta above which the matrix is rebuilt
+constexpr int kGrowingRebuilds = 2;       // rebuilds allowed while the corrections grow
 constexpr int kReuseIterations = 4;  // a step that needed more: rebuild the matrix for the next
 
 void gather(const Model& model, const State& s, Eigen::VectorXd& v, Eigen::VectorXd& vdot) {
@@ -51,6 +53,8 @@ GeneralizedAlpha::GeneralizedAlpha(const Model& model, const GeneralizedAlphaOpt
       for (int j = 0; j < 6; ++j) dof_node_[static_cast<size_t>(k + j)] = static_cast<int>(i);
   }
   tangent_.assign(model.nodes().size(), Mat3::Identity());
+  step_tangent_.assign(model.nodes().size(), Mat3::Zero());
+  scratch_r_.setZero(model.dof_count());
 }
 
 bool GeneralizedAlpha::initialize(State& state, const InputSchedule& inputs) {
@@ -155,6 +159,42 @@ void GeneralizedAlpha::update_kinematics(State& state, double h) {
   }
 }
 
+void GeneralizedAlpha::add_rotation_tangent(const State& state, double h, double c_q,
+                                            double constraint_scale) {
+  // psi_i = h dq_phi of each node in this step; T(psi) - I is about |psi| / 2.
+  double largest = 0.0;
+  for (size_t i = 0; i < model_.nodes().size(); ++i) {
+    const int d = model_.first_dof(static_cast<int>(i));
+    if (d < 0) continue;
+    const Vec3 psi = h * (v_base_.segment<3>(d + 3) + h * (0.5 - beta_) * a_base_.segment<3>(d + 3) +
+                          h * beta_ * a_.segment<3>(d + 3));
+    step_tangent_[i] = tangent_so3(psi) - Mat3::Identity();
+    largest = std::max(largest, psi.norm());
+  }
+  // Below this the correction changes the matrix by less than 5e-9 relative: skipped.
+  if (largest < 1e-8) return;
+  if (Ks_.nonZeros() == 0) Ks_ = assembler_.pattern();
+  assembler_.assemble(state, JacobianCoefficients{1.0, 0.0, 0.0}, scratch_r_, &Ks_, constraint_scale);
+  // Rotation column j of node i gains c_q sum_b K(:, b) (T - I)(b, j): the three rotation
+  // columns of a node share their rows in the pattern (as in the step transition).
+  const int* outer = J_.outerIndexPtr();
+  const double* Kv = Ks_.valuePtr();
+  double* Jv = J_.valuePtr();
+  for (size_t i = 0; i < model_.nodes().size(); ++i) {
+    const int first = model_.first_dof(static_cast<int>(i));
+    if (first < 0) continue;
+    const Mat3& D = step_tangent_[i];
+    for (int a = 0; a < 3; ++a) {
+      const int begin = outer[first + 3 + a], rows = outer[first + 4 + a] - begin;
+      for (int b = 0; b < 3; ++b) {
+        const double w = c_q * D(b, a);
+        const int source = outer[first + 3 + b];
+        for (int e = 0; e < rows; ++e) Jv[begin + e] += w * Kv[source + e];
+      }
+    }
+  }
+}
+
 bool GeneralizedAlpha::attempt(State& state, double h, const InputSchedule& inputs, StepStatus& status) {
   base_.time = state.time;
   base_.nodes = state.nodes;  // same size after the first step: no allocation
@@ -177,6 +217,7 @@ bool GeneralizedAlpha::attempt(State& state, double h, const InputSchedule& inpu
   const double dq_per_dvdot = h * h * beta_ * scale;  // position change per unit dvdot
   double previous = std::numeric_limits<double>::infinity();
   int factored_at = -1;  // iteration of this attempt whose state the matrix was built at
+  int growing = 0;       // corrections that grew under a matrix of this attempt
   // A matrix from earlier steps that made the last step take many iterations (the
   // Jacobian moves fast: flapping blades under cyclic pitch) is rebuilt at once, not after
   // another slow start.
@@ -186,6 +227,7 @@ bool GeneralizedAlpha::attempt(State& state, double h, const InputSchedule& inpu
     assembler_.assemble(state, c, r_, need_factor ? &J_ : nullptr, constraint_scale);
     if (!std::isfinite(r_.norm())) return false;
     if (need_factor) {
+      if (opt_.exact_rotation_tangent) add_rotation_tangent(state, h, c.stiffness, constraint_scale);
       if (!lu_.factorize(J_)) {
         status.message = "iteration matrix is " + lu_.message();
         return false;
@@ -222,10 +264,13 @@ bool GeneralizedAlpha::attempt(State& state, double h, const InputSchedule& inpu
       last_iterations_ = it + 1;
       return true;
     }
-    // Slow (theta > 0.5): rebuild the matrix at the current iterate. Diverging although the
-    // matrix was built at this very iterate: give up, the caller cuts the step.
-    if (theta > 0.5) {
-      if (factored_at == it && theta >= 1.0) return false;
+    // Slow (theta > kSlowContraction): rebuild the matrix at the current iterate. A
+    // correction from a matrix just rebuilt is not compared with the chord corrections
+    // before it (a Newton step may be longer than a slow chord step). Corrections that grow
+    // under a matrix built in this attempt get kGrowingRebuilds rebuilds, then the caller
+    // cuts the step.
+    if (theta > kSlowContraction && factored_at != it) {
+      if (factored_at >= 0 && theta >= 1.0 && ++growing > kGrowingRebuilds) return false;
       factor_valid_ = false;
     }
     previous = change;

@@ -12,8 +12,11 @@
 //   beta = (gamma + 1/2)^2 / 4.
 // The iteration matrix is the elements' Jacobian with c_a = 1, c_v = h gamma', c_q = h^2 beta'
 // (gamma' = gamma (1 - alpha_f)/(1 - alpha_m), beta' = beta (1 - alpha_f)/(1 - alpha_m)),
-// the tangent of exp taken as the identity there (it changes the Newton rate, not the
-// solution). The factorization is reused across iterations and steps while Newton converges
+// the tangent of exp taken as the identity there, or (exact_rotation_tangent) the node
+// rotation columns of the stiffness part times T(h dq_phi): flapping at 2 rad/s turns a
+// node by 0.02 rad in a step, and the identity is then 1 % off in the columns of the stiff
+// bending couplings (measured against finite differences), a linear Newton rate. The
+// factorization is reused across iterations and steps while Newton converges
 // fast, and rebuilt when it slows; a step whose Newton fails is retried in halves.
 #pragma once
 
@@ -32,6 +35,11 @@ struct GeneralizedAlphaOptions {
   double tolerance = 1e-10;  // Newton: on the increment of the positions, relative to L
   int max_iterations = 12;   // per attempt
   int max_halvings = 6;      // step cutting before giving up
+  // The exponential map's tangent in the iteration matrix (else the identity): one more
+  // assembly per factorization. Measured: it lets the shooting's tight step tolerance
+  // converge where the identity's linear rate ran into cut steps (forward flight), while
+  // marches at their looser tolerance cut more steps with it (docs/formulation.md).
+  bool exact_rotation_tangent = false;
 };
 
 struct StepStatus {
@@ -83,6 +91,9 @@ class GeneralizedAlpha {
  private:
   bool attempt(State& state, double h, const InputSchedule& inputs, StepStatus& status);
   void update_kinematics(State& state, double h);  // from base_, vdot_ -> q, v, vdot
+  // The exponential map's tangent in the iteration matrix: the node rotation columns of
+  // the stiffness part times T(psi), psi = h dq_phi the step's rotation increment.
+  void add_rotation_tangent(const State& state, double h, double c_q, double constraint_scale);
 
   const Model& model_;
   GeneralizedAlphaOptions opt_;
@@ -90,6 +101,9 @@ class GeneralizedAlpha {
   double length_scale_;
   Assembler assembler_;
   SparseMatrix J_;
+  SparseMatrix Ks_;  // the stiffness part alone, for the rotation tangent
+  Eigen::VectorXd scratch_r_;
+  std::vector<Mat3> step_tangent_;  // T(psi) - I of each node in the step being solved
   SparseLU lu_;
   bool factor_valid_ = false;
   double factor_h_ = 0.0;

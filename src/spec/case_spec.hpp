@@ -171,6 +171,7 @@ struct AeroSpec {
   bool enabled = false;
   std::string inflow = "uniform";   // none | uniform | linear | bemt | pitt_peters
   bool tip_loss = false;            // Prandtl (bemt only)
+  bool pitch_rate = false;          // three-quarter chord and pitch damping (beams only)
   int stations = 2;                 // Gauss points per node volume
   double root_cutout = 0.0;         // radius from the shaft where the aerodynamic blade starts [m]
   double density = 1.225;           // [kg/m^3]
