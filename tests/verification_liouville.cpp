@@ -21,10 +21,9 @@
 // measured, at gamma = 12, mu = 1, where the flap pair has split into two real
 // multipliers).
 #include <gtest/gtest.h>
-
-#include <Eigen/Eigenvalues>
 #include <unistd.h>
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <complex>
@@ -133,8 +132,7 @@ std::vector<std::complex<double>> multipliers(const BladeCase& c, const Periodic
   Eigen::MatrixXd Phi;
   std::string message;
   EXPECT_TRUE(propagate_along_orbit(*c.rotor, c.op, orbit.start, options_at(c, steps),
-                                    Eigen::MatrixXd::Identity(4 * n, 4 * n), Phi, nullptr,
-                                    message))
+                                    Eigen::MatrixXd::Identity(4 * n, 4 * n), Phi, nullptr, message))
       << message;
   const double h = c.period() / steps;
   Eigen::VectorXd S(4 * n);
@@ -143,8 +141,9 @@ std::vector<std::complex<double>> multipliers(const BladeCase& c, const Periodic
   const Eigen::MatrixXd scaled = S.asDiagonal() * Phi * S.cwiseInverse().asDiagonal();
   const Eigen::VectorXcd z = Eigen::EigenSolver<Eigen::MatrixXd>(scaled).eigenvalues();
   std::vector<std::complex<double>> out(z.data(), z.data() + z.size());
-  std::sort(out.begin(), out.end(),
-            [](std::complex<double> a, std::complex<double> b) { return std::abs(a) > std::abs(b); });
+  std::sort(out.begin(), out.end(), [](std::complex<double> a, std::complex<double> b) {
+    return std::abs(a) > std::abs(b);
+  });
   return out;
 }
 
@@ -153,8 +152,8 @@ double trace_integral(const BladeCase& c, const PeriodicOrbit& orbit, int refine
   LiouvilleTrace trace(c.rotor->model);
   double value = 0.0;
   std::string message;
-  EXPECT_TRUE(trace.integral(orbit.states, c.period(), SteadyInputs(*c.rotor, c.op), refine,
-                             value, message))
+  EXPECT_TRUE(trace.integral(orbit.states, c.period(), SteadyInputs(*c.rotor, c.op), refine, value,
+                             message))
       << message;
   return value;
 }
@@ -175,7 +174,8 @@ double cubed_trace_integral(const BladeCase& c, const PeriodicOrbit& orbit) {
 double flap_amplitude(const BladeCase& c, const PeriodicOrbit& orbit) {
   const int beta = c.rotor->blades[0].coordinate;
   double a = 0.0;
-  for (const State& s : orbit.states) a = std::max(a, std::abs(s.scalars[static_cast<size_t>(beta)].q));
+  for (const State& s : orbit.states)
+    a = std::max(a, std::abs(s.scalars[static_cast<size_t>(beta)].q));
   return a;
 }
 
@@ -248,12 +248,13 @@ TEST(Liouville, ProductOfThePhysicalMultipliersConvergesToTheTraceIntegralAtSeco
         scheme[i] = std::log(P) - I1;
         orbit_part[i] = I8 - I;
         sampling[i] = I1 - I8;
-        std::printf("gamma %4.1f mu %.1f N %3d: z %.6f%+.6fi, %.6f%+.6fi (scheme's %.1e); P "
-                    "%.10e, |P - exp(I)| %.2e, ln P - I %+.3e = scheme %+.4e (h^2/12 int tr A^3 "
-                    "%+.4e, ratio %.4f) + orbit %+.3e + sampling %+.3e\n",
-                    gamma, mu, N, z[0].real(), z[0].imag(), z[1].real(), z[1].imag(),
-                    std::abs(z[2]), P, std::abs(P - std::exp(I)), e[i], scheme[i], leading,
-                    scheme[i] / leading, orbit_part[i], sampling[i]);
+        std::printf(
+            "gamma %4.1f mu %.1f N %3d: z %.6f%+.6fi, %.6f%+.6fi (scheme's %.1e); P "
+            "%.10e, |P - exp(I)| %.2e, ln P - I %+.3e = scheme %+.4e (h^2/12 int tr A^3 "
+            "%+.4e, ratio %.4f) + orbit %+.3e + sampling %+.3e\n",
+            gamma, mu, N, z[0].real(), z[0].imag(), z[1].real(), z[1].imag(), std::abs(z[2]), P,
+            std::abs(P - std::exp(I)), e[i], scheme[i], leading, scheme[i] / leading, orbit_part[i],
+            sampling[i]);
         EXPECT_NEAR(scheme[i] / leading, 1.0, 0.04) << where << " N " << N;
         if (N == 720) {
           EXPECT_LE(std::abs(P - std::exp(I)), 1e-6) << where;
@@ -262,11 +263,12 @@ TEST(Liouville, ProductOfThePhysicalMultipliersConvergesToTheTraceIntegralAtSeco
         }
       }
       const double order1 = std::log2(e[0] / e[1]), order2 = std::log2(e[1] / e[2]);
-      std::printf("gamma %4.1f mu %.1f: I %.10f (I(5760) - I %.1e; classical %.10f); observed "
-                  "orders %.3f %.3f; orbit part's %.3f %.3f; max |beta| %.4f rad\n",
-                  gamma, mu, I, I5760 - I, -M_PI * gamma / 4.0, order1, order2,
-                  std::log2(orbit_part[0] / orbit_part[1]), std::log2(orbit_part[1] / orbit_part[2]),
-                  amplitude);
+      std::printf(
+          "gamma %4.1f mu %.1f: I %.10f (I(5760) - I %.1e; classical %.10f); observed "
+          "orders %.3f %.3f; orbit part's %.3f %.3f; max |beta| %.4f rad\n",
+          gamma, mu, I, I5760 - I, -M_PI * gamma / 4.0, order1, order2,
+          std::log2(orbit_part[0] / orbit_part[1]), std::log2(orbit_part[1] / orbit_part[2]),
+          amplitude);
       if (std::abs(orbit_part[0]) < 1e-9) {  // hover: the orbit does not depend on N
         EXPECT_EQ(mu, 0.0);
       } else {
@@ -316,9 +318,10 @@ TEST(Liouville, InHoverTheTraceIntegralIsTheDerivedFiniteAngleValueNearTheClassi
     const double derived = -M_PI * c->blade.lock_number() / std::pow(R, 4) * std::cos(beta0) * sum;
     const double eps = small_angle_error(I, gamma);
     const double leading = kLambda * kLambda - 4.0 / 3.0 * kLambda * kTheta0 - 0.5 * beta0 * beta0;
-    std::printf("hover gamma %4.1f: beta0 %.6f rad; int tr A %.12f, derived %.12f (%.1e "
-                "relative), classical %.12f; small-angle error %+.4e, leading order %+.4e\n",
-                gamma, beta0, I, derived, I / derived - 1.0, -M_PI * gamma / 4.0, eps, leading);
+    std::printf(
+        "hover gamma %4.1f: beta0 %.6f rad; int tr A %.12f, derived %.12f (%.1e "
+        "relative), classical %.12f; small-angle error %+.4e, leading order %+.4e\n",
+        gamma, beta0, I, derived, I / derived - 1.0, -M_PI * gamma / 4.0, eps, leading);
     EXPECT_NEAR(I / derived, 1.0, 1e-12);
     EXPECT_NEAR(eps, leading, 0.02 * std::abs(eps));
     for (const State& s : orbit.states)  // the hover orbit is the coning itself
@@ -354,9 +357,10 @@ TEST(Liouville, InForwardFlightTheTraceIntegralTendsToTheClassicalAsTheAnglesVan
         const auto c = blade_case(gamma, mu, kLambda * scales[i], kTheta0 * scales[i]);
         eps[i] = small_angle_error(trace_integral(*c, orbit_at(*c, 720), 8), gamma);
       }
-      std::printf("gamma %4.1f mu %.1f: small-angle error %+.4e (s = 1), %+.4e (1/4), %+.4e "
-                  "(1/8); ratio %.4f\n",
-                  gamma, mu, eps[0], eps[1], eps[2], eps[1] / eps[2]);
+      std::printf(
+          "gamma %4.1f mu %.1f: small-angle error %+.4e (s = 1), %+.4e (1/4), %+.4e "
+          "(1/8); ratio %.4f\n",
+          gamma, mu, eps[0], eps[1], eps[2], eps[1] / eps[2]);
       EXPECT_LE(std::abs(eps[0]), mu < 0.7 ? 0.025 : 0.15) << "gamma " << gamma << " mu " << mu;
       EXPECT_LE(std::abs(eps[2]), 1e-3) << "gamma " << gamma << " mu " << mu;
       if (mu < 0.5)
