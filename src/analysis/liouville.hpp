@@ -2,7 +2,10 @@
 // exp(integral of tr A) where it is computable"). For the linearized motion x' = A(t) x
 // about an orbit of period T, the monodromy Phi(T) has det Phi(T) = exp(int_0^T tr A dt)
 // (Liouville; e.g. Hartman, Ordinary Differential Equations, ch. IV, sec. 1): the product
-// of all Floquet multipliers, known without the monodromy.
+// of all Floquet multipliers, known without the monodromy. The integrator's monodromy has
+// besides the physical multipliers the scheme's parasitic ones (near 0 for rho_inf < 1);
+// the product of its physical ones converges to it at second order in the step
+// (tests/verification_liouville.cpp; docs/formulation.md, Floquet analysis).
 //
 // Where it is computable here: a model whose unknowns are all second-order generalized
 // coordinates (DofKind::second_order: rigid blades' hinge angles, hub coordinates),
@@ -24,6 +27,9 @@
 // narrow feature of tr A(t) needs, such as a blade station crossing the reverse-flow
 // boundary at high advance ratio, where the integrand varies over a fraction of a step
 // and sampling it at the steps alone errs by O(h) times its height.
+//
+// M, C (and K) are assembled sparse and factored dense at every instant: meant for the
+// small models it applies to (rigid rotors), not for a step loop.
 #pragma once
 
 #include <Eigen/Core>
