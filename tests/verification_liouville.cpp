@@ -212,8 +212,10 @@ double small_angle_error(double integral, double gamma) {
 //   but one: at gamma = 6, mu = 1 the scheme's and the orbit's h^2 terms cancel (+2.34e-4
 //   and -2.35e-4 at 180 steps; asserted: their sum within 2 % of either, measured 0.4 ..
 //   1.5 %), and what is left is the sampling part (+1.2e-5, -1.8e-5, +3.5e-6), whose order
-//   means nothing. A damping 0.1 % off would move ln P - I by 1e-3 |I| = 5e-3 .. 9e-3, over
-//   ten times the largest e(720) (tried: tr A scaled by 1.001 fails 3 of the 4 tests).
+//   means nothing. A trace 0.1 % off would move ln P - I by 1e-3 |I| = 5e-3 .. 9e-3, over
+//   ten times the largest e(720) (tried: tr A scaled by 1.001 fails 3 of the 4 tests). A
+//   wrong damping block of the model itself enters the step transitions and tr A alike, so
+//   Liouville does not see it: the hover test below, against the derived damping, does.
 TEST(Liouville, ProductOfThePhysicalMultipliersConvergesToTheTraceIntegralAtSecondOrder) {
   const int steps[3] = {180, 360, 720};
   for (const double gamma : {6.0, 12.0})
