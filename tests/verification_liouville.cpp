@@ -17,9 +17,9 @@
 // -alpha_m / (1 - alpha_m) = -8/11 per step at rho_inf 0.9, (8/11)^N < 1e-24 over a
 // revolution of N >= 180 steps. Both sit at the rounding level of the eigensolver
 // (measured <= 8e-18 in the scaled monodromy). The rule (floquet_point's): multipliers with
-// |z| < 1e-6 are the scheme's; checked here with the gap stated (physical ones >= 1e-3
-// measured, at gamma = 12, mu = 1, where the flap pair has split into two real
-// multipliers).
+// |z| < 1e-6 are the scheme's; checked here with the gap stated (physical ones >= 1.0e-3
+// measured, the smallest at gamma = 12, mu = 1; at gamma = 12, mu >= 0.3 the flap pair has
+// split into two real negative multipliers).
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -39,6 +39,7 @@
 #include "hover_cases.hpp"
 #include "io/case_reader.hpp"
 #include "rotor/operating_point.hpp"
+#include "solve/generalized_alpha.hpp"
 #include "solve/newton.hpp"
 
 using namespace colibri;
@@ -185,6 +186,55 @@ double small_angle_error(double integral, double gamma) {
 }
 
 }  // namespace
+
+// The rule's grounds: the step transition of one step from the orbit's start (the factor the
+// monodromy multiplies N of) has the two physical roots near 1 (exp(s h)) and the scheme's
+// two at 0 (measured <= 4e-16) and -alpha_m / (1 - alpha_m) = -8/11 (rho_inf 0.9) up to
+// O(h^2) (measured 2.1e-4 .. 2.5e-4 off at 180 steps, 5.4e-5 .. 6.1e-5 at 720; asserted
+// 5e-4, 1.5e-4), on the orbits of gamma = 12 at mu = 0 and 1; over a revolution these give
+// the multipliers of |z| <= 8e-18 below.
+TEST(Liouville, TheSchemesRootsOfOneStepAreZeroAndMinusEightElevenths) {
+  for (const double mu : {0.0, 1.0}) {
+    const auto c = blade_case(12.0, mu, kLambda, kTheta0);
+    for (const int N : {180, 720}) {
+      const PeriodicOrbit orbit = orbit_at(*c, N);
+      const ShootingOptions o = options_at(*c, N);
+      GeneralizedAlphaOptions ga;
+      ga.rho_inf = o.rho_inf;
+      ga.tolerance = o.step_tolerance;
+      ga.max_iterations = 40;
+      GeneralizedAlpha integrator(c->rotor->model, ga);
+      const SteadyInputs inputs(*c->rotor, c->op);
+      State state = orbit.start.state;
+      state.time = 0.0;
+      inputs.set(0.0, state);
+      integrator.set_algorithmic_state(orbit.start.accelerations, orbit.start.algorithmic);
+      const double h = c->period() / N;
+      ASSERT_TRUE(integrator.step(state, h, inputs).converged);
+      const Eigen::Index n = c->rotor->model.dof_count();
+      Eigen::MatrixXd T;
+      ASSERT_TRUE(
+          integrator.apply_last_step_transition(state, Eigen::MatrixXd::Identity(4 * n, 4 * n), T));
+      Eigen::VectorXd S(4 * n);
+      S << Eigen::VectorXd::Ones(n), Eigen::VectorXd::Constant(n, h),
+          Eigen::VectorXd::Constant(2 * n, h * h);
+      const Eigen::VectorXcd z =
+          Eigen::EigenSolver<Eigen::MatrixXd>(S.asDiagonal() * T * S.cwiseInverse().asDiagonal())
+              .eigenvalues();
+      std::vector<std::complex<double>> r(z.data(), z.data() + z.size());
+      std::sort(r.begin(), r.end(), [](std::complex<double> a, std::complex<double> b) {
+        return std::abs(a) > std::abs(b);
+      });
+      std::printf("mu %.1f N %d: one step's roots %.6f%+.6fi, %.6f%+.6fi, %.6f%+.6fi, %.1e\n", mu,
+                  N, r[0].real(), r[0].imag(), r[1].real(), r[1].imag(), r[2].real(), r[2].imag(),
+                  std::abs(r[3]));
+      EXPECT_NEAR(std::abs(r[1]), 1.0, 0.1);
+      EXPECT_NEAR(r[2].real(), -8.0 / 11.0, N == 180 ? 5e-4 : 1.5e-4) << "mu " << mu << " N " << N;
+      EXPECT_EQ(r[2].imag(), 0.0);
+      EXPECT_LE(std::abs(r[3]), 1e-12);
+    }
+  }
+}
 
 // The product P of the two physical multipliers against exp(I), I = int tr A dt along the
 // continuous orbit, at N = 180, 360, 720 steps per revolution.
