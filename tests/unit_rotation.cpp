@@ -62,3 +62,34 @@ TEST(Rotation, TangentDerivativeMatchesFiniteDifferences) {
     }
   }
 }
+
+TEST(Rotation, TangentDirectionalDerivativeIsTheDerivativeAsAMatrixInA) {
+  std::mt19937 g(4);
+  for (double scale : {1e-5, 8e-3, 0.012, 0.7, 2.5}) {
+    const Vec3 psi = test::random_vec(g, scale);
+    const Vec3 a = test::random_vec(g, 1.0), c = test::random_vec(g, 1.0);
+    const Vec3 expected = tangent_derivative_so3(psi, a) * c;
+    EXPECT_LT((tangent_directional_so3(psi, c) * a - expected).norm(), 1e-14) << scale;
+  }
+}
+
+TEST(Rotation, TangentSecondDerivativeMatchesFiniteDifferences) {
+  // Against the fourth-order central difference (h = 1e-3, truncation ~1e-12) of
+  // tangent_derivative_so3, whose closed form loses about eps / t^4 just above its series
+  // switch at t = 1e-2 (1e-12 at t = 0.012, which a step of 1e-6 would turn into 1e-7).
+  // Scales on both sides of that switch and of the second coefficients' switch at t = 1.
+  std::mt19937 g(5);
+  const double h = 1e-3;
+  for (double scale : {1e-5, 8e-3, 0.012, 0.3, 0.99, 1.01, 2.5}) {
+    const Vec3 psi = test::random_vec(g, 1.0).normalized() * scale;
+    const Vec3 a = test::random_vec(g, 1.0), c = test::random_vec(g, 1.0);
+    const Mat3 H = tangent_second_derivative_so3(psi, a, c);
+    for (int j = 0; j < 3; ++j) {
+      Vec3 d = Vec3::Zero();
+      d[j] = h;
+      const auto f = [&](double k) { return Vec3(tangent_derivative_so3(psi + k * d, a) * c); };
+      const Vec3 fd = (f(-2.0) - 8.0 * f(-1.0) + 8.0 * f(1.0) - f(2.0)) / (12.0 * h);
+      EXPECT_LT((fd - H.col(j)).norm(), 1e-9) << "scale " << scale;
+    }
+  }
+}

@@ -34,6 +34,41 @@ Coefficients coefficients(double t) {
   return k;
 }
 
+// (db/dt / t)' / t and (dc/dt / t)' / t, the coefficients of the second derivative of T:
+// with T = I + b [psi x] + c [psi x]^2, b = sum_k (-1)^k t^2k / (2k + 2)!,
+// c = sum_k (-1)^k t^2k / (2k + 3)!, each is sum_{k >= 2} (-1)^k 2k (2k - 2) t^(2k - 4) / n!
+// with n = 2k + 2 (b) and 2k + 3 (c). Series below t = 1 (error < 1e-18; the closed forms
+// lose eps / t^6 to cancellation), closed forms above.
+struct SecondCoefficients {
+  double ddb_t, ddc_t;
+};
+
+SecondCoefficients second_coefficients(double t) {
+  SecondCoefficients k{0.0, 0.0};
+  if (t < 1.0) {
+    const double t2 = t * t;
+    double power = 1.0, fb = 720.0, fc = 5040.0;  // t^(2k-4), (2k+2)!, (2k+3)! at k = 2
+    for (int j = 2; j < 11; ++j) {
+      const double sign = (j % 2 == 0) ? 1.0 : -1.0;
+      const double num = sign * 2.0 * j * (2.0 * j - 2.0) * power;
+      k.ddb_t += num / fb;
+      k.ddc_t += num / fc;
+      power *= t2;
+      fb *= (2.0 * j + 3.0) * (2.0 * j + 4.0);
+      fc *= (2.0 * j + 4.0) * (2.0 * j + 5.0);
+    }
+    return k;
+  }
+  const double s = std::sin(t), co = std::cos(t);
+  const double t2 = t * t, t4 = t2 * t2;
+  // b1 = b'/t = sin t / t^3 - 2 (1 - cos t) / t^4, b1' = cos t / t^3 - 5 sin t / t^4
+  // + 8 (1 - cos t) / t^5; c1 = c'/t = (1 - cos t) / t^4 - 3 (t - sin t) / t^5,
+  // c1' = sin t / t^4 - 7 (1 - cos t) / t^5 + 15 (t - sin t) / t^6.
+  k.ddb_t = (co - 5.0 * s / t + 8.0 * (1.0 - co) / t2) / t4;
+  k.ddc_t = (s / t - 7.0 * (1.0 - co) / t2 + 15.0 * (t - s) / (t2 * t)) / t4;
+  return k;
+}
+
 }  // namespace
 
 Mat3 skew(const Vec3& a) {
@@ -109,6 +144,42 @@ Mat3 tangent_derivative_so3(const Vec3& psi, const Vec3& a) {
   D.noalias() += k.dc_t * ppa * psi.transpose();
   D.noalias() -= k.c * (skew(pa) + skew(psi) * skew(a));
   return D;
+}
+
+Mat3 tangent_directional_so3(const Vec3& psi, const Vec3& c) {
+  // d/de T(psi + e c) = db_t (psi.c) [psi x] + b [c x] + dc_t (psi.c) [psi x]^2
+  //                   + c ([c x][psi x] + [psi x][c x]).
+  const Coefficients k = coefficients(psi.norm());
+  const double pc = psi.dot(c);
+  const Mat3 S = skew(psi), C = skew(c);
+  Mat3 D;
+  D.noalias() = (k.db_t * pc) * S;
+  D.noalias() += k.b * C;
+  D.noalias() += (k.dc_t * pc) * S * S;
+  D.noalias() += k.c * (C * S + S * C);
+  return D;
+}
+
+Mat3 tangent_second_derivative_so3(const Vec3& psi, const Vec3& a, const Vec3& c) {
+  // h(psi) = D_psi[T a] c = b1 (psi.c) psi x a + b c x a + c1 (psi.c) psi x (psi x a)
+  //        + c_ (c x (psi x a) + psi x (c x a)),   b1 = db/dt / t, c1 = dc/dt / t,
+  // and d(b1)/d(psi) = ddb_t psi^T (the same for c1), so dh/dpsi is, term by term:
+  const Coefficients k = coefficients(psi.norm());
+  const SecondCoefficients k2 = second_coefficients(psi.norm());
+  const double pc = psi.dot(c);
+  const Vec3 pa = psi.cross(a), ppa = psi.cross(pa), ca = c.cross(a);
+  const Mat3 A = skew(a);
+  Mat3 H;
+  H.noalias() = (k2.ddb_t * pc) * pa * psi.transpose();
+  H.noalias() += k.db_t * pa * c.transpose();
+  H.noalias() -= (k.db_t * pc) * A;
+  H.noalias() += k.db_t * ca * psi.transpose();
+  H.noalias() += (k2.ddc_t * pc) * ppa * psi.transpose();
+  H.noalias() += k.dc_t * ppa * c.transpose();
+  H.noalias() -= (k.dc_t * pc) * (skew(pa) + skew(psi) * A);
+  H.noalias() += k.dc_t * (c.cross(pa) + psi.cross(ca)) * psi.transpose();
+  H.noalias() -= k.c * (skew(c) * A + skew(ca));
+  return H;
 }
 
 }  // namespace colibri

@@ -21,6 +21,12 @@ Mat3 tangent_so3(const Vec3& psi);          // T(psi), left Jacobian
 Mat3 tangent_inverse_so3(const Vec3& psi);  // T(psi)^-1
 // D_psi [T(psi) a]: derivative of T(psi) a with respect to psi, for a fixed vector a.
 Mat3 tangent_derivative_so3(const Vec3& psi, const Vec3& a);
+// The same derivative as a matrix in a, for a fixed direction c:
+// D_psi[T(psi) a] c = tangent_directional_so3(psi, c) a.
+Mat3 tangent_directional_so3(const Vec3& psi, const Vec3& c);
+// Second derivative: D_psi[ D_psi[T(psi) a] c ] for fixed a and c, a matrix in the
+// direction of the second derivative (the strain rates' linearization in the beam).
+Mat3 tangent_second_derivative_so3(const Vec3& psi, const Vec3& a, const Vec3& c);
 
 // The one retract for a node orientation: R <- exp(dphi) R.
 inline Mat3 retract(const Mat3& R, const Vec3& dphi) { return exp_so3(dphi) * R; }
