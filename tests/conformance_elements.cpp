@@ -11,6 +11,7 @@
 
 #include "allocation_counter.hpp"
 #include "model/assembly.hpp"
+#include "structure/beam_interpolation.hpp"
 #include "structure/finite_volume_beam.hpp"
 #include "structure/hub_node.hpp"
 #include "structure/joint.hpp"
@@ -26,11 +27,14 @@ namespace {
 struct BeamFixture {
   Model model;
   const FiniteVolumeBeam* beam = nullptr;
-  explicit BeamFixture(unsigned seed) {
+  std::array<int, 3> nodes;
+  std::array<Vec3, 3> x0;
+  std::array<Mat3, 3> R0;
+  std::array<Mat6, 2> D;
+  std::array<RigidInertia, 3> inertia;
+  // damped: a random symmetric positive definite viscous section law D_v at each point.
+  explicit BeamFixture(unsigned seed, bool damped = false, bool massless = false) {
     std::mt19937 g(seed);
-    std::array<int, 3> nodes;
-    std::array<Vec3, 3> x0;
-    std::array<Mat3, 3> R0;
     const Mat3 base = exp_so3(Vec3(0.2, -0.1, 0.3));
     for (int i = 0; i < 3; ++i) {
       const double s = 0.4 * i;
@@ -42,15 +46,17 @@ struct BeamFixture {
       n.R0 = R0[i];
       nodes[i] = model.add_node(n);
     }
-    std::array<Mat6, 2> D = {test::random_spd6(g, 10.0), test::random_spd6(g, 10.0)};
-    std::array<RigidInertia, 3> inertia;
+    D = {test::random_spd6(g, 10.0), test::random_spd6(g, 10.0)};
     for (auto& b : inertia) {
       b.mass = 1.5;
       b.offset = test::random_vec(g, 0.1);
       const Mat3 A = Mat3::Random() * 0.1;
       b.inertia = A * A.transpose() + 0.05 * Mat3::Identity();
+      if (massless) b = RigidInertia{};
     }
-    auto e = std::make_unique<FiniteVolumeBeam>("beam", nodes, x0, R0, D, inertia);
+    std::array<Mat6, 2> Dv = {Mat6::Zero(), Mat6::Zero()};
+    if (damped) Dv = {test::random_spd6(g, 3.0), test::random_spd6(g, 3.0)};
+    auto e = std::make_unique<FiniteVolumeBeam>("beam", nodes, x0, R0, D, inertia, Dv);
     beam = e.get();
     model.add_element(std::move(e));
     model.finalize();
@@ -94,6 +100,129 @@ TEST(FiniteVolumeBeam, JacobianBlocksMatchFiniteDifferences) {
     const Eigen::MatrixXd J = test::local_jacobian(*f.beam, s, {0.7, -1.3, 2.1});
     EXPECT_LT(relative_error(J, 0.7 * K - 1.3 * C + 2.1 * M), 1e-14);
   }
+}
+
+TEST(FiniteVolumeBeam, DampedJacobianBlocksMatchFiniteDifferences) {
+  // Structural damping: the damping block D_v B and the q-dependence of the viscous loads
+  // (rotation by R, d(B(q) u)) in the stiffness block, at large deformed states moving
+  // with velocities of order 1 in a rotating frame. Central differences with h = 1e-6 are
+  // good to about 1e-9 of the block; 1e-7 catches any wrong term (a dropped term is O(1)).
+  for (unsigned seed = 30; seed < 36; ++seed) {
+    BeamFixture f(seed, true);
+    const State s = f.random_state(seed, seed < 33 ? 0.15 : 0.5);
+    const double h = 1e-6;
+    const Eigen::MatrixXd K = test::local_jacobian(*f.beam, s, {1.0, 0.0, 0.0});
+    const Eigen::MatrixXd C = test::local_jacobian(*f.beam, s, {0.0, 1.0, 0.0});
+    const Eigen::MatrixXd M = test::local_jacobian(*f.beam, s, {0.0, 0.0, 1.0});
+    EXPECT_LT(relative_error(K, test::fd_jacobian(*f.beam, s, 0, h)), 1e-7) << "seed " << seed;
+    EXPECT_LT(relative_error(C, test::fd_jacobian(*f.beam, s, 1, h)), 1e-7) << "seed " << seed;
+    EXPECT_LT(relative_error(M, test::fd_jacobian(*f.beam, s, 2, h)), 1e-7) << "seed " << seed;
+    const Eigen::MatrixXd J = test::local_jacobian(*f.beam, s, {0.7, -1.3, 2.1});
+    EXPECT_LT(relative_error(J, 0.7 * K - 1.3 * C + 2.1 * M), 1e-14);
+  }
+}
+
+TEST(FiniteVolumeBeam, DampedJacobianOfTheViscousLoadsAloneMatchesFiniteDifferences) {
+  // Massless and with the elastic part subtracted (the same beam undamped), so that the
+  // check sees the viscous terms alone and not behind the larger elastic ones.
+  for (unsigned seed = 40; seed < 44; ++seed) {
+    BeamFixture damped(seed, true, true), elastic(seed, false, true);
+    const State s = damped.random_state(seed, 0.4);
+    const double h = 1e-6;
+    for (int block = 0; block < 2; ++block) {
+      const JacobianCoefficients c{block == 0 ? 1.0 : 0.0, block == 1 ? 1.0 : 0.0, 0.0};
+      const Eigen::MatrixXd Jv = test::local_jacobian(*damped.beam, s, c) -
+                                 test::local_jacobian(*elastic.beam, s, c);
+      const Eigen::MatrixXd Jv_fd = test::fd_jacobian(*damped.beam, s, block, h) -
+                                    test::fd_jacobian(*elastic.beam, s, block, h);
+      EXPECT_GT(Jv.norm(), 1.0);
+      EXPECT_LT(relative_error(Jv, Jv_fd), 1e-7) << "seed " << seed << " block " << block;
+    }
+  }
+}
+
+TEST(FiniteVolumeBeam, StrainRateIsTheTimeDerivativeOfTheDiscreteStrains) {
+  // e_dot at each cut against the central difference of the strains along the motion
+  // x(t) = x + t v, R(t) = exp(t w) R (to O(dt^2) = 1e-10), and equal to B(q) (v, w).
+  BeamFixture f(8, true);
+  const State s = f.random_state(80, 0.5);
+  const double dt = 1e-5;
+  State sp = s, sm = s;
+  for (size_t i = 0; i < s.nodes.size(); ++i) {
+    sp.nodes[i].x += dt * s.nodes[i].v;
+    sm.nodes[i].x -= dt * s.nodes[i].v;
+    sp.nodes[i].R = retract(s.nodes[i].R, dt * s.nodes[i].w);
+    sm.nodes[i].R = retract(s.nodes[i].R, -dt * s.nodes[i].w);
+  }
+  Eigen::Matrix<double, 18, 1> u;
+  for (int i = 0; i < 3; ++i) {
+    u.segment<3>(6 * i) = s.nodes[static_cast<size_t>(i)].v;
+    u.segment<3>(6 * i + 3) = s.nodes[static_cast<size_t>(i)].w;
+  }
+  const std::array<const NodeState*, 3> n = {&s.nodes[0], &s.nodes[1], &s.nodes[2]};
+  for (int g = 0; g < 2; ++g) {
+    const Vec6 rate = f.beam->evaluate(s, g).strain_rate;
+    const Vec6 fd = (f.beam->evaluate(sp, g).strain - f.beam->evaluate(sm, g).strain) / (2 * dt);
+    EXPECT_GT(rate.norm(), 0.1);
+    EXPECT_LT((rate - fd).norm(), 1e-8 * rate.norm()) << "cut " << g;
+    const double xi = g == 0 ? -FiniteVolumeBeam::xi_eval : FiniteVolumeBeam::xi_eval;
+    // ds/dxi of the reference at xi, as the element computes it.
+    const std::array<double, 3> dN = FiniteVolumeBeam::shape_derivative(xi);
+    const double jac = (dN[0] * f.x0[0] + dN[1] * f.x0[1] + dN[2] * f.x0[2]).norm();
+    BeamPointKinematics k;
+    BeamPointRates r;
+    interpolate_beam(n, xi, jac, true, k, true, &r);
+    Vec6 Bu;
+    Bu << k.d_nu * u, k.d_kappa * u;
+    Vec6 rates;
+    rates << r.nu_dot, r.kappa_dot;
+    EXPECT_LT((Bu - rates).norm(), 1e-13 * rates.norm()) << "cut " << g;
+  }
+}
+
+TEST(FiniteVolumeBeam, DampingLoadsVanishForARigidVelocityField) {
+  // Any rigid velocity field relative to H, v_i = v0 + W x x_i, w_i = W, on a deformed
+  // beam in a rotating, accelerating hub frame: zero strain rates and the residual of the
+  // massless damped beam equals the one at rest (to rounding of the rates, about 1e-15
+  // relative).
+  for (unsigned seed = 50; seed < 53; ++seed) {
+    BeamFixture f(seed, true, true);
+    State rest = f.random_state(seed, 0.5);
+    std::mt19937 g(seed);
+    const Vec3 v0 = test::random_vec(g, 2.0), W = test::random_vec(g, 3.0);
+    State moving = rest;
+    for (auto& n : rest.nodes) n.v = n.w = n.a = n.wd = Vec3::Zero();
+    for (auto& n : moving.nodes) {
+      n.v = v0 + W.cross(n.x);
+      n.w = W;
+    }
+    for (int c = 0; c < 2; ++c)
+      EXPECT_LT(f.beam->evaluate(moving, c).strain_rate.norm(), 1e-14 * (v0.norm() + W.norm()));
+    const Eigen::VectorXd r0 = test::local_residual(*f.beam, rest);
+    const Eigen::VectorXd r1 = test::local_residual(*f.beam, moving);
+    EXPECT_LT((r1 - r0).norm(), 1e-13 * r0.norm()) << "seed " << seed;
+    // The damping block annihilates the rigid field.
+    const Eigen::MatrixXd C = test::local_jacobian(*f.beam, rest, {0.0, 1.0, 0.0});
+    Eigen::VectorXd u(18);
+    for (int i = 0; i < 3; ++i) {
+      u.segment<3>(6 * i) = moving.nodes[static_cast<size_t>(i)].v;
+      u.segment<3>(6 * i + 3) = W;
+    }
+    EXPECT_LT((C * u).norm(), 1e-13 * C.norm() * u.norm());
+  }
+}
+
+TEST(FiniteVolumeBeam, ZeroDampingIsBitIdenticalToTheUndampedBeam) {
+  // An explicit zero D_v (the fixture's) and no D_v at all: residual and every block equal
+  // bit for bit, at a moving state (the undamped path never reads the velocities' strains).
+  BeamFixture f(12);
+  const FiniteVolumeBeam undamped("beam", f.nodes, f.x0, f.R0, f.D, f.inertia);
+  const State s = f.random_state(120, 0.3);
+  EXPECT_EQ(test::local_residual(*f.beam, s), test::local_residual(undamped, s));
+  for (const JacobianCoefficients& c : {JacobianCoefficients{1.0, 0.0, 0.0},
+                                        JacobianCoefficients{0.0, 1.0, 0.0},
+                                        JacobianCoefficients{0.3, 0.5, 0.25}})
+    EXPECT_EQ(test::local_jacobian(*f.beam, s, c), test::local_jacobian(undamped, s, c));
 }
 
 TEST(FiniteVolumeBeam, ReferenceStateHasZeroResidual) {
@@ -460,6 +589,8 @@ TEST(Assembly, ResidualAndJacobianDoNotAllocate) {
   expect_no_allocation(relief.model, relief.random_state(63), "piecewise-linear damper");
   const HubNodeFixture hub;
   expect_no_allocation(hub.model, hub.random_state(64), "hub node");
+  const BeamFixture damped(65, true);
+  expect_no_allocation(damped.model, damped.random_state(66, 0.1), "beam with structural damping");
   // Assembled matrix equals the element's dense Jacobian (one element, no clamp).
   const Eigen::MatrixXd dense = test::local_jacobian(*f.beam, s, {1.0, 0.5, 0.25});
   EXPECT_LT((Eigen::MatrixXd(J) - dense).norm(), 1e-12 * dense.norm());

@@ -22,9 +22,23 @@ struct BeamPointKinematics {
   Mat3x18 d_p, d_theta, d_nu, d_kappa;
 };
 
+// The material strain rates at the point, the exact time derivatives of the discrete
+// strains nu = R^T p' - nu0, kappa = R^T k - kappa0 along the node velocities (v_i, w_i),
+// R_i' = [w_i x] R_i (docs/formulation.md, "Structural damping"):
+//   nu_dot = R^T (v' - w_R x p'),   kappa_dot = R^T (k_dot - w_R x k),
+// w_R the angular velocity of the interpolated R. They equal [d_nu; d_kappa] (v, w), and
+// vanish for any rigid velocity field. d_nu_dot, d_kappa_dot: their derivatives with respect
+// to the 18 unknowns (left perturbation) at fixed node velocities.
+struct BeamPointRates {
+  Vec3 nu_dot, kappa_dot;
+  Mat3x18 d_nu_dot, d_kappa_dot;  // filled only when linearize is true
+};
+
 // n: the three node states; jac: ds/dxi of the reference configuration at xi. With
 // linearize, d_p and d_theta are filled, and d_nu, d_kappa too unless strains is false.
+// With rates (which needs strains), the strain rates too, linearized with linearize.
 void interpolate_beam(const std::array<const NodeState*, 3>& n, double xi, double jac,
-                      bool linearize, BeamPointKinematics& out, bool strains = true);
+                      bool linearize, BeamPointKinematics& out, bool strains = true,
+                      BeamPointRates* rates = nullptr);
 
 }  // namespace colibri

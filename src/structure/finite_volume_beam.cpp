@@ -24,8 +24,14 @@ std::array<double, 3> FiniteVolumeBeam::shape_derivative(double xi) {
 FiniteVolumeBeam::FiniteVolumeBeam(std::string label, const std::array<int, 3>& nodes,
                                    const std::array<Vec3, 3>& x0, const std::array<Mat3, 3>& R0,
                                    const std::array<Mat6, 2>& stiffness,
-                                   const std::array<RigidInertia, 3>& inertia)
-    : label_(std::move(label)), nodes_(nodes), stiffness_(stiffness), inertia_(inertia) {
+                                   const std::array<RigidInertia, 3>& inertia,
+                                   const std::array<Mat6, 2>& damping)
+    : label_(std::move(label)),
+      nodes_(nodes),
+      stiffness_(stiffness),
+      damping_(damping),
+      damped_(!damping[0].isZero(0.0) || !damping[1].isZero(0.0)),
+      inertia_(inertia) {
   std::array<NodeState, 3> ref;
   for (size_t i = 0; i < 3; ++i) {
     ref[i].x = x0[i];
@@ -49,12 +55,15 @@ FiniteVolumeBeam::PointLoads FiniteVolumeBeam::evaluate(const State& state, int 
                                              &state.nodes[static_cast<size_t>(nodes_[2])]};
   const size_t gi = static_cast<size_t>(g);
   BeamPointKinematics k;
-  interpolate_beam(n, g == 0 ? -xi_eval : xi_eval, jacobian_[gi], false, k);
+  BeamPointRates rates;
+  interpolate_beam(n, g == 0 ? -xi_eval : xi_eval, jacobian_[gi], false, k, true, &rates);
   PointLoads out;
   out.strain.head<3>() = k.R.transpose() * k.dp_ds;
   out.strain.tail<3>() = k.R.transpose() * k.k;
   out.strain -= strain0_[gi];
-  const Vec6 loads = stiffness_[gi] * out.strain;
+  out.strain_rate << rates.nu_dot, rates.kappa_dot;
+  Vec6 loads = stiffness_[gi] * out.strain;
+  if (damped_) loads.noalias() += damping_[gi] * out.strain_rate;
   out.force = k.R * loads.head<3>();
   out.moment = k.R * loads.tail<3>();
   out.position = k.p;
@@ -137,19 +146,28 @@ void FiniteVolumeBeam::add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
                                              &state.nodes[static_cast<size_t>(nodes_[1])],
                                              &state.nodes[static_cast<size_t>(nodes_[2])]};
   const bool stiffness_wanted = J != nullptr && c.stiffness != 0.0;
-  Mat18 K;
+  const bool damping_wanted = damped_ && J != nullptr && c.damping != 0.0;
+  Mat18 K, C;
   if (stiffness_wanted) K.setZero();
+  if (damping_wanted) C.setZero();
 
   // Internal loads at the two cuts, with their derivatives.
   for (int g = 0; g < 2; ++g) {
     const size_t gi = static_cast<size_t>(g);
     BeamPointKinematics k;
-    interpolate_beam(n, g == 0 ? -xi_eval : xi_eval, jacobian_[gi], stiffness_wanted, k);
+    BeamPointRates rates;
+    interpolate_beam(n, g == 0 ? -xi_eval : xi_eval, jacobian_[gi],
+                     stiffness_wanted || damping_wanted, k, true, damped_ ? &rates : nullptr);
     Vec6 strain;
     strain.head<3>().noalias() = k.R.transpose() * k.dp_ds;
     strain.tail<3>().noalias() = k.R.transpose() * k.k;
     strain -= strain0_[gi];
-    const Vec6 loads = stiffness_[gi] * strain;
+    Vec6 loads = stiffness_[gi] * strain;
+    if (damped_) {
+      Vec6 strain_rate;
+      strain_rate << rates.nu_dot, rates.kappa_dot;
+      loads.noalias() += damping_[gi] * strain_rate;
+    }
     const Vec3 F = k.R * loads.head<3>();
     const Vec3 M = k.R * loads.tail<3>();
     // The cut at xi_a (g = 0) bounds node 1 on the right and node 2 on the left; the cut at
@@ -163,13 +181,35 @@ void FiniteVolumeBeam::add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
     r.segment<3>(6 * left + 3) -= M + arm_left.cross(F);
     r.segment<3>(6 * right) += F;
     r.segment<3>(6 * right + 3) += M + arm_right.cross(F);
-    if (!stiffness_wanted) continue;
+    if (!stiffness_wanted && !damping_wanted) continue;
 
     Eigen::Matrix<double, 6, 18> d_strain;
     d_strain.topRows<3>() = k.d_nu;
     d_strain.bottomRows<3>() = k.d_kappa;
     Eigen::Matrix<double, 6, 18> d_loads_S;
+    if (damping_wanted) {
+      // Damping block: dr/d(v, w) through the section loads only (R and the arms do not
+      // depend on the velocities): d(F, M) = R D_v B.
+      d_loads_S.noalias() = damping_[gi] * d_strain;
+      Mat3x18 dF, dM;
+      dF.noalias() = k.R * d_loads_S.topRows<3>();
+      dM.noalias() = k.R * d_loads_S.bottomRows<3>();
+      C.middleRows<3>(6 * left) -= dF;
+      C.middleRows<3>(6 * left + 3) -= dM;
+      C.middleRows<3>(6 * left + 3).noalias() -= skew(arm_left) * dF;
+      C.middleRows<3>(6 * right) += dF;
+      C.middleRows<3>(6 * right + 3) += dM;
+      C.middleRows<3>(6 * right + 3).noalias() += skew(arm_right) * dF;
+    }
+    if (!stiffness_wanted) continue;
     d_loads_S.noalias() = stiffness_[gi] * d_strain;
+    if (damped_) {
+      // The viscous loads' dependence on q at fixed velocities: d e_dot = d(B(q) u).
+      Eigen::Matrix<double, 6, 18> d_strain_rate;
+      d_strain_rate.topRows<3>() = rates.d_nu_dot;
+      d_strain_rate.bottomRows<3>() = rates.d_kappa_dot;
+      d_loads_S.noalias() += damping_[gi] * d_strain_rate;
+    }
     Mat3x18 dF, dM;
     dF.noalias() = k.R * d_loads_S.topRows<3>();
     dF.noalias() -= skew(F) * k.d_theta;
@@ -186,6 +226,7 @@ void FiniteVolumeBeam::add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
     K.middleRows<3>(6 * right + 3) += dM + skew(arm_right) * dF - Fx * d_arm_right;
   }
   if (stiffness_wanted) *J += c.stiffness * K;
+  if (damping_wanted) *J += c.damping * C;
 
   // Inertia of the three node-centred volumes.
   for (int i = 0; i < 3; ++i) {

@@ -10,7 +10,10 @@
 //   nu = R^T p' - nu0,   kappa = R^T k - kappa0,   [k x] = R' R^T,  k = T(psi) psi'
 // (nu0, kappa0 from the same interpolation of the reference configuration, so the
 // reference state has zero residual) and the internal loads come from the 6x6 section law,
-// (F, M) = R D (nu, kappa). Each node balances the internal loads at the boundaries of its
+// (F, M) = R (D e + D_v e_dot), with the viscous (structural damping) part D_v on the
+// exact material rates of the discrete strains, e_dot = B(q) (v, w) (beam_interpolation.hpp;
+// objective: zero for any rigid velocity field, the hub frame's rotation included, since
+// velocities are relative to H and the strains are invariant under rigid motions). Each node balances the internal loads at the boundaries of its
 // node-centred volume: node 1 owns [-1, xi_a], node 2 [xi_a, xi_b], node 3 [xi_b, 1].
 // Inertia is lumped on the same volumes as a rigid body per node (structure/rigid_inertia).
 #pragma once
@@ -27,11 +30,14 @@ class FiniteVolumeBeam final : public Element {
  public:
   // nodes: model indices; x0, R0: their reference positions and orientations (H);
   // stiffness: section law at the two evaluation points (section frame of each point);
-  // inertia: the rigid inertia of each node's volume (use volume_inertia()).
+  // inertia: the rigid inertia of each node's volume (use volume_inertia());
+  // damping: the viscous section law D_v at the two points (zero: no structural damping,
+  // and then every result is bit for bit the undamped element's).
   FiniteVolumeBeam(std::string label, const std::array<int, 3>& nodes,
                    const std::array<Vec3, 3>& x0, const std::array<Mat3, 3>& R0,
                    const std::array<Mat6, 2>& stiffness,
-                   const std::array<RigidInertia, 3>& inertia);
+                   const std::array<RigidInertia, 3>& inertia,
+                   const std::array<Mat6, 2>& damping = {Mat6::Zero(), Mat6::Zero()});
 
   const std::string& label() const override { return label_; }
   int node_count() const override { return 3; }
@@ -48,9 +54,11 @@ class FiniteVolumeBeam final : public Element {
   bool stiffness_factor(const State& state, Eigen::Ref<Eigen::MatrixXd> P,
                         Eigen::Ref<Eigen::MatrixXd> Q) const override;
 
-  // Strains (nu, kappa) and internal loads (F, M in H) at evaluation point g (0 or 1).
+  // Strains (nu, kappa), their rates and internal loads (F, M in H, the viscous part
+  // included) at evaluation point g (0 or 1).
   struct PointLoads {
     Vec6 strain;
+    Vec6 strain_rate;
     Vec3 force;
     Vec3 moment;
     Vec3 position;
@@ -66,6 +74,8 @@ class FiniteVolumeBeam final : public Element {
   std::string label_;
   std::array<int, 3> nodes_;
   std::array<Mat6, 2> stiffness_;
+  std::array<Mat6, 2> damping_;
+  bool damped_ = false;  // any nonzero entry in damping_
   std::array<RigidInertia, 3> inertia_;
   std::array<double, 2> jacobian_;  // ds/dxi at the evaluation points (reference)
   std::array<Vec6, 2> strain0_;     // (nu0, kappa0)
