@@ -196,6 +196,27 @@ TEST(CaseReader, MinimalCaseTakesTheDefaults) {
   EXPECT_EQ(c.output, "");
 }
 
+TEST(CaseReader, StructuralDampingAndSectionDampingMatrix) {
+  // Absent: zero. Given: the ratio, the frequency [rad/s] and the matrix as written.
+  const CaseSpec plain = read_case((kData / "good" / "equilibrium_tip_load.yaml").string());
+  EXPECT_EQ(plain.rotor.blade.damping_ratio, 0.0);
+  EXPECT_EQ(plain.rotor.blade.sections.at(0).damping, Mat6::Zero());
+  const std::string text =
+      "analysis: eigen\nomega: 10.0\nrotor:\n  blade:\n    length: 10.0\n    elements: 4\n"
+      "    structural_damping: {ratio: 0.02, frequency: 25.0}\n"
+      "    sections:\n      - {EA: 1.0e9, GA_lag: 3.0e8, GA_flap: 3.0e8, GJ: 2.0e5,\n"
+      "         EI_flap: 1.0e5, EI_lag: 2.0e6, mass: 10.0, inertia_polar: 0.2,\n"
+      "         damping_matrix: [[1, 0, 0, 0, 0, 0], [0, 2, 0, 0, 0, 0], [0, 0, 3, 0, 0, 0],\n"
+      "                          [0, 0, 0, 4, 0.5, 0], [0, 0, 0, 0.5, 5, 0], [0, 0, 0, 0, 0, 0]]}\n";
+  const CaseSpec c = read_case(write_file("damped.yaml", text));
+  EXPECT_EQ(c.rotor.blade.damping_ratio, 0.02);
+  EXPECT_EQ(c.rotor.blade.damping_frequency, 25.0);
+  Mat6 expected = Mat6::Zero();
+  expected.diagonal() << 1, 2, 3, 4, 5, 0;
+  expected(3, 4) = expected(4, 3) = 0.5;
+  EXPECT_EQ(c.rotor.blade.sections.at(0).damping, expected);
+}
+
 TEST(CaseReader, BladeFileAndOmegaRange) {
   const CaseSpec c = read_case((kData / "good" / "fan_plot_blade_file.yaml").string());
   EXPECT_EQ(c.analysis, "fan_plot");
@@ -375,6 +396,13 @@ TEST(CaseReader, MessagesStateTheValueFoundAndTheAcceptedValues) {
   contains("matrix_not_symmetric.yaml", {"not symmetric", "D(5,6) = 1000"});
   contains("matrix_not_positive_definite.yaml", {"not positive definite"});
   contains("matrix_and_engineering.yaml", {"not both"});
+  contains("damping_matrix_not_symmetric.yaml", {"damping is not symmetric", "D_v(5,6) = 5"});
+  contains("damping_matrix_not_positive_semidefinite.yaml",
+           {"not positive semi-definite", "smallest eigenvalue is -100"});
+  contains("structural_damping_negative_ratio.yaml", {"found '-0.01'; expected a finite number "
+                                                      ">= 0"});
+  contains("structural_damping_zero_frequency.yaml", {"found '0.0'; expected a finite number "
+                                                      "> 0 [rad/s]"});
   contains("stations_not_increasing.yaml", {"found '4.0'", "strictly increasing"});
   contains("stations_not_spanning.yaml", {"found '9.0'", "r = length = 10 [m]"});
   contains("coincident_nodes.yaml", {"coincident nodes", "5e-11 m"});

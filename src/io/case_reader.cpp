@@ -465,6 +465,11 @@ SectionSpec read_section(const MapReader& m) {
   }
   s.inertia = Eigen::Vector3d(inertia_polar, inertia_flap, inertia_lag).asDiagonal();
   s.twist = m.number("twist_deg") * kDegree;
+  if (m.has("damping_matrix")) {
+    const Value& matrix = m.at("damping_matrix");
+    s.damping = read_matrix6(matrix, m.key("damping_matrix"));
+    check_section_damping(s.damping, matrix.where(), matrix.path);
+  }
   s.source = m.lines();
   return s;
 }
@@ -632,6 +637,12 @@ BladeSpec read_blade(const Value& value) {
                                   "elements");
     b.sweep = k.number("sweep_deg") * kDegree;
     b.droop = k.number("droop_deg") * kDegree;
+  }
+
+  if (m.has("structural_damping")) {
+    const MapReader d(m.at("structural_damping"), "rotor.blade.structural_damping");
+    b.damping_ratio = d.number("ratio");
+    b.damping_frequency = d.number("frequency");
   }
 
   const std::vector<Value> entries =

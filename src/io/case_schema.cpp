@@ -304,6 +304,24 @@ std::vector<Section> build_schema() {
           .accepts(">= 1 entry")
           .optional_in_template()
           .means("rigid bodies on blade nodes (tip weights, balance masses; below)"),
+      map_key("structural_damping", "rotor.blade.structural_damping")
+          .default_is("none (undamped)")
+          .optional_in_template()
+          .means("stiffness-proportional structural damping of the blade's beam, `D_v = 2 "
+                 "ratio / frequency D` (below); adds to the sections' `damping_matrix`"),
+  }});
+
+  s.push_back({"rotor.blade.structural_damping", {
+      number_key("ratio", "", non_negative())
+          .needed()
+          .example_value("0.01")
+          .means("damping ratio `zeta` of a mode at `frequency`: a non-rotating mode of "
+                 "frequency `w` gets `zeta w / frequency` (viscous section loads `D_v e_dot`, "
+                 "`D_v = 2 zeta / frequency D`)"),
+      number_key("frequency", "rad/s", positive())
+          .needed()
+          .example_value("20.0")
+          .means("the frequency at which the ratio holds (circular frequency, rad/s)"),
   }});
 
   s.push_back({"rotor.blade.sections[i]", {
@@ -367,6 +385,20 @@ std::vector<Section> build_schema() {
           .means("the same about axis 1; the final value must be > 0"),
       number_key("twist_deg", "deg", finite()).defaults(0.0).example_value("0.0").means(
           "pretwist: rotation of the section frame about axis 1"),
+      matrix_key("damping_matrix", "N s, N m s, N m^2 s")
+          .default_is("zero")
+          .accepts("finite, symmetric, positive semi-definite")
+          .example_block({"- [0, 0, 0, 0,     0,      0     ]",
+                          "- [0, 0, 0, 0,     0,      0     ]",
+                          "- [0, 0, 0, 0,     0,      0     ]",
+                          "- [0, 0, 0, 20.0,  0,      0     ]",
+                          "- [0, 0, 0, 0,     100.0,  0     ]",
+                          "- [0, 0, 0, 0,     0,      4000.0]"})
+          .optional_in_template()
+          .means("viscous section law `D_v`, section loads `D_v e_dot` on the material strain "
+                 "rates, rows and columns in strain order as `stiffness_matrix`: N s in "
+                 "rows/columns 1-3, N m^2 s in 4-6, N m s in the coupling; interpolated along "
+                 "the span like the stiffness; adds to `rotor.blade.structural_damping`"),
   }});
 
   {

@@ -351,7 +351,15 @@ std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
       const double s_mid = (i0 + 1) * h;
       const double s_a = s_mid - FiniteVolumeBeam::xi_eval * h;
       const double s_b = s_mid + FiniteVolumeBeam::xi_eval * h;
-      const std::array<Mat6, 2> D = {sections.at(s_a).stiffness, sections.at(s_b).stiffness};
+      const SectionSpec at_a = sections.at(s_a), at_b = sections.at(s_b);
+      const std::array<Mat6, 2> D = {at_a.stiffness, at_b.stiffness};
+      // Structural damping: the sections' own D_v plus the stiffness-proportional part.
+      std::array<Mat6, 2> Dv = {at_a.damping, at_b.damping};
+      if (blade.damping_ratio > 0.0) {
+        const double alpha = 2.0 * blade.damping_ratio / blade.damping_frequency;
+        Dv[0] += alpha * D[0];
+        Dv[1] += alpha * D[1];
+      }
       // Node-centred volumes in arc length: [s_0, s_a], [s_a, s_b], [s_b, s_2].
       const double bounds[4] = {(i0)*h, s_a, s_b, (i0 + 2) * h};
       std::array<RigidInertia, 3> inertia;
@@ -362,7 +370,7 @@ std::unique_ptr<RotorModel> build_rotor_model(const CaseSpec& spec) {
                                     RBt * (x0[j] - root), RBt * R0[j]);
       rotor->model.add_element(std::make_unique<FiniteVolumeBeam>(
           "blade" + std::to_string(k + 1) + ".beam" + std::to_string(e + 1), nodes, x0, R0, D,
-          inertia));
+          inertia, Dv));
       if (aero) {
         std::vector<AeroStation> stations;
         for (int j = 0; j < 3; ++j)

@@ -29,6 +29,8 @@ struct SectionSpec {
   Mat3 inertia =
       Mat3::Zero();    // rotary inertia per unit length about the centre of mass, frame S [kg m]
   double twist = 0.0;  // pretwist (rotation about axis 1) [rad]
+  // Viscous section law D_v: section loads D_v e_dot on the strain rates [N s, N m s, N m^2 s]
+  Mat6 damping = Mat6::Zero();
   int line = 0;        // line in the case file, for error messages
   SourceLines source;  // where its keys are in the case file (spec/source_lines.hpp)
 };
@@ -77,6 +79,10 @@ struct BladeSpec {
   // sweep aft (towards the trailing edge) about the blade's z, then droop down about its y.
   double kink_station = -1.0;
   double sweep = 0.0, droop = 0.0;  // [rad]
+  // Stiffness-proportional structural damping, D_v = 2 damping_ratio / damping_frequency D
+  // (added to each section's damping matrix); ratio 0: none.
+  double damping_ratio = 0.0;      // [-]
+  double damping_frequency = 0.0;  // [rad/s]
   bool has_pitch_hinge() const {
     for (const HingeSpec& h : hinges)
       if (h.type == "pitch" || h.type == "spherical") return true;

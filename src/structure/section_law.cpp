@@ -73,4 +73,35 @@ void check_section_stiffness(const Mat6& D, const std::string& where, const std:
   }
 }
 
+void check_section_damping(const Mat6& Dv, const std::string& where, const std::string& key) {
+  if (!Dv.allFinite()) {
+    throw InputError(where, key,
+                     "the 6x6 section damping has a NaN or infinite entry; "
+                     "expected finite numbers [N s, N m s, N m^2 s]");
+  }
+  const double scale = Dv.cwiseAbs().maxCoeff();
+  const double asymmetry = (Dv - Dv.transpose()).cwiseAbs().maxCoeff();
+  if (asymmetry > 1e-12 * scale) {
+    Eigen::Index i = 0;
+    Eigen::Index j = 0;
+    (Dv - Dv.transpose()).cwiseAbs().maxCoeff(&i, &j);
+    std::ostringstream msg;
+    msg.precision(12);
+    msg << "the 6x6 section damping is not symmetric: D_v(" << i + 1 << "," << j + 1
+        << ") = " << Dv(i, j) << " but D_v(" << j + 1 << "," << i + 1 << ") = " << Dv(j, i)
+        << " (max|D_v - D_v^T| = " << asymmetry
+        << "); expected max|D_v - D_v^T| <= 1e-12 max|D_v| = " << 1e-12 * scale;
+    throw InputError(where, key, msg.str());
+  }
+  const Eigen::SelfAdjointEigenSolver<Mat6> eig(Dv, Eigen::EigenvaluesOnly);
+  if (eig.eigenvalues()(0) < -1e-12 * scale) {
+    std::ostringstream msg;
+    msg.precision(6);
+    msg << "the 6x6 section damping is not positive semi-definite: its smallest eigenvalue is "
+        << eig.eigenvalues()(0) << " (largest " << eig.eigenvalues()(5)
+        << "); expected all eigenvalues >= 0 (a negative one feeds energy into the blade)";
+    throw InputError(where, key, msg.str());
+  }
+}
+
 }  // namespace colibri

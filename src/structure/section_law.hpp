@@ -33,4 +33,9 @@ Mat6 stiffness_from_engineering(double EA, double GA_lag, double GA_flap, double
 // The message says which test failed and by how much.
 void check_section_stiffness(const Mat6& D, const std::string& where, const std::string& key);
 
+// Throws InputError(where, key, ...) unless the viscous section law D_v is finite,
+// symmetric (as above) and positive semi-definite (smallest eigenvalue >= -1e-12 max|D_v|:
+// a negative one would feed energy into the structure).
+void check_section_damping(const Mat6& Dv, const std::string& where, const std::string& key);
+
 }  // namespace colibri

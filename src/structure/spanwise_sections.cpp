@@ -7,8 +7,9 @@
 namespace colibri {
 
 namespace {
-// Layout of the scalar columns: 36 stiffness, mass, cg_lag, cg_flap, 9 inertia, twist.
-constexpr int kColumns = 36 + 3 + 9 + 1;
+// Layout of the scalar columns: 36 stiffness, mass, cg_lag, cg_flap, 9 inertia, twist,
+// 36 damping.
+constexpr int kColumns = 36 + 3 + 9 + 1 + 36;
 
 void pack(const SectionSpec& s, double* v) {
   for (int i = 0; i < 36; ++i) v[i] = s.stiffness(i / 6, i % 6);
@@ -17,6 +18,7 @@ void pack(const SectionSpec& s, double* v) {
   v[38] = s.cg_flap;
   for (int i = 0; i < 9; ++i) v[39 + i] = s.inertia(i / 3, i % 3);
   v[48] = s.twist;
+  for (int i = 0; i < 36; ++i) v[49 + i] = s.damping(i / 6, i % 6);
 }
 
 SectionSpec unpack(const double* v, double r) {
@@ -28,6 +30,7 @@ SectionSpec unpack(const double* v, double r) {
   s.cg_flap = v[38];
   for (int i = 0; i < 9; ++i) s.inertia(i / 3, i % 3) = v[39 + i];
   s.twist = v[48];
+  for (int i = 0; i < 36; ++i) s.damping(i / 6, i % 6) = v[49 + i];
   return s;
 }
 }  // namespace

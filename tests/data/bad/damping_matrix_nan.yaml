@@ -1,0 +1,25 @@
+# Bad case: a 6x6 section damping with a NaN entry.
+# expect-line: 24
+# expect-key: rotor.blade.sections[0].damping_matrix[4][4]
+analysis: eigen
+omega: 10.0
+rotor:
+  blade:
+    length: 10.0
+    elements: 8
+    sections:
+      - EA: 1.0e9
+        GA_lag: 3.0e8
+        GA_flap: 3.0e8
+        GJ: 2.0e5
+        EI_flap: 1.0e5
+        EI_lag: 2.0e6
+        mass: 10.0
+        inertia_polar: 0.2
+        damping_matrix:
+          - [0, 0, 0, 0, 0, 0]
+          - [0, 0, 0, 0, 0, 0]
+          - [0, 0, 0, 0, 0, 0]
+          - [0, 0, 0, 20.0, 0, 0]
+          - [0, 0, 0, 0, .nan, 0]  # <- error
+          - [0, 0, 0, 0, 0, 4000.0]
