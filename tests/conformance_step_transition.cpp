@@ -10,7 +10,9 @@
 //   the trapezoidal rule on the linearized first-order system), its eigenvalues contain the
 //   Cayley transform (1 + s h/2)/(1 - s h/2) of every root s of the eigen analysis (the six
 //   lowest, measured within 8e-11); applied to a few columns without forming it, it gives
-//   the same products.
+//   the same products;
+// - the same two checks with the beam's structural damping (a stiffness-proportional
+//   viscous section law): the transition sees the damping as the eigen analysis does.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -288,4 +290,75 @@ TEST(StepTransition, MatchesCentralDifferencesWithInflowStates) {
   std::printf("hover with Pitt-Peters inflow, rho_inf 0.8: transition against central "
               "differences %.3e\n", error);
   EXPECT_LT(error, 5e-6);
+}
+
+// With structural damping (the beam's viscous section loads, issue 18 item 5): what Floquet
+// multiplies over a period sees the damping as the eigen analysis does.
+// - The transition of a step in the large free vibration above, with zeta = 5 % at the
+//   first flap frequency, against central differences of the step (the q-dependence of the
+//   viscous loads enters here through K at the end of the step);
+// - about the equilibrium at rho_inf = 1, the transition's eigenvalues contain the Cayley
+//   transform of the damped roots of the eigen analysis.
+TEST(StepTransition, MatchesCentralDifferencesWithStructuralDamping) {
+  const double omega = 6.0;
+  test::UniformBeam beam = test::wright_beam(3);
+  beam.EA = beam.GA = 1e9;
+  CaseSpec spec = test::uniform_case(beam);
+  spec.rotor.blade.damping_ratio = 0.05;
+  spec.rotor.blade.damping_frequency = 3.5;
+  test::Solved s = test::solve(spec, omega, 0);
+  ASSERT_TRUE(s.status.converged);
+  const Model& model = s.rotor->model;
+  const FunctionSchedule data = test::constant_speed(*s.rotor, omega);
+  State state = s.state;
+  for (size_t i = 0; i < state.nodes.size(); ++i) {
+    const double xi = state.nodes[i].x.x() / 31.623;
+    state.nodes[i].v = Vec3(0.0, 3.0 * xi * xi, 10.0 * xi * xi);
+    state.nodes[i].w = Vec3(0.2 * xi, -0.6 * xi, 0.2 * xi);
+  }
+  GeneralizedAlphaOptions opt;
+  opt.rho_inf = 0.8;
+  opt.tolerance = 1e-13;
+  opt.max_iterations = 60;
+  const double error = marched_transition_error(model, data, state, opt, 0.01, 1e-6);
+  std::printf("structural damping: transition against central differences %.3e\n", error);
+  EXPECT_LT(error, 1e-6);
+}
+
+TEST(StepTransition, EigenvaluesWithStructuralDampingAreCayleyOfTheDampedRoots) {
+  const double omega = 6.0;
+  CaseSpec spec = test::uniform_case(test::wright_beam(4));
+  spec.rotor.blade.damping_ratio = 0.02;
+  spec.rotor.blade.damping_frequency = 7.0;
+  test::Solved s = test::solve(spec, omega, 6);
+  ASSERT_TRUE(s.status.converged);
+  ASSERT_GE(s.modes.size(), 6u);
+  const Model& model = s.rotor->model;
+  const FunctionSchedule data = test::constant_speed(*s.rotor, omega);
+  GeneralizedAlphaOptions opt;
+  opt.rho_inf = 1.0;
+  opt.tolerance = 1e-14;
+  GeneralizedAlpha integrator(model, opt);
+  State state = s.state;
+  ASSERT_TRUE(integrator.initialize(state, data));
+  const double h = 2.0 * M_PI / s.modes[0].frequency / 40.0;
+  ASSERT_TRUE(integrator.step(state, h, data).converged);
+  Eigen::MatrixXd Phi;
+  ASSERT_TRUE(integrator.last_step_transition(state, Phi));
+  const Eigen::Index m = Phi.rows() / 4;
+  Eigen::VectorXd units(4 * m);
+  units << Eigen::VectorXd::Ones(m), Eigen::VectorXd::Constant(m, h),
+      Eigen::VectorXd::Constant(2 * m, h * h);
+  const Eigen::MatrixXd scaled = units.asDiagonal() * Phi * units.cwiseInverse().asDiagonal();
+  const Eigen::VectorXcd mu = Eigen::EigenSolver<Eigen::MatrixXd>(scaled, false).eigenvalues();
+  for (const Mode& mode : s.modes) {
+    EXPECT_GT(mode.damping_ratio, 1e-3) << mode.label;  // damped, not neutral
+    const std::complex<double> root(mode.real, mode.imag);
+    const std::complex<double> cayley = (1.0 + 0.5 * h * root) / (1.0 - 0.5 * h * root);
+    double nearest = 1e300;
+    for (Eigen::Index i = 0; i < mu.size(); ++i) nearest = std::min(nearest, std::abs(mu[i] - cayley));
+    std::printf("%-8s s = %.6f %+.6fi (zeta %.4f): |mu - cayley| = %.3e\n", mode.label.c_str(),
+                mode.real, mode.imag, mode.damping_ratio, nearest);
+    EXPECT_LT(nearest, 1e-9);
+  }
 }
