@@ -356,7 +356,8 @@ TEST(StepTransition, EigenvaluesWithStructuralDampingAreCayleyOfTheDampedRoots) 
     const std::complex<double> root(mode.real, mode.imag);
     const std::complex<double> cayley = (1.0 + 0.5 * h * root) / (1.0 - 0.5 * h * root);
     double nearest = 1e300;
-    for (Eigen::Index i = 0; i < mu.size(); ++i) nearest = std::min(nearest, std::abs(mu[i] - cayley));
+    for (Eigen::Index i = 0; i < mu.size(); ++i)
+      nearest = std::min(nearest, std::abs(mu[i] - cayley));
     std::printf("%-8s s = %.6f %+.6fi (zeta %.4f): |mu - cayley| = %.3e\n", mode.label.c_str(),
                 mode.real, mode.imag, mode.damping_ratio, nearest);
     EXPECT_LT(nearest, 1e-9);

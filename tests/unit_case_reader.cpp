@@ -207,7 +207,7 @@ TEST(CaseReader, StructuralDampingAndSectionDampingMatrix) {
       "    sections:\n      - {EA: 1.0e9, GA_lag: 3.0e8, GA_flap: 3.0e8, GJ: 2.0e5,\n"
       "         EI_flap: 1.0e5, EI_lag: 2.0e6, mass: 10.0, inertia_polar: 0.2,\n"
       "         damping_matrix: [[1, 0, 0, 0, 0, 0], [0, 2, 0, 0, 0, 0], [0, 0, 3, 0, 0, 0],\n"
-      "                          [0, 0, 0, 4, 0.5, 0], [0, 0, 0, 0.5, 5, 0], [0, 0, 0, 0, 0, 0]]}\n";
+      "           [0, 0, 0, 4, 0.5, 0], [0, 0, 0, 0.5, 5, 0], [0, 0, 0, 0, 0, 0]]}\n";
   const CaseSpec c = read_case(write_file("damped.yaml", text));
   EXPECT_EQ(c.rotor.blade.damping_ratio, 0.02);
   EXPECT_EQ(c.rotor.blade.damping_frequency, 25.0);

@@ -14,8 +14,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <complex>
+#include <cstdio>
 #include <vector>
 
 #include "analysis/run_case.hpp"
@@ -101,8 +101,8 @@ TEST(StructuralDamping, FlapCurvatureDampingMatrixDampsTheFlapModesOnly) {
     if (m.label == "flap") {
       ++flaps;
       const double expected = c * m.frequency / (2.0 * EI);
-      std::printf("flap curvature damping: %.4f rad/s, zeta %.8e, c w / (2 EI) %.8e\n",
-                  m.frequency, m.damping_ratio, expected);
+      std::printf("flap curvature damping: %.4f rad/s, zeta %.8e, c w / (2 EI) %.8e\n", m.frequency,
+                  m.damping_ratio, expected);
       EXPECT_NEAR(m.damping_ratio / expected, 1.0, 2e-4);
     } else {
       EXPECT_EQ(m.label, "lag");

@@ -13,8 +13,9 @@
 // (F, M) = R (D e + D_v e_dot), with the viscous (structural damping) part D_v on the
 // exact material rates of the discrete strains, e_dot = B(q) (v, w) (beam_interpolation.hpp;
 // objective: zero for any rigid velocity field, the hub frame's rotation included, since
-// velocities are relative to H and the strains are invariant under rigid motions). Each node balances the internal loads at the boundaries of its
-// node-centred volume: node 1 owns [-1, xi_a], node 2 [xi_a, xi_b], node 3 [xi_b, 1].
+// velocities are relative to H and the strains are invariant under rigid motions). Each
+// node balances the internal loads at the boundaries of its node-centred volume: node 1
+// owns [-1, xi_a], node 2 [xi_a, xi_b], node 3 [xi_b, 1].
 // Inertia is lumped on the same volumes as a rigid body per node (structure/rigid_inertia).
 #pragma once
 
@@ -35,8 +36,7 @@ class FiniteVolumeBeam final : public Element {
   // and then every result is bit for bit the undamped element's).
   FiniteVolumeBeam(std::string label, const std::array<int, 3>& nodes,
                    const std::array<Vec3, 3>& x0, const std::array<Mat3, 3>& R0,
-                   const std::array<Mat6, 2>& stiffness,
-                   const std::array<RigidInertia, 3>& inertia,
+                   const std::array<Mat6, 2>& stiffness, const std::array<RigidInertia, 3>& inertia,
                    const std::array<Mat6, 2>& damping = {Mat6::Zero(), Mat6::Zero()});
 
   const std::string& label() const override { return label_; }
