@@ -1,0 +1,79 @@
+// Forward flight of the 4-blade elastic hingeless rotor (issue 13): the periodic orbit of
+// cases/forward_flight_periodic.yaml (mu = 0.2, no trim, pitch-rate terms on) by Newton
+// shooting, against the other route to the same answer, a long time march of the same
+// rotor from its equilibrium frozen at azimuth 0 with the same step (T/120) and rho_inf.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+
+#include "analysis/analysis_registry.hpp"
+#include "analysis/sweep.hpp"
+#include "analysis/time_march.hpp"
+#include "io/case_reader.hpp"
+
+using namespace colibri;
+
+namespace {
+constexpr double kDeg = M_PI / 180.0;
+}
+
+// Over the last of `revolutions` the march's tip elevation of blade 1 equals the orbit's
+// within 1e-6 of the flap amplitude: the orbit's multipliers are at most 0.8 in magnitude,
+// so the march's transient (about 0.1 of the amplitude at the start) is below 1e-7 of it
+// after 60 revolutions. The header numbers of the case are asserted to their printed
+// digits.
+TEST(ForwardFlight, ElasticRotorOrbitEqualsALongMarch) {
+  const CaseSpec periodic = read_case("cases/forward_flight_periodic.yaml");
+  const Results r = run_sweep(periodic, case_analysis(periodic), nullptr);
+  ASSERT_EQ(r.points.size(), 1u);
+  const OrbitRecord& o = r.points[0].orbit;
+  ASSERT_TRUE(o.present);
+  EXPECT_LE(o.residual, 1e-9);
+  EXPECT_NEAR(o.advance_ratio, 0.2, 1e-3);
+  EXPECT_NEAR(o.thrust, 44.2e3, 0.05e3);
+  EXPECT_NEAR(o.flap0 / kDeg, 9.97, 0.005);
+  EXPECT_NEAR(o.flap1c / kDeg, -2.90, 0.005);
+  EXPECT_NEAR(o.flap1s / kDeg, -2.54, 0.005);
+  EXPECT_LE(o.iterations, 8);
+
+  const int N = o.steps_per_revolution, revolutions = 60;
+  CaseSpec march = periodic;
+  march.analysis = "march";
+  march.speed.profile = "constant";
+  march.speed.omega = periodic.omega;
+  march.march.dt = 2.0 * M_PI / periodic.omega / N;
+  march.march.t_end = revolutions * N * march.march.dt;
+  march.march.rho_inf = periodic.periodic.rho_inf;
+  march.march.tolerance = 1e-11;
+  march.march.start = "equilibrium";
+  std::vector<double> elevation;
+  int tip = -1;
+  const MarchSummary m = run_march(
+      march,
+      [&](const std::vector<std::vector<int>>& blades, const std::vector<std::string>&) {
+        tip = blades[0].back();
+      },
+      [&](const TimeRecord& rec, int, int) {
+        const Eigen::Vector3d x = rec.positions.row(tip).transpose();
+        elevation.push_back(std::atan2(x.z(), std::hypot(x.x(), x.y())));
+      });
+  ASSERT_TRUE(m.completed) << m.message;
+  ASSERT_EQ(static_cast<int>(elevation.size()), revolutions * N + 1);
+  // Amplitude: half the peak-to-peak tip elevation over the orbit.
+  const double amplitude = 0.5 * (o.flap.col(0).maxCoeff() - o.flap.col(0).minCoeff());
+  for (int rev : {20, 40, revolutions}) {
+    double error = 0.0;
+    for (int k = 0; k <= N; ++k)
+      error = std::max(error, std::abs(elevation[static_cast<size_t>((rev - 1) * N + k)] -
+                                       o.flap(k, 0)));
+    std::printf("elastic rotor, mu = 0.2: orbit in %d shooting iterations, %d revolutions "
+                "(%d with transitions); march over revolution %d: %.3e of the flap "
+                "amplitude %.5f rad\n",
+                o.iterations, o.revolutions, o.transition_revolutions, rev, error / amplitude,
+                amplitude);
+    if (rev == revolutions) {
+      EXPECT_LE(error, 1e-6 * amplitude);
+    }
+  }
+}
