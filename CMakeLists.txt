@@ -9,6 +9,7 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 option(COLIBRI_SANITIZE "Build with AddressSanitizer and UBSan" OFF)
+option(COLIBRI_FUZZ "Build the libFuzzer targets in fuzz/ (clang; ASan and UBSan)" OFF)
 option(COLIBRI_WERROR "Treat warnings as errors" ON)
 
 find_program(CCACHE_PROGRAM ccache)
@@ -40,6 +41,15 @@ if(COLIBRI_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
 endif()
+if(COLIBRI_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "COLIBRI_FUZZ needs clang (libFuzzer): CC=clang CXX=clang++ cmake ...")
+  endif()
+  # Coverage for libFuzzer in every object; the fuzzer's main is linked into fuzz/ only.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 file(GLOB_RECURSE COLIBRI_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/src/*.cpp)
 list(FILTER COLIBRI_SOURCES EXCLUDE REGEX "/src/app/")
@@ -64,6 +74,10 @@ option(COLIBRI_TESTS "Build the tests" ON)
 if(COLIBRI_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(COLIBRI_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 option(COLIBRI_BENCH "Build the benchmarks" ON)
