@@ -1,7 +1,8 @@
 // Unit tests of the airfoil tables (aero/c81, aero/airfoil_table):
 // - C81 reading and writing: exact round trips (the bundled table byte for byte, a small
 //   table, full-precision and >99-angle tables through the wide variant); free format;
-//   every malformed file in tests/data/c81 rejected with its file and line;
+//   every malformed file in tests/data/c81 and tests/data/bad/c81 (the fuzzer's findings)
+//   rejected with its file and line;
 // - interpolation: table nodes reproduced, derivatives equal to central finite
 //   differences, angle wrap-around, C1 across +-180 deg, linear and clamped (and counted)
 //   in Mach, no allocation, safe to share between threads;
@@ -261,7 +262,30 @@ INSTANTIATE_TEST_SUITE_P(
                 "column 3: the drag (CD) block ends at 175 deg; expected 180"},
         BadFile{"bad_not_periodic.c81", 15,
                 "column 17: the value of the drag (CD) block at 180 deg, Mach 0.5 (0.031) differs "
-                "from the one at -180 deg (0.03)"}));
+                "from the one at -180 deg (0.03)"},
+        // found by fuzzing (tests/data/bad/c81, scripts/fuzz.sh): a seventh count was stored
+        // past the end of the six
+        BadFile{"../bad/c81/header_seven_counts.c81", 1,
+                "column 31: expected the six counts ML NL MD ND MM NM"}));
+
+// Every input the fuzzer found a problem with (scripts/fuzz.sh) is kept in tests/data/bad/c81
+// and must be an InputError naming the file and a line; the list above checks the messages.
+TEST(C81, EveryFuzzFindingIsAnInputErrorAtALine) {
+  std::vector<fs::path> files;
+  for (const fs::directory_entry& e :
+       fs::directory_iterator(kSource / "tests" / "data" / "bad" / "c81"))
+    if (e.path().extension() == ".c81") files.push_back(e.path());
+  ASSERT_FALSE(files.empty());
+  for (const fs::path& file : files) {
+    SCOPED_TRACE(file.filename().string());
+    try {
+      read_c81(file.string());
+      ADD_FAILURE() << "accepted";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.where().rfind(file.string() + ":", 0), 0u) << e.what();
+    }
+  }
+}
 
 TEST(C81, MissingFileIsAnInputError) {
   const std::string path = (kData / "no_such_file.c81").string();

@@ -373,7 +373,7 @@ std::array<int, 6> read_counts(const std::string& text, const std::string& where
       while (i < text.size() && !is_blank(text[i])) ++i;
       ok =
           k < 6 && to_int(std::string_view(text).substr(b, i - b), &counts[static_cast<size_t>(k)]);
-      columns[static_cast<size_t>(k)] = static_cast<int>(b) + 1;
+      if (ok) columns[static_cast<size_t>(k)] = static_cast<int>(b) + 1;  // not past the 6th
       ++k;
     }
     if (!ok || k != 6)
