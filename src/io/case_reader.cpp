@@ -16,6 +16,7 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <system_error>
 #include <vector>
 
 #include "analysis/analysis_registry.hpp"
@@ -377,7 +378,8 @@ class MapReader {
 std::string read_text(const std::string& file, const std::string& where, const std::string& key,
                       const std::string& what) {
   std::ifstream in(file, std::ios::binary);
-  if (!std::filesystem::is_regular_file(file) || !in) {
+  std::error_code status;  // e.g. a name too long for the file system: cannot open it either
+  if (!std::filesystem::is_regular_file(file, status) || !in) {
     throw InputError(where, key, "cannot open the " + what + " '" + file + "'");
   }
   std::ostringstream text;
@@ -1202,7 +1204,8 @@ AeroSpec read_aero(const Value& value, const std::filesystem::path& case_directo
     const Value& foil = sm.get("airfoil", "the path of a C81 airfoil table");
     const std::filesystem::path name = foil.text();
     const std::filesystem::path file = name.is_absolute() ? name : case_directory / name;
-    if (!std::filesystem::is_regular_file(file))
+    std::error_code status;  // e.g. a name too long for the file system: not found either
+    if (!std::filesystem::is_regular_file(file, status))
       foil.fail("airfoil table not found: " + file.string() +
                 " (paths are relative to the case file's directory); expected a C81 file, "
                 "for example the project's airfoils/naca0012.c81");
