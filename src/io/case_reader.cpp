@@ -6,6 +6,7 @@
 // in the specs' SourceLines.
 #include "io/case_reader.hpp"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -387,10 +388,51 @@ std::string read_text(const std::string& file, const std::string& where, const s
   return text.str();
 }
 
+// Counts the parser's events and stops it at `limit`. yaml-cpp 0.7 never ends on some inputs
+// (a ',' where a document starts emits null nodes forever; found by fuzzing, fuzz/); a
+// well-formed document has at most about 2 events per character ("{,,}", "[:,:]").
+class EventLimit : public YAML::EventHandler {
+ public:
+  explicit EventLimit(std::size_t limit) : limit_(limit) {}
+  void OnDocumentStart(const YAML::Mark& m) override { count(m); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& m, YAML::anchor_t) override { count(m); }
+  void OnAlias(const YAML::Mark& m, YAML::anchor_t) override { count(m); }
+  void OnScalar(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    count(m);
+  }
+  void OnSequenceStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    count(m);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& m, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    count(m);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void count(const YAML::Mark& m) {
+    if (++events_ > limit_)
+      throw YAML::ParserException(m, "the parser does not end here (more than " +
+                                         std::to_string(limit_) +
+                                         " nodes); expected a ',' only inside [ ] or { }");
+  }
+  std::size_t limit_;
+  std::size_t events_ = 0;
+};
+
 // The single YAML document of a file (a null node when the file is empty).
 YAML::Node parse(const std::string& file, const std::string& text) {
   std::vector<YAML::Node> documents;
   try {
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    EventLimit limit(8 * (text.size() + 8));
+    while (parser.HandleNextDocument(limit)) {
+    }
     documents = YAML::LoadAll(text);
   } catch (const YAML::Exception& e) {
     throw InputError(location(file, std::max(e.mark.line, 0) + 1), "",
