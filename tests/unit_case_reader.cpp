@@ -389,6 +389,10 @@ TEST(CaseReader, MessagesStateTheValueFoundAndTheAcceptedValues) {
   contains("duplicate_key.yaml", {"duplicate key (first given on line 17)"});
   contains("zero_polar_inertia.yaml", {"> 0 [kg m]"});
   contains("syntax_error.yaml", {"YAML syntax error"});
+  // Found by fuzzing (scripts/fuzz.sh): errors that escaped the reader or a parse without end.
+  contains("blade_file_name_too_long.yaml", {"cannot open the blade file"});
+  contains("aero_airfoil_name_too_long.yaml", {"airfoil table not found"});
+  contains("yaml_parser_loop.yaml", {"YAML syntax error: the parser does not end here"});
 }
 
 TEST(CaseReader, MissingFileNamesTheFile) {
