@@ -15,6 +15,7 @@ targets=(case_reader c81_reader)
 [ $# -gt 1 ] && targets=("${@:2}")
 runs=${FUZZ_RUNS:--1}
 build=build-fuzz
+command -v clang++ > /dev/null || { echo "fuzz.sh needs clang: apt-get install clang"; exit 1; }
 CC=clang CXX=clang++ cmake -S . -B $build -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCOLIBRI_FUZZ=ON \
   -DCOLIBRI_TESTS=OFF -DCOLIBRI_BENCH=OFF -DCOLIBRI_WERROR=OFF \
   > $build-configure.log 2>&1 || { cat $build-configure.log; exit 1; }
