@@ -128,6 +128,20 @@ int main() {
                 settle_e.seconds, settle_e.converged ? "settled" : "NOT settled",
                 settle_e.seconds / shoot_e.seconds);
   }
+  std::printf("\n5. 4-blade elastic hingeless rotor in forward flight, mu = 0.2, no trim "
+              "(cases/forward_flight_periodic.yaml, 10 elements per blade, 481 dofs), 120 steps "
+              "per revolution, to a periodicity residual of 1e-9:\n");
+  {
+    const CaseSpec e = read_case("cases/forward_flight_periodic.yaml");
+    const auto elastic = build_rotor_model(e);
+    const Orbit shoot_e = orbit(e, *elastic, elastic->case_point, 120, true, 20);
+    const Orbit settle_e = orbit(e, *elastic, elastic->case_point, 120, false, 3000);
+    std::printf("   shooting: %d revolutions (%d with transitions), %.2f s; march to settlement: "
+                "%d revolutions, %.2f s (%s); %.1fx\n",
+                shoot_e.record.revolutions, shoot_e.record.transition_revolutions,
+                shoot_e.seconds, settle_e.record.revolutions, settle_e.seconds,
+                settle_e.converged ? "settled" : "NOT settled", settle_e.seconds / shoot_e.seconds);
+  }
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   std::printf("\npeak RSS %.1f MB\n", usage.ru_maxrss / 1024.0);

@@ -25,7 +25,8 @@ struct StripFixture {
   const StripAerodynamics* strip = nullptr;
   const Element* momentum = nullptr;  // the inflow states' own element
 
-  StripFixture(InflowModel inflow, bool tip_loss, bool pitch_rate = false) {
+  StripFixture(InflowModel inflow, bool tip_loss, bool pitch_rate = false,
+               RotorAeroEnvironment::Gradients gradients = RotorAeroEnvironment::Gradients::given) {
     env->density = 1.2;
     env->speed_of_sound = 100.0;  // Mach 0.3..0.6: inside one Mach interval of the table
     env->blades = 4;
@@ -33,6 +34,7 @@ struct StripFixture {
     env->inflow = inflow;
     env->tip_loss = tip_loss;
     env->pitch_rate = pitch_rate;
+    env->gradients = gradients;
     env->kx = 1.1;
     env->ky = -0.3;
     const double h = 0.8;  // half element length
@@ -161,6 +163,50 @@ INSTANTIATE_TEST_SUITE_P(
                       std::make_tuple(InflowModel::uniform, false, true),
                       std::make_tuple(InflowModel::blade_element_momentum, true, true),
                       std::make_tuple(InflowModel::pitt_peters, false, true)));
+
+// Linear inflow with its gradients from the wake skew (Drees, Pitt-Peters): they depend on
+// v_0, so the inflow column gains v_0 d(kx, ky)/dv_0 (x, y)/R.
+TEST(StripAerodynamics, SkewGradientJacobiansMatchFiniteDifferences) {
+  for (auto g : {RotorAeroEnvironment::Gradients::drees, RotorAeroEnvironment::Gradients::pitt_peters}) {
+    const StripFixture f(InflowModel::linear, false, false, g);
+    for (unsigned seed : {1u, 2u}) {
+      const State s = f.random_state(seed);
+      check_jacobians(*f.strip, s, 2e-6);
+    }
+  }
+}
+
+// The gradients against their formulas at a flight condition where the wake skew is known:
+// V_par = 30 m/s, V_c + v_0 = 10 m/s (tan chi = 3), Omega R = 9 x 5.5 m/s (mu = 0.606).
+TEST(StripAerodynamics, SkewGradientsFollowDreesAndPittPeters) {
+  RotorAeroEnvironment env;
+  env.tip_radius = 5.5;
+  HubFrameMotion frame;
+  frame.omega = Vec3(0.0, 0.0, 9.0);
+  frame.air_velocity = Vec3(30.0, 0.0, -4.0);  // V_c = 4 m/s of climb
+  const double v0 = 6.0, chi = std::atan2(30.0, 10.0), mu = 30.0 / (9.0 * 5.5);
+  env.gradients = RotorAeroEnvironment::Gradients::pitt_peters;
+  InflowGradients g = linear_inflow_gradients(env, frame, v0);
+  EXPECT_NEAR(g.kx, 15.0 * M_PI / 32.0 * std::tan(0.5 * chi), 1e-8);
+  EXPECT_EQ(g.ky, 0.0);
+  env.gradients = RotorAeroEnvironment::Gradients::drees;
+  g = linear_inflow_gradients(env, frame, v0);
+  EXPECT_NEAR(g.kx, 4.0 / 3.0 * (1.0 - std::cos(chi) - 1.8 * mu * mu) / std::sin(chi), 1e-8);
+  EXPECT_NEAR(g.ky, -2.0 * mu, 1e-12);
+  // Derivatives in v_0 by central differences.
+  for (auto m : {RotorAeroEnvironment::Gradients::drees, RotorAeroEnvironment::Gradients::pitt_peters}) {
+    env.gradients = m;
+    const double e = 1e-5;
+    const InflowGradients a = linear_inflow_gradients(env, frame, v0 + e),
+                          b = linear_inflow_gradients(env, frame, v0 - e),
+                          c = linear_inflow_gradients(env, frame, v0);
+    EXPECT_NEAR(c.dkx, (a.kx - b.kx) / (2 * e), 1e-7);
+    EXPECT_NEAR(c.dky, (a.ky - b.ky) / (2 * e), 1e-7);
+  }
+  // Axial flight: no skew, no gradients.
+  frame.air_velocity = Vec3(0.0, 0.0, -4.0);
+  EXPECT_EQ(linear_inflow_gradients(env, frame, v0).kx, 0.0);
+}
 
 // The pitch-rate terms against quasi-steady thin-airfoil theory (Theodorsen with C(k) = 1,
 // the a.c. at the quarter chord, the acceleration terms left out): a section pitching at

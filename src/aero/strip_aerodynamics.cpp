@@ -178,6 +178,49 @@ StripAerodynamics::StripAerodynamics(std::string label, const std::array<int, 3>
       env_(std::move(environment)),
       inflow_states_(std::move(inflow_states)) {}
 
+InflowGradients linear_inflow_gradients(const RotorAeroEnvironment& env, const HubFrameMotion& frame,
+                                        double v0) {
+  InflowGradients g;
+  if (env.gradients == RotorAeroEnvironment::Gradients::given) {
+    g.kx = env.kx;
+    g.ky = env.ky;
+    return g;
+  }
+  const Vec3& n = env.shaft_axis;
+  const Vec3& A = frame.air_velocity;
+  const double V_c = -A.dot(n);
+  const double V_par = (A - A.dot(n) * n).norm();
+  if (!(V_par > 1e-9)) return g;  // axial flight: no skew, no gradient
+  // The wake skew chi from the shaft axis: sin chi = V_par / U_T, cos chi = flow / U_T
+  // (the floor as in MomentumInflow keeps them smooth at rest).
+  constexpr double floor = 1e-3;
+  const double flow = V_c + v0;
+  const double U_T = std::sqrt(V_par * V_par + flow * flow + floor * floor);
+  const double dU = flow / U_T;
+  if (env.gradients == RotorAeroEnvironment::Gradients::pitt_peters) {
+    // tan(chi/2) = sin chi / (1 + cos chi) = V_par / (U_T + flow), at most 1 (chi <= 90 deg).
+    const double den = U_T + flow;
+    double X = 1.0, dX = 0.0;
+    if (den > V_par) {
+      X = V_par / den;
+      dX = -V_par * (dU + 1.0) / (den * den);
+    }
+    constexpr double k = 15.0 * M_PI / 32.0;
+    g.kx = k * X;
+    g.dkx = k * dX;
+    return g;
+  }
+  const double OmegaR = std::abs(frame.omega.dot(n)) * env.tip_radius;
+  const double mu = OmegaR > 0.0 ? V_par / OmegaR : 0.0;
+  const double c = flow / U_T, sn = V_par / U_T;
+  const double dc = (1.0 - c * dU) / U_T, ds = -sn * dU / U_T;
+  const double num = 1.0 - c - 1.8 * mu * mu;
+  g.kx = 4.0 / 3.0 * num / sn;
+  g.dkx = 4.0 / 3.0 * (-dc * sn - num * ds) / (sn * sn);
+  g.ky = -2.0 * mu;
+  return g;
+}
+
 namespace {
 
 // The induced velocity of the inflow states as an affine field over the disc, and the
@@ -194,6 +237,7 @@ struct InflowField {
   std::array<double, 3> q = {0, 0, 0}, a = {0, 0, 0}, c = {0, 0, 0};
   std::array<Vec3, 3> b = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
   std::array<Vec3, 3> d = {Vec3::Zero(), Vec3::Zero(), Vec3::Zero()};
+  Vec3 db0 = Vec3::Zero();  // d b_0 / d q_0: linear gradients from the wake skew
 };
 
 InflowField inflow_field(const RotorAeroEnvironment& env, const State& state,
@@ -214,8 +258,10 @@ InflowField inflow_field(const RotorAeroEnvironment& env, const State& state,
       ex = A.normalized();
       ey = nz.cross(ex);
     }
+    const InflowGradients g = linear_inflow_gradients(env, state.frame, f.q[0]);
     f.a[0] = f.c[0] = 1.0;
-    f.b[0] = (env.kx * ex + env.ky * ey) / env.tip_radius;
+    f.b[0] = (g.kx * ex + g.ky * ey) / env.tip_radius;
+    f.db0 = (g.dkx * ex + g.dky * ey) / env.tip_radius;
   } else if (env.inflow == InflowModel::pitt_peters) {
     // The cyclic states are a tilt fixed in H (PittPetersInflow turns them to F).
     const Vec3 ex = Vec3::UnitX(), ey = nz.cross(ex);
@@ -285,6 +331,7 @@ void StripAerodynamics::add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
   for (const AeroStation& st : stations_) {
     double dg_dv = 1.0;
     std::array<double, 3> phi = {0, 0, 0}, w = {0, 0, 0};
+    std::array<double, 3> dvi = {0, 0, 0};  // d v_i / d q_k: phi_k, and the gradients' share
     Row18 dvi_q = Row18::Zero();  // d v_i / d q through the station's position
     Mat3x18 d_p = Mat3x18::Zero();
     if (env.inflow == InflowModel::blade_element_momentum) {
@@ -300,7 +347,9 @@ void StripAerodynamics::add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
           w[s] = f.c[s] + f.d[s].dot(k.p);
           v_i += f.q[s] * phi[s];
           grad += f.q[s] * f.b[s];
+          dvi[s] = phi[s];
         }
+        dvi[0] += f.q[0] * f.db0.dot(k.p);
         if (lin) {
           d_p = k.d_p;
           dvi_q.noalias() = grad.transpose() * k.d_p;
@@ -352,14 +401,14 @@ void StripAerodynamics::add(const State& state, Eigen::Ref<Eigen::VectorXd> r,
     for (int s = 0; s < m; ++s) {
       const size_t ss = static_cast<size_t>(s);
       // Columns of the inflow states: v_i = sum q_k phi_k.
-      J->block<6, 1>(6 * j, 18 + s) -= (lf * c.scalar_value() * phi[ss]) * Bs;
+      J->block<6, 1>(6 * j, 18 + s) -= (lf * c.scalar_value() * dvi[ss]) * Bs;
       // Rows: -(n . F) w_s(p).
       Row18 row_q = w[ss] * dT_q;
       row_q.noalias() += thrust * (f.d[ss].transpose() * d_p);
       J->block<1, 18>(18 + s, 0) -= (lf * c.stiffness) * row_q + (lf * c.damping * w[ss]) * dT_v;
       for (int k = 0; k < m; ++k)
         (*J)(18 + s, 18 + k) -=
-            lf * c.scalar_value() * w[ss] * dT_vi * phi[static_cast<size_t>(k)];
+            lf * c.scalar_value() * w[ss] * dT_vi * dvi[static_cast<size_t>(k)];
     }
   }
 }

@@ -55,13 +55,26 @@ struct RotorAeroEnvironment {
   // damping moment (beams only).
   bool pitch_rate = false;
   // Linear inflow v_i = v_0 (1 + kx x/R + ky y/R), x downstream, y to the advancing side
-  // in the disc plane (Glauert: kx = 1.2, ky = 0).
+  // in the disc plane: kx, ky as given (Glauert: kx = 1.2, ky = 0), or from the wake skew
+  // angle chi at the current v_0 (tan chi = mu / lambda): Drees, kx = (4/3)(1 - cos chi
+  // - 1.8 mu^2)/sin chi, ky = -2 mu; Pitt-Peters' static gain, kx = (15 pi/32) tan(chi/2),
+  // ky = 0 (Leishman, Principles of Helicopter Aerodynamics, 3.6).
+  enum class Gradients { given, drees, pitt_peters };
+  Gradients gradients = Gradients::given;
   double kx = 1.2;
   double ky = 0.0;
   // Station solves of blade-element momentum that ran out of iterations (reported at the
   // end of a run; the loads of the last iterate are used).
   mutable std::atomic<long> bemt_unconverged{0};
 };
+
+// The linear inflow's gradients at the inflow v_0 [m/s], with their derivatives in v_0
+// [s/m]: as given, or Drees' or Pitt-Peters' from the wake skew (RotorAeroEnvironment).
+struct InflowGradients {
+  double kx = 0.0, ky = 0.0, dkx = 0.0, dky = 0.0;
+};
+InflowGradients linear_inflow_gradients(const RotorAeroEnvironment& env, const HubFrameMotion& frame,
+                                        double v0);
 
 struct AeroStation {
   double xi = 0.0;         // element coordinate

@@ -1242,6 +1242,13 @@ AeroSpec read_aero(const Value& value, const std::filesystem::path& case_directo
           .fail("found linear_inflow with inflow: " + a.inflow +
                 "; expected it only with inflow: linear");
     const MapReader l(m.at("linear_inflow"), "aerodynamics.linear_inflow");
+    a.linear_gradients = l.choice("gradients");
+    if (a.linear_gradients != "given")
+      for (const char* key : {"kx", "ky"})
+        if (l.has(key))
+          l.at(key).fail("found " + std::string(key) + " with gradients: " + a.linear_gradients +
+                         " (which computes it from the wake skew); expected " + key +
+                         " only with gradients: given");
     a.kx = l.number("kx");
     a.ky = l.number("ky");
     a.source.add("linear_inflow", l.lines());

@@ -891,9 +891,19 @@ std::vector<Section> build_schema() {
                  "of the freestream down through the disc"),
   }});
   s.push_back({"aerodynamics.linear_inflow", {
-      number_key("kx", "", closed(-10.0, 10.0)).defaults(1.2).example_value("1.2").means(
+      choice_key("gradients", {"given", "drees", "pitt_peters"})
+          .defaults("given")
+          .means("where `kx`, `ky` come from: `given` the keys below; `drees` Drees' "
+                 "`kx = (4/3)(1 - cos chi - 1.8 mu^2)/sin chi`, `ky = -2 mu`, and `pitt_peters` "
+                 "the static gain `kx = (15 pi/32) tan(chi/2)`, `ky = 0`, both from the wake "
+                 "skew angle `chi` (`tan chi = mu / lambda`, `lambda` the total inflow ratio "
+                 "through the disc) at the model's current `v_0`, so that they follow the "
+                 "flight condition and the solution (zero in axial flight)"),
+      number_key("kx", "", closed(-10.0, 10.0)).defaults(1.2).example_value("1.2").accepts(
+          "only with `gradients: given`").means(
           "longitudinal gradient, x downstream (Glauert's 1.2 by default)"),
-      number_key("ky", "", closed(-10.0, 10.0)).defaults(0.0).example_value("0.0").means(
+      number_key("ky", "", closed(-10.0, 10.0)).defaults(0.0).example_value("0.0").accepts(
+          "only with `gradients: given`").means(
           "lateral gradient, y towards the advancing side"),
   }});
   s.push_back({"aerodynamics.sections[i]", {

@@ -37,6 +37,9 @@ class BladeAeroBuilder {
                                                : InflowModel::blade_element_momentum;
     env->tip_loss = a_.tip_loss;
     env->pitch_rate = a_.pitch_rate;
+    env->gradients = a_.linear_gradients == "drees"         ? RotorAeroEnvironment::Gradients::drees
+                     : a_.linear_gradients == "pitt_peters" ? RotorAeroEnvironment::Gradients::pitt_peters
+                                                            : RotorAeroEnvironment::Gradients::given;
     env->kx = a_.kx;
     env->ky = a_.ky;
     rotor.aero = env;

@@ -186,6 +186,7 @@ struct AeroSpec {
   double forward_velocity = 0.0;    // [m/s]
   double shaft_tilt = 0.0;          // forward tilt of the shaft [rad]
   double kx = 1.2, ky = 0.0;        // linear inflow gradients
+  std::string linear_gradients = "given";  // given | drees | pitt_peters
   std::vector<AeroSectionSpec> sections;
   int line = 0;
   SourceLines source;  // where its keys are in the case file (spec/source_lines.hpp)
