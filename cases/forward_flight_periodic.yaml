@@ -10,7 +10,9 @@
 # moment balance and flaps strongly once per revolution.
 # What to expect: 6 shooting iterations, 7 revolutions (2 with the step transitions),
 # periodicity residual below 1e-9; mean thrust 44.2 kN, coning 9.97 deg, beta_1c -2.90 deg,
-# beta_1s -2.54 deg (blade 1). All multipliers of the orbit are below 0.82 in magnitude:
+# beta_1s -2.54 deg (blade 1); on the hub, in the fixed frame, a mean rearward force of
+# 2.88 kN (C_H 5.19e-4) and the torque 8.44 kN m, a 4/rev thrust of 265 N amplitude and no
+# other harmonic (identical blades). All multipliers of the orbit are below 0.82 in magnitude:
 # a march settles onto the same orbit (tests/verification_forward_flight.cpp). Without
 # `pitch_rate` the torsion has no damping and the orbit is unstable (multipliers 1.045).
 # Run:  colibri run cases/forward_flight_periodic.yaml

@@ -37,6 +37,23 @@ TEST(ForwardFlight, ElasticRotorOrbitEqualsALongMarch) {
   EXPECT_NEAR(o.flap1s / kDeg, -2.54, 0.005);
   EXPECT_LE(o.iterations, 8);
 
+  // Hub loads in the fixed frame. Over a period the rotor's momentum returns, so the mean
+  // load on the hub is the mean aerodynamic load: its thrust component equals the mean
+  // thrust of the strips (to the periodicity residual). Identical blades pass only
+  // multiples of 4/rev to the fixed frame: the 1/rev to 3/rev harmonics vanish.
+  ASSERT_EQ(o.hub_loads.rows(), o.steps_per_revolution + 1);
+  EXPECT_NEAR(o.hub_mean[2], o.thrust, 1e-6 * o.thrust);
+  EXPECT_LE(o.hub_other_harmonics, 1e-6 * o.thrust);
+  EXPECT_GT(o.hub_nrev[2], 1e-3 * o.thrust);  // the 4/rev thrust is there (0.6 %)
+  EXPECT_NEAR(o.ch, 5.19e-4, 0.005e-4);  // the case header's numbers
+  EXPECT_NEAR(o.hub_nrev[2], 265.0, 0.5);
+  // The mean shaft moment is the rotor torque: minus the mean power over Omega.
+  EXPECT_NEAR(-o.hub_mean[5] * periodic.omega, o.power, 1e-6 * o.power);
+  std::printf("hub: mean force %.6g %.6g %.6g N (strips' mean thrust %.6g N), 4/rev thrust "
+              "amplitude %.4g N, other harmonics at most %.2e N; CH %.4g CY %.4g\n",
+              o.hub_mean[0], o.hub_mean[1], o.hub_mean[2], o.thrust, o.hub_nrev[2],
+              o.hub_other_harmonics, o.ch, o.cy);
+
   const int N = o.steps_per_revolution, revolutions = 60;
   CaseSpec march = periodic;
   march.analysis = "march";

@@ -1,5 +1,7 @@
 #include "analysis/periodic_point.hpp"
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "analysis/equilibrium.hpp"
@@ -59,6 +61,47 @@ bool orbit_guess(const CaseSpec& spec, const RotorModel& rotor, const OperatingP
   return true;
 }
 
+namespace {
+
+// The load of the rotor on the hub in the non-rotating shaft frame F: minus the sum of the
+// loads the roots' supports exert on the blades, their moments taken about the hub centre
+// (the origin of H), turned from H to F by the azimuth.
+Vec6 hub_loads(const RotorModel& rotor, const State& s, RootLoads& root_loads) {
+  Vec3 force = Vec3::Zero(), moment = Vec3::Zero();
+  for (size_t b = 0; b < rotor.blades.size(); ++b) {
+    const Vec6 support = root_loads.in_hub_frame(s, b);
+    const Vec3& x = s.nodes[static_cast<size_t>(rotor.blades[b].root_node)].x;
+    force -= support.head<3>();
+    moment -= support.tail<3>() + x.cross(support.head<3>());
+  }
+  const Mat3 P = Eigen::AngleAxisd(s.frame.azimuth, Vec3::UnitZ()).toRotationMatrix();
+  Vec6 out;
+  out << P * force, P * moment;
+  return out;
+}
+
+// Means and harmonics of the hub loads over the N distinct azimuths of the orbit.
+void hub_harmonics(int blades, OrbitRecord& r) {
+  const Eigen::Index N = r.hub_loads.rows() - 1;
+  r.hub_mean = r.hub_loads.topRows(N).colwise().mean().transpose();
+  r.hub_other_harmonics = 0.0;
+  for (int h = 1; h <= blades && 2 * h < N; ++h) {
+    Vec6 c = Vec6::Zero(), s = Vec6::Zero();
+    for (Eigen::Index k = 0; k < N; ++k) {
+      const double psi = h * r.azimuth[k];
+      c += 2.0 / N * std::cos(psi) * r.hub_loads.row(k).transpose();
+      s += 2.0 / N * std::sin(psi) * r.hub_loads.row(k).transpose();
+    }
+    const Vec6 amplitude = (c.array().square() + s.array().square()).sqrt();
+    if (h == blades)
+      r.hub_nrev = amplitude;
+    else
+      r.hub_other_harmonics = std::max(r.hub_other_harmonics, amplitude.maxCoeff());
+  }
+}
+
+}  // namespace
+
 OrbitRecord orbit_record(const RotorModel& rotor, const OperatingPoint& op,
                          const PeriodicOrbit& orbit) {
   OrbitRecord r;
@@ -86,6 +129,7 @@ OrbitRecord orbit_record(const RotorModel& rotor, const OperatingPoint& op,
   RootLoads root_loads(rotor);
   TimeRecord rec;
   const bool rigid = !rotor.blades.empty() && rotor.blades[0].nodes.empty();
+  if (!rigid) r.hub_loads.resize(rows, 6);
   for (Eigen::Index k = 0; k < rows; ++k) {
     const State& s = orbit.states[static_cast<size_t>(k)];
     const double psi = 2.0 * M_PI * static_cast<double>(k) / static_cast<double>(rows - 1);
@@ -98,6 +142,7 @@ OrbitRecord orbit_record(const RotorModel& rotor, const OperatingPoint& op,
                              : Vec3(rec.positions.row(rotor.blades[static_cast<size_t>(b)].nodes.back()));
       r.flap(k, b) = std::atan2(tip.z(), std::hypot(tip.x(), tip.y()));
     }
+    if (!rigid) r.hub_loads.row(k) = hub_loads(rotor, s, root_loads).transpose();
     r.tip_deflection.row(k) = rec.tip_deflection.row(0);
     r.root_loads.row(k) = rec.root_loads.row(0);
     r.thrust_history[k] = rec.thrust;  // the record's rotor performance
@@ -113,10 +158,13 @@ OrbitRecord orbit_record(const RotorModel& rotor, const OperatingPoint& op,
   }
   const double N = static_cast<double>(rows - 1);
   for (double* x : {&r.thrust, &r.power, &r.flap0, &r.flap1c, &r.flap1s}) *x /= N;
+  if (!rigid) hub_harmonics(static_cast<int>(blades), r);
   if (rotor.aero) {  // coefficients of the means, as rotor_performance makes them
     const double R = rotor.aero->tip_radius, A = M_PI * R * R, V = op.omega * R;
     r.ct = r.thrust / (rotor.aero->density * A * V * V);
     r.cp = r.power / (rotor.aero->density * A * V * V * V);
+    r.ch = r.hub_mean[0] / (rotor.aero->density * A * V * V);
+    r.cy = r.hub_mean[1] / (rotor.aero->density * A * V * V);
   }
   return r;
 }

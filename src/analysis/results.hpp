@@ -78,6 +78,17 @@ struct OrbitRecord {
   Eigen::MatrixXd tip_deflection;  // rows x 3, blade 1, its root frame B [m]
   Eigen::MatrixXd root_loads;      // rows x 6, blade 1, B [N, N m] (NaN for rigid blades)
   Eigen::VectorXd thrust_history, power_history;  // [N, W]
+  // Loads of the rotor on the hub in the non-rotating shaft frame F (x downstream, y to
+  // the advancing side, z along the shaft; moments about the hub centre), summed over the
+  // blades' roots: rows x 6 [N, N m] (empty for rigid blades); their means, their
+  // N_b/rev amplitudes (N_b the number of blades) and the largest amplitude of the other
+  // harmonics below it (zero for identical blades on a periodic orbit); C_H = mean F_x and
+  // C_Y = mean F_y over rho A (Omega R)^2.
+  Eigen::MatrixXd hub_loads;
+  Eigen::Matrix<double, 6, 1> hub_mean = Eigen::Matrix<double, 6, 1>::Zero();
+  Eigen::Matrix<double, 6, 1> hub_nrev = Eigen::Matrix<double, 6, 1>::Zero();
+  double hub_other_harmonics = 0.0;
+  double ch = 0.0, cy = 0.0;
   // Wind-tunnel trim (analysis trim): the targets and how they were met.
   bool trimmed = false;
   double thrust_target = 0.0;   // [N]

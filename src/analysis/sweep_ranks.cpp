@@ -151,6 +151,12 @@ std::string pack_point(const SweepPoint& p) {
     w.put_matrix(o.root_loads);
     w.put_matrix(o.thrust_history);
     w.put_matrix(o.power_history);
+    w.put_matrix(o.hub_loads);
+    for (int i = 0; i < 6; ++i) {
+      w.put(o.hub_mean[i]);
+      w.put(o.hub_nrev[i]);
+    }
+    for (double x : {o.hub_other_harmonics, o.ch, o.cy}) w.put(x);
   }
   return w.bytes;
 }
@@ -209,6 +215,12 @@ SweepPoint unpack_point(const std::string& bytes, size_t& offset) {
     r.get_matrix(o.root_loads);
     r.get_matrix(o.thrust_history);
     r.get_matrix(o.power_history);
+    r.get_matrix(o.hub_loads);
+    for (int i = 0; i < 6; ++i) {
+      o.hub_mean[i] = r.get<double>();
+      o.hub_nrev[i] = r.get<double>();
+    }
+    for (double* x : {&o.hub_other_harmonics, &o.ch, &o.cy}) *x = r.get<double>();
   }
   return p;
 }

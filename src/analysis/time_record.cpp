@@ -33,6 +33,14 @@ RootLoads::RootLoads(const RotorModel& rotor) : rotor_(rotor) {
 }
 
 Vec6 RootLoads::operator()(const State& state, size_t blade) {
+  Vec6 load = in_hub_frame(state, blade);
+  const Mat3 Bt = pitched_root_frame(rotor_.blades[blade], state.controls.theta0).transpose();
+  load.head<3>() = Bt * load.head<3>();
+  load.tail<3>() = Bt * load.tail<3>();
+  return load;
+}
+
+Vec6 RootLoads::in_hub_frame(const State& state, size_t blade) {
   Vec6 load = Vec6::Zero();
   for (const auto& [e, a] : touching_[blade]) {
     const Element& el = *rotor_.model.elements()[static_cast<size_t>(e)];
@@ -41,9 +49,6 @@ Vec6 RootLoads::operator()(const State& state, size_t blade) {
     el.add(state, r, nullptr, JacobianCoefficients{});
     load += r.segment<6>(6 * a);
   }
-  const Mat3 Bt = pitched_root_frame(rotor_.blades[blade], state.controls.theta0).transpose();
-  load.head<3>() = Bt * load.head<3>();
-  load.tail<3>() = Bt * load.tail<3>();
   return load;
 }
 

@@ -21,6 +21,8 @@ class RootLoads {
   explicit RootLoads(const RotorModel& rotor);
   // Force and moment on blade `blade` in its root frame turned by the collective [N, N m].
   Vec6 operator()(const State& state, size_t blade);
+  // The same load in the hub frame H, the moment about the blade's root node.
+  Vec6 in_hub_frame(const State& state, size_t blade);
 
  private:
   const RotorModel& rotor_;

@@ -255,6 +255,17 @@ void ResultsWriter::Impl::write_point(const SweepPoint& p) {
     write_matrix(go, "root_loads", o.root_loads, 6);
     write_matrix(go, "thrust_history", o.thrust_history, 1);
     write_matrix(go, "power_history", o.power_history, 1);
+    if (o.hub_loads.rows() > 0) {
+      write_matrix(go, "hub_loads", o.hub_loads, 6);
+      write_attr(go, "ch", o.ch);
+      write_attr(go, "cy", o.cy);
+      write_attr(go, "hub_other_harmonics", o.hub_other_harmonics);
+      const char* names[6] = {"fx", "fy", "fz", "mx", "my", "mz"};
+      for (int i = 0; i < 6; ++i) {
+        write_attr(go, std::string("hub_mean_") + names[i], o.hub_mean[i]);
+        write_attr(go, std::string("hub_nrev_") + names[i], o.hub_nrev[i]);
+      }
+    }
   }
 
   const std::vector<Mode>& modes = p.modes;

@@ -106,6 +106,17 @@ nlohmann::json summary_json(const Results& r) {
                         {"flap0_deg", number(o.flap0 * deg)},
                         {"flap1c_deg", number(o.flap1c * deg)},
                         {"flap1s_deg", number(o.flap1s * deg)}};
+      if (o.hub_loads.rows() > 0) {
+        auto six = [&](const Eigen::Matrix<double, 6, 1>& v) {
+          return nlohmann::json::array({number(v[0]), number(v[1]), number(v[2]), number(v[3]),
+                                        number(v[4]), number(v[5])});
+        };
+        point["orbit"]["hub"] = {{"mean", six(o.hub_mean)},
+                                 {"nrev_amplitude", six(o.hub_nrev)},
+                                 {"other_harmonics", number(o.hub_other_harmonics)},
+                                 {"ch", number(o.ch)},
+                                 {"cy", number(o.cy)}};
+      }
       if (o.thrust_target > 0.0)
         point["orbit"]["trim"] = {{"trimmed", o.trimmed},
                                   {"thrust_target", number(o.thrust_target)},
@@ -223,6 +234,17 @@ std::string summary_table(const Results& r) {
                   o.ct, o.cp);
       s += format("  blade 1 flapping: beta0 %.6g deg, beta1c %.6g deg, beta1s %.6g deg\n",
                   o.flap0 * deg, o.flap1c * deg, o.flap1s * deg);
+      if (o.hub_loads.rows() > 0) {
+        const int nb = static_cast<int>(o.flap.cols());
+        s += format("  hub, fixed frame (x downstream, y advancing side): mean force %.6g, %.6g, "
+                    "%.6g N, moment %.6g, %.6g, %.6g N m; CH %.5g, CY %.5g\n",
+                    o.hub_mean[0], o.hub_mean[1], o.hub_mean[2], o.hub_mean[3], o.hub_mean[4],
+                    o.hub_mean[5], o.ch, o.cy);
+        s += format("  hub %d/rev amplitudes: force %.4g, %.4g, %.4g N, moment %.4g, %.4g, %.4g "
+                    "N m; other harmonics below it at most %.2e\n",
+                    nb, o.hub_nrev[0], o.hub_nrev[1], o.hub_nrev[2], o.hub_nrev[3], o.hub_nrev[4],
+                    o.hub_nrev[5], o.hub_other_harmonics);
+      }
       if (o.thrust_target > 0.0)
         s += format("  trim: %s in %d iterations, thrust target %.6g N, largest target error "
                     "%.2e, Jacobian condition %.3g\n",
