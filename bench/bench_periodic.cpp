@@ -65,6 +65,20 @@ Orbit orbit(const CaseSpec& spec, const RotorModel& rotor, const OperatingPoint&
   return out;
 }
 
+// Shooting against the march to settlement (the same map, revolution after revolution) on
+// an elastic case at 120 steps per revolution, to the residual 1e-9.
+void shooting_against_settling(const char* path) {
+  const CaseSpec e = read_case(path);
+  const auto elastic = build_rotor_model(e);
+  const Orbit shoot = orbit(e, *elastic, elastic->case_point, 120, true, 20);
+  const Orbit settle = orbit(e, *elastic, elastic->case_point, 120, false, 3000);
+  std::printf("   shooting: %d revolutions (%d with transitions), %.2f s; march to settlement: "
+              "%d revolutions, %.2f s (%s); %.1fx\n",
+              shoot.record.revolutions, shoot.record.transition_revolutions, shoot.seconds,
+              settle.record.revolutions, settle.seconds,
+              settle.converged ? "settled" : "NOT settled", settle.seconds / shoot.seconds);
+}
+
 }  // namespace
 
 int main() {
@@ -117,31 +131,11 @@ int main() {
   }
   std::printf("\n4. elastic articulated rotor under cyclic (cases/articulated_rotor_cyclic_periodic"
               ".yaml), 120 steps per revolution, to a periodicity residual of 1e-9:\n");
-  {
-    const CaseSpec e = read_case("cases/articulated_rotor_cyclic_periodic.yaml");
-    const auto elastic = build_rotor_model(e);
-    const Orbit shoot_e = orbit(e, *elastic, elastic->case_point, 120, true, 20);
-    const Orbit settle_e = orbit(e, *elastic, elastic->case_point, 120, false, 3000);
-    std::printf("   shooting: %d revolutions, %.2f s; march to settlement: %d revolutions, %.2f s "
-                "(%s); %.1fx\n",
-                shoot_e.record.revolutions, shoot_e.seconds, settle_e.record.revolutions,
-                settle_e.seconds, settle_e.converged ? "settled" : "NOT settled",
-                settle_e.seconds / shoot_e.seconds);
-  }
+  shooting_against_settling("cases/articulated_rotor_cyclic_periodic.yaml");
   std::printf("\n5. 4-blade elastic hingeless rotor in forward flight, mu = 0.2, no trim "
               "(cases/forward_flight_periodic.yaml, 10 elements per blade, 481 dofs), 120 steps "
               "per revolution, to a periodicity residual of 1e-9:\n");
-  {
-    const CaseSpec e = read_case("cases/forward_flight_periodic.yaml");
-    const auto elastic = build_rotor_model(e);
-    const Orbit shoot_e = orbit(e, *elastic, elastic->case_point, 120, true, 20);
-    const Orbit settle_e = orbit(e, *elastic, elastic->case_point, 120, false, 3000);
-    std::printf("   shooting: %d revolutions (%d with transitions), %.2f s; march to settlement: "
-                "%d revolutions, %.2f s (%s); %.1fx\n",
-                shoot_e.record.revolutions, shoot_e.record.transition_revolutions,
-                shoot_e.seconds, settle_e.record.revolutions, settle_e.seconds,
-                settle_e.converged ? "settled" : "NOT settled", settle_e.seconds / shoot_e.seconds);
-  }
+  shooting_against_settling("cases/forward_flight_periodic.yaml");
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   std::printf("\npeak RSS %.1f MB\n", usage.ru_maxrss / 1024.0);

@@ -2,9 +2,11 @@
 #pragma once
 
 #include <cmath>
+#include <complex>
 #include <string>
 #include <vector>
 
+#include "analysis/results.hpp"
 #include "beam_cases.hpp"
 #include "solve/generalized_alpha.hpp"
 
@@ -30,6 +32,24 @@ inline FunctionSchedule constant_speed(const RotorModel& rotor, double omega) {
   d.frame = [&rotor, omega](double) { return hub_motion(rotor, omega); };
   d.load_factor = [](double) { return 0.0; };
   return d;
+}
+
+// The real, phase-aligned tangent vector of a mode, scaled to `tip_amplitude` in flap at the
+// tip node `tip` (the start of a free vibration in that mode).
+inline Eigen::VectorXd mode_vector(const Model& model, const Mode& mode, int tip,
+                                   double tip_amplitude) {
+  const std::complex<double> phase(mode.shape_real(tip, 2), mode.shape_imag(tip, 2));
+  Eigen::VectorXd dq = Eigen::VectorXd::Zero(model.dof_count());
+  for (size_t i = 0; i < model.nodes().size(); ++i) {
+    const int k = model.first_dof(static_cast<int>(i));
+    if (k < 0) continue;
+    for (int j = 0; j < 6; ++j) {
+      const std::complex<double> q(mode.shape_real(static_cast<Eigen::Index>(i), j),
+                                   mode.shape_imag(static_cast<Eigen::Index>(i), j));
+      dq[k + j] = tip_amplitude * (q / phase).real();
+    }
+  }
+  return dq;
 }
 
 struct CrossingFrequency {

@@ -51,23 +51,6 @@ constexpr double kDeg = M_PI / 180.0;
 constexpr double kTheta0 = 8.0 * kDeg, kLambda = 0.04;
 constexpr double kParasitic = 1e-6;  // floquet_point's rule
 
-// The inputs of a steady operating point, as analysis/periodic_orbit.cpp sets them (there a
-// private class): the states between the orbit's samples take them from here.
-class SteadyInputs final : public InputSchedule {
- public:
-  SteadyInputs(const RotorModel& rotor, const OperatingPoint& op) : rotor_(rotor), op_(op) {}
-  void set(double t, State& state) const override {
-    state.frame = hub_motion(op_.flight, op_.omega, op_.omega * t);
-    state.flight = op_.flight;
-    state.load_factor = 1.0;
-    set_controls(rotor_, op_.controls, state);
-  }
-
- private:
-  const RotorModel& rotor_;
-  OperatingPoint op_;
-};
-
 // One blade of the reference's rotor at Lock number gamma, built from its case text, with
 // the orbit's first guess (the axial-flight equilibrium, as the periodic analysis makes it).
 struct BladeCase {
@@ -153,7 +136,7 @@ double trace_integral(const BladeCase& c, const PeriodicOrbit& orbit, int refine
   LiouvilleTrace trace(c.rotor->model);
   double value = 0.0;
   std::string message;
-  EXPECT_TRUE(trace.integral(orbit.states, c.period(), SteadyInputs(*c.rotor, c.op), refine, value,
+  EXPECT_TRUE(trace.integral(orbit.states, c.period(), SteadySchedule(*c.rotor, c.op), refine, value,
                              message))
       << message;
   return value;
@@ -204,7 +187,7 @@ TEST(Liouville, TheSchemesRootsOfOneStepAreZeroAndMinusEightElevenths) {
       ga.tolerance = o.step_tolerance;
       ga.max_iterations = 40;
       GeneralizedAlpha integrator(c->rotor->model, ga);
-      const SteadyInputs inputs(*c->rotor, c->op);
+      const SteadySchedule inputs(*c->rotor, c->op);
       State state = orbit.start.state;
       state.time = 0.0;
       inputs.set(0.0, state);

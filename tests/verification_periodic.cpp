@@ -22,6 +22,7 @@
 #include "flap_reference.hpp"
 #include "hover_cases.hpp"
 #include "io/case_reader.hpp"
+#include "orbit_march.hpp"
 
 using namespace colibri;
 using namespace colibri::test;
@@ -412,27 +413,9 @@ TEST(PeriodicOrbit, ElasticBladesUnderCyclicEqualALongMarch) {
   ASSERT_EQ(r.points.size(), 1u);
   const OrbitRecord& o = r.points[0].orbit;
   const int N = o.steps_per_revolution, revolutions = 40;
-  CaseSpec march = periodic;
-  march.analysis = "march";
-  march.speed.profile = "constant";
-  march.speed.omega = periodic.omega;
-  march.march.dt = 2.0 * M_PI / periodic.omega / N;
-  march.march.t_end = revolutions * N * march.march.dt;
-  march.march.rho_inf = periodic.periodic.rho_inf;
-  march.march.tolerance = 1e-11;
-  march.march.start = "equilibrium";
-  std::vector<double> elevation;
-  int tip = -1;
-  const MarchSummary m = run_march(
-      march,
-      [&](const std::vector<std::vector<int>>& blades, const std::vector<std::string>&) {
-        tip = blades[0].back();
-      },
-      [&](const TimeRecord& rec, int, int) {
-        const Eigen::Vector3d x = rec.positions.row(tip).transpose();
-        elevation.push_back(std::atan2(x.z(), std::hypot(x.x(), x.y())));
-      });
-  ASSERT_TRUE(m.completed) << m.message;
+  std::string message;
+  const std::vector<double> elevation = march_tip_elevation(periodic, N, revolutions, message);
+  ASSERT_FALSE(elevation.empty()) << message;
   ASSERT_EQ(static_cast<int>(elevation.size()), revolutions * N + 1);
   const double amplitude = o.flap.col(0).cwiseAbs().maxCoeff();
   double error = 0.0;

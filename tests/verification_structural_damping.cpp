@@ -26,26 +26,6 @@
 
 using namespace colibri;
 
-namespace {
-
-// The real tangent vector of a mode (phase-aligned at the tip's flap), tip flap `amplitude`.
-Eigen::VectorXd mode_vector(const Model& model, const Mode& mode, int tip, double amplitude) {
-  const std::complex<double> phase(mode.shape_real(tip, 2), mode.shape_imag(tip, 2));
-  Eigen::VectorXd dq = Eigen::VectorXd::Zero(model.dof_count());
-  for (size_t i = 0; i < model.nodes().size(); ++i) {
-    const int k = model.first_dof(static_cast<int>(i));
-    if (k < 0) continue;
-    for (int j = 0; j < 6; ++j) {
-      const std::complex<double> q(mode.shape_real(static_cast<Eigen::Index>(i), j),
-                                   mode.shape_imag(static_cast<Eigen::Index>(i), j));
-      dq[k + j] = amplitude * (q / phase).real();
-    }
-  }
-  return dq;
-}
-
-}  // namespace
-
 TEST(StructuralDamping, CantileverModalDampingIsTheRatioTimesFrequencyOverReference) {
   // zeta = 1 % at the first flap frequency; the six lowest modes (flap and lag 1-3, up to
   // 62 rad/s: zeta_k up to 0.18). Overdamped high modes leave a real root near
@@ -135,7 +115,7 @@ TEST(StructuralDamping, DampedFreeVibrationDecaysAtTheEigenRate) {
   const int tip = s.rotor->blades[0].nodes.back();
   State state = s.state;
   const double z0 = state.nodes[static_cast<size_t>(tip)].x.z();
-  model.retract(state, mode_vector(model, *flap, tip, 1e-3));
+  model.retract(state, test::mode_vector(model, *flap, tip, 1e-3));
   GeneralizedAlphaOptions opt;
   opt.rho_inf = 1.0;
   GeneralizedAlpha integrator(model, opt);

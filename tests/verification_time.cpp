@@ -19,26 +19,6 @@
 
 using namespace colibri;
 
-namespace {
-
-// The real, phase-aligned tangent vector of a mode, scaled to `tip_amplitude` in flap at the tip.
-Eigen::VectorXd mode_vector(const Model& model, const Mode& mode, int tip, double tip_amplitude) {
-  const std::complex<double> phase(mode.shape_real(tip, 2), mode.shape_imag(tip, 2));
-  Eigen::VectorXd dq = Eigen::VectorXd::Zero(model.dof_count());
-  for (size_t i = 0; i < model.nodes().size(); ++i) {
-    const int k = model.first_dof(static_cast<int>(i));
-    if (k < 0) continue;
-    for (int j = 0; j < 6; ++j) {
-      const std::complex<double> q(mode.shape_real(static_cast<Eigen::Index>(i), j),
-                                   mode.shape_imag(static_cast<Eigen::Index>(i), j));
-      dq[k + j] = tip_amplitude * (q / phase).real();
-    }
-  }
-  return dq;
-}
-
-}  // namespace
-
 TEST(GeneralizedAlpha, SmallFreeVibrationMatchesEigenFrequency) {
   const double omega = 6.0;
   const CaseSpec spec = test::uniform_case(test::wright_beam(8));
@@ -49,7 +29,7 @@ TEST(GeneralizedAlpha, SmallFreeVibrationMatchesEigenFrequency) {
   // Start on the mode shape (phase-aligned real vector), tip amplitude 1 mm.
   const Model& model = s.rotor->model;
   const int tip = s.rotor->blades[0].nodes.back();
-  const Eigen::VectorXd dq = mode_vector(model, *flap, tip, 1e-3);
+  const Eigen::VectorXd dq = test::mode_vector(model, *flap, tip, 1e-3);
   State state = s.state;
   const double z0 = state.nodes[static_cast<size_t>(tip)].x.z();
   model.retract(state, dq);
@@ -81,7 +61,7 @@ TEST(GeneralizedAlpha, SecondOrderInDisplacementForNonlinearFreeVibration) {
   ASSERT_NE(flap, nullptr);
   const Model& model = s.rotor->model;
   const int tip = s.rotor->blades[0].nodes.back();
-  const Eigen::VectorXd v0 = mode_vector(model, *flap, tip, 10.0);
+  const Eigen::VectorXd v0 = test::mode_vector(model, *flap, tip, 10.0);
   State start = s.state;
   for (size_t i = 0; i < model.nodes().size(); ++i) {
     const int k = model.first_dof(static_cast<int>(i));

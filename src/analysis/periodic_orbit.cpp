@@ -10,24 +10,14 @@
 
 namespace colibri {
 
+void SteadySchedule::set(double t, State& state) const {
+  state.frame = hub_motion(op_.flight, op_.omega, op_.omega * t);
+  state.flight = op_.flight;
+  state.load_factor = 1.0;
+  set_controls(rotor_, op_.controls, state);
+}
+
 namespace {
-
-// The inputs over a revolution at a steady operating point: azimuth Omega t, the controls
-// (set at each blade's azimuth) and the flight condition.
-class SteadySchedule final : public InputSchedule {
- public:
-  SteadySchedule(const RotorModel& rotor, const OperatingPoint& op) : rotor_(rotor), op_(op) {}
-  void set(double t, State& state) const override {
-    state.frame = hub_motion(op_.flight, op_.omega, op_.omega * t);
-    state.flight = op_.flight;
-    state.load_factor = 1.0;
-    set_controls(rotor_, op_.controls, state);
-  }
-
- private:
-  const RotorModel& rotor_;
-  OperatingPoint op_;
-};
 
 // y = (q, v, vdot, a) as a tangent-space vector relative to a base state: the q part is
 // kept in the State (orientations do not add), v, vdot and a as plain vectors.

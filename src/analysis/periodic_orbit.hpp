@@ -25,10 +25,23 @@
 #include <string>
 #include <vector>
 
+#include "model/input_schedule.hpp"
 #include "model/state.hpp"
 #include "rotor/rotor_model.hpp"
 
 namespace colibri {
+
+// The inputs over a revolution at a steady operating point: azimuth Omega t, the controls
+// (set at each blade's azimuth) and the flight condition.
+class SteadySchedule final : public InputSchedule {
+ public:
+  SteadySchedule(const RotorModel& rotor, const OperatingPoint& op) : rotor_(rotor), op_(op) {}
+  void set(double t, State& state) const override;
+
+ private:
+  const RotorModel& rotor_;
+  OperatingPoint op_;
+};
 
 struct ShootingOptions {
   int steps_per_revolution = 180;
