@@ -182,9 +182,16 @@ TEST(StepTransition, MatchesCentralDifferencesOfTheStep) {
   }
 }
 
-TEST(StepTransition, EigenvaluesAboutEquilibriumAreCayleyOfTheRoots) {
+namespace {
+
+// One rho_inf = 1 step of the generalized-alpha scheme about the equilibrium of `spec` at
+// omega = 6 rad/s (h = 1/40 of the first mode's period): its transition's eigenvalues are the
+// Cayley transforms (1 + h s/2)/(1 - h s/2) of the eigen analysis's roots s (the trapezoidal
+// rule's), each within 1e-9; `damped` asks each mode to be damped (zeta > 1e-3). The
+// transition is also applied to a few columns without forming it: the same numbers.
+void expect_transition_eigenvalues_are_cayley(const CaseSpec& spec, bool damped) {
   const double omega = 6.0;
-  test::Solved s = test::solve(test::uniform_case(test::wright_beam(4)), omega, 6);
+  test::Solved s = test::solve(spec, omega, 6);
   ASSERT_TRUE(s.status.converged);
   ASSERT_GE(s.modes.size(), 6u);
   const Model& model = s.rotor->model;
@@ -200,7 +207,6 @@ TEST(StepTransition, EigenvaluesAboutEquilibriumAreCayleyOfTheRoots) {
   EXPECT_FALSE(integrator.last_step_transition(state, Phi));  // no step taken yet
   ASSERT_TRUE(integrator.step(state, h, data).converged);
   ASSERT_TRUE(integrator.last_step_transition(state, Phi));
-  // Applied to a few columns without forming it: the same numbers.
   const Eigen::MatrixXd Y = Eigen::MatrixXd::Random(Phi.cols(), 7);
   Eigen::MatrixXd PhiY;
   ASSERT_TRUE(integrator.apply_last_step_transition(state, Y, PhiY));
@@ -214,14 +220,24 @@ TEST(StepTransition, EigenvaluesAboutEquilibriumAreCayleyOfTheRoots) {
   const Eigen::MatrixXd scaled = units.asDiagonal() * Phi * units.cwiseInverse().asDiagonal();
   const Eigen::VectorXcd mu = Eigen::EigenSolver<Eigen::MatrixXd>(scaled, false).eigenvalues();
   for (const Mode& mode : s.modes) {
+    if (damped) {
+      EXPECT_GT(mode.damping_ratio, 1e-3) << mode.label;  // damped, not neutral
+    }
     const std::complex<double> root(mode.real, mode.imag);
     const std::complex<double> cayley = (1.0 + 0.5 * h * root) / (1.0 - 0.5 * h * root);
     double nearest = 1e300;
-    for (Eigen::Index i = 0; i < mu.size(); ++i) nearest = std::min(nearest, std::abs(mu[i] - cayley));
-    std::printf("%-8s s = %.6f %+.6fi: |mu - cayley| = %.3e\n", mode.label.c_str(), mode.real,
-                mode.imag, nearest);
+    for (Eigen::Index i = 0; i < mu.size(); ++i)
+      nearest = std::min(nearest, std::abs(mu[i] - cayley));
+    std::printf("%-8s s = %.6f %+.6fi (zeta %.4f): |mu - cayley| = %.3e\n", mode.label.c_str(),
+                mode.real, mode.imag, mode.damping_ratio, nearest);
     EXPECT_LT(nearest, 1e-9);
   }
+}
+
+}  // namespace
+
+TEST(StepTransition, EigenvaluesAboutEquilibriumAreCayleyOfTheRoots) {
+  expect_transition_eigenvalues_are_cayley(test::uniform_case(test::wright_beam(4)), false);
 }
 
 // With joints: a blade on flap and lag hinges (revolute joints: their multipliers are
@@ -326,40 +342,8 @@ TEST(StepTransition, MatchesCentralDifferencesWithStructuralDamping) {
 }
 
 TEST(StepTransition, EigenvaluesWithStructuralDampingAreCayleyOfTheDampedRoots) {
-  const double omega = 6.0;
   CaseSpec spec = test::uniform_case(test::wright_beam(4));
   spec.rotor.blade.damping_ratio = 0.02;
   spec.rotor.blade.damping_frequency = 7.0;
-  test::Solved s = test::solve(spec, omega, 6);
-  ASSERT_TRUE(s.status.converged);
-  ASSERT_GE(s.modes.size(), 6u);
-  const Model& model = s.rotor->model;
-  const FunctionSchedule data = test::constant_speed(*s.rotor, omega);
-  GeneralizedAlphaOptions opt;
-  opt.rho_inf = 1.0;
-  opt.tolerance = 1e-14;
-  GeneralizedAlpha integrator(model, opt);
-  State state = s.state;
-  ASSERT_TRUE(integrator.initialize(state, data));
-  const double h = 2.0 * M_PI / s.modes[0].frequency / 40.0;
-  ASSERT_TRUE(integrator.step(state, h, data).converged);
-  Eigen::MatrixXd Phi;
-  ASSERT_TRUE(integrator.last_step_transition(state, Phi));
-  const Eigen::Index m = Phi.rows() / 4;
-  Eigen::VectorXd units(4 * m);
-  units << Eigen::VectorXd::Ones(m), Eigen::VectorXd::Constant(m, h),
-      Eigen::VectorXd::Constant(2 * m, h * h);
-  const Eigen::MatrixXd scaled = units.asDiagonal() * Phi * units.cwiseInverse().asDiagonal();
-  const Eigen::VectorXcd mu = Eigen::EigenSolver<Eigen::MatrixXd>(scaled, false).eigenvalues();
-  for (const Mode& mode : s.modes) {
-    EXPECT_GT(mode.damping_ratio, 1e-3) << mode.label;  // damped, not neutral
-    const std::complex<double> root(mode.real, mode.imag);
-    const std::complex<double> cayley = (1.0 + 0.5 * h * root) / (1.0 - 0.5 * h * root);
-    double nearest = 1e300;
-    for (Eigen::Index i = 0; i < mu.size(); ++i)
-      nearest = std::min(nearest, std::abs(mu[i] - cayley));
-    std::printf("%-8s s = %.6f %+.6fi (zeta %.4f): |mu - cayley| = %.3e\n", mode.label.c_str(),
-                mode.real, mode.imag, mode.damping_ratio, nearest);
-    EXPECT_LT(nearest, 1e-9);
-  }
+  expect_transition_eigenvalues_are_cayley(spec, true);
 }
