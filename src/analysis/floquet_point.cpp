@@ -34,8 +34,13 @@ PointOutcome floquet_point(const CaseSpec& spec, const RotorModel& rotor, const 
   Eigen::MatrixXd Y = Eigen::MatrixXd::Zero(4 * n, m), PhiY;
   for (Eigen::Index j = 0; j < m; ++j) Y(kept[static_cast<size_t>(j)], j) = 1.0;
   std::string message;
-  if (!propagate_along_orbit(rotor, op, start, options, Y, PhiY, nullptr, message)) {
+  LinearizedRevolution revolution;
+  if (!linearize_orbit(rotor, op, start, options, revolution, message)) {
     out.message = "monodromy: " + message;
+    return out;
+  }
+  if (!revolution.apply(Y, PhiY)) {
+    out.message = "the monodromy of the orbit is not finite";
     return out;
   }
   const Eigen::MatrixXd M = PhiY(kept, Eigen::all);
@@ -64,9 +69,8 @@ PointOutcome floquet_point(const CaseSpec& spec, const RotorModel& rotor, const 
     }
   }
   std::vector<Eigen::MatrixXd> history;
-  if (!chosen.empty() &&
-      !propagate_along_orbit(rotor, op, start, options, V, PhiY, &history, message)) {
-    out.message = "Floquet eigenvectors: " + message;
+  if (!chosen.empty() && !revolution.apply(V, PhiY, &history)) {
+    out.message = "Floquet eigenvectors: the linearized revolution is not finite";
     return out;
   }
   const int harmonics = N / 2 - 1;

@@ -133,7 +133,9 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
 
   const std::vector<int> kept = fixed_entries(model);
   const Eigen::VectorXd scale = entry_scales(model, h)(kept);
-  Eigen::MatrixXd P, PY;
+  // The kept entries' unit columns, for the dense monodromy P = Phi E.
+  Eigen::MatrixXd E = Eigen::MatrixXd::Zero(4 * n, static_cast<Eigen::Index>(kept.size())), P;
+  for (size_t j = 0; j < kept.size(); ++j) E(kept[j], static_cast<Eigen::Index>(j)) = 1.0;
   State state = start;
 
   // One revolution from (start, vdot, a); with `transitions` the product of the step
@@ -143,7 +145,7 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
     state = start;
     state.time = 0.0;
     integrator.set_algorithmic_state(vdot, a);
-    if (transitions) P.setIdentity(4 * n, 4 * n);
+    if (transitions) workspace.revolution.reset(N);
     if (states) {  // sized once: copies into existing states allocate nothing
       states->resize(static_cast<size_t>(N) + 1, state);
       (*states)[0] = state;
@@ -157,7 +159,9 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
         return rev;
       }
       if (transitions) {
-        if (st.substeps > 1 || !integrator.apply_last_step_transition(state, P, PY)) {
+        if (st.substeps > 1 ||
+            !integrator.capture_last_step_transition(
+                state, workspace.revolution.slot(k - 1))) {
           std::ostringstream os;
           os << "the step at azimuth " << 360.0 * k / N
              << " deg needed cutting (or its transition is singular): the shooting Jacobian "
@@ -166,7 +170,7 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
           rev.message = os.str();
           return rev;
         }
-        P.swap(PY);
+        workspace.revolution.mark_captured();
       }
       if (states) (*states)[static_cast<size_t>(k)] = state;
     }
@@ -288,10 +292,13 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
     if (fresh) {
       // Factored in the scaled entries (S^-1 (Phi - I) S, S the entry sizes): unscaled, the
       // stiff modes' entries span many decades and the condition estimate means nothing.
-      Eigen::MatrixXd A = scale.cwiseInverse().asDiagonal() * P(kept, kept) * scale.asDiagonal();
+      if (!workspace.revolution.apply(E, P)) {
+        orbit.message = "the monodromy of the revolution is not finite";
+        return orbit;
+      }
+      Eigen::MatrixXd A = scale.cwiseInverse().asDiagonal() * P(kept, Eigen::all) * scale.asDiagonal();
       A.diagonal().array() -= 1.0;
       workspace.lu.compute(A);
-      workspace.monodromy = P;
       workspace.rcond = workspace.lu.rcond();
       workspace.valid = workspace.rcond > 1e-14;
       if (!workspace.valid) {
@@ -322,16 +329,15 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
   return orbit;
 }
 
-bool propagate_along_orbit(const RotorModel& rotor, const OperatingPoint& op,
-                           const OrbitStart& start, const ShootingOptions& options,
-                           const Eigen::MatrixXd& Y, Eigen::MatrixXd& PhiY,
-                           std::vector<Eigen::MatrixXd>* history, std::string& message) {
+bool linearize_orbit(const RotorModel& rotor, const OperatingPoint& op, const OrbitStart& start,
+                     const ShootingOptions& options, LinearizedRevolution& revolution,
+                     std::string& message) {
   const Model& model = rotor.model;
   const Eigen::Index n = model.dof_count();
   const int N = options.steps_per_revolution;
   const double period = 2.0 * M_PI / op.omega, h = period / N;
-  if (Y.rows() != 4 * n || start.accelerations.size() != n || start.algorithmic.size() != n) {
-    message = "propagate_along_orbit: a start with its accelerations and 4 dof_count() rows";
+  if (start.accelerations.size() != n || start.algorithmic.size() != n) {
+    message = "linearize_orbit: a start with its accelerations";
     return false;
   }
   const SteadySchedule inputs(rotor, op);
@@ -340,17 +346,12 @@ bool propagate_along_orbit(const RotorModel& rotor, const OperatingPoint& op,
   state.time = 0.0;
   inputs.set(0.0, state);
   integrator.set_algorithmic_state(start.accelerations, start.algorithmic);
-  Eigen::MatrixXd next;
-  PhiY = Y;
-  if (history) {
-    history->clear();
-    history->push_back(PhiY);
-  }
+  revolution.reset(N);
   for (int k = 1; k <= N; ++k) {
     const double step = k == N ? period - state.time : h;
     const StepStatus st = integrator.step(state, step, inputs);
     if (!st.converged || st.substeps > 1 ||
-        !integrator.apply_last_step_transition(state, PhiY, next)) {
+        !integrator.capture_last_step_transition(state, revolution.slot(k - 1))) {
       std::ostringstream os;
       os << "the step at azimuth " << 360.0 * k / N << " deg "
          << (st.converged ? "needed cutting (its transition is a product of sub-steps)"
@@ -359,8 +360,24 @@ bool propagate_along_orbit(const RotorModel& rotor, const OperatingPoint& op,
       message = os.str();
       return false;
     }
-    PhiY.swap(next);
-    if (history) history->push_back(PhiY);
+    revolution.mark_captured();
+  }
+  return true;
+}
+
+bool propagate_along_orbit(const RotorModel& rotor, const OperatingPoint& op,
+                           const OrbitStart& start, const ShootingOptions& options,
+                           const Eigen::MatrixXd& Y, Eigen::MatrixXd& PhiY,
+                           std::vector<Eigen::MatrixXd>* history, std::string& message) {
+  if (Y.rows() != 4 * rotor.model.dof_count()) {
+    message = "propagate_along_orbit: 4 dof_count() rows";
+    return false;
+  }
+  LinearizedRevolution revolution;
+  if (!linearize_orbit(rotor, op, start, options, revolution, message)) return false;
+  if (!revolution.apply(Y, PhiY, history)) {
+    message = "the linearized revolution is not finite";
+    return false;
   }
   return true;
 }

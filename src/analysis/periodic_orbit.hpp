@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis/linearized_revolution.hpp"
 #include "model/input_schedule.hpp"
 #include "model/state.hpp"
 #include "rotor/rotor_model.hpp"
@@ -69,7 +70,8 @@ struct ShootingWorkspace {
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   bool valid = false;
   double rcond = 0.0;  // reciprocal condition estimate of Phi - I when factored
-  Eigen::MatrixXd monodromy;  // Phi of the last revolution integrated with transitions
+  // The step transitions of the last revolution integrated with them (its monodromy).
+  LinearizedRevolution revolution;
 };
 
 struct PeriodicOrbit {
@@ -94,10 +96,16 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
 // entries: all but the rates of algebraic states and multipliers (see the .cpp).
 std::vector<int> fixed_entries(const Model& model);
 
-// The linearized revolution along a converged orbit: PhiY = Phi Y, Phi the product of the
-// step transitions from `start` over one revolution (the monodromy: Floquet analysis), and
-// in `history` (when given) the products after 0, 1, .., N steps. False (with `message`)
-// when a step fails or needs cutting.
+// The linearized revolution along a converged orbit: the revolution from `start`
+// integrated once more with each step's transition captured in `revolution` (then
+// revolution.apply(Y, ..) is Phi Y, Phi the monodromy: Floquet analysis). False (with
+// `message`) when a step fails or needs cutting.
+bool linearize_orbit(const RotorModel& rotor, const OperatingPoint& op, const OrbitStart& start,
+                     const ShootingOptions& options, LinearizedRevolution& revolution,
+                     std::string& message);
+
+// Phi Y along a converged orbit (linearize_orbit, then apply), in `history` (when given)
+// the products after 0, 1, .., N steps.
 bool propagate_along_orbit(const RotorModel& rotor, const OperatingPoint& op,
                            const OrbitStart& start, const ShootingOptions& options,
                            const Eigen::MatrixXd& Y, Eigen::MatrixXd& PhiY,

@@ -52,7 +52,6 @@ GeneralizedAlpha::GeneralizedAlpha(const Model& model, const GeneralizedAlphaOpt
     if (k >= 0)
       for (int j = 0; j < 6; ++j) dof_node_[static_cast<size_t>(k + j)] = static_cast<int>(i);
   }
-  tangent_.assign(model.nodes().size(), Mat3::Identity());
   step_tangent_.assign(model.nodes().size(), Mat3::Zero());
   scratch_r_.setZero(model.dof_count());
 }

@@ -27,6 +27,7 @@
 #include "model/assembly.hpp"
 #include "model/input_schedule.hpp"
 #include "solve/sparse_lu.hpp"
+#include "solve/step_transition.hpp"
 
 namespace colibri {
 
@@ -79,6 +80,10 @@ class GeneralizedAlpha {
   // must be different matrices (false otherwise). False too when dF/du is near singular.
   bool apply_last_step_transition(const State& end, const Eigen::MatrixXd& Y,
                                   Eigen::MatrixXd& PhiY);
+  // The transition kept in `out`, to be applied later (solve/step_transition.hpp: the
+  // linearized revolution stores one per step). Same cost and failures as above, without
+  // the solves; `out` keeps its storage and sparse analysis from one capture to the next.
+  bool capture_last_step_transition(const State& end, StepTransition& out);
   // The algorithmic state (vdot, a) the next step starts from, and a way to set it (with a
   // state whose q and v it belongs to): finite-difference checks of the transition.
   const Eigen::VectorXd& accelerations() const { return vdot_base_; }
@@ -111,11 +116,10 @@ class GeneralizedAlpha {
   double last_h_ = 0.0;      // the last step()'s size and sub-step count (its transition)
   int last_substeps_ = 0;
   // The transition's work (sized on first use, then reused: Floquet calls it every step).
-  SparseMatrix K_, C_, M_, Fu_;
-  SparseLU transition_lu_;
-  Eigen::MatrixXd Zq_, Zv_, rhs_;
+  SparseMatrix M_, Fu_;
+  StepTransition transition_;  // of apply_last_step_transition
+  TransitionScratch transition_scratch_;
   std::vector<int> dof_node_;  // node of each node dof
-  std::vector<Mat3> tangent_;  // T(psi) of each node's rotation in the last step
   State base_;                  // state at t_n
   State start_;                 // state at the start of step(), for step cutting
   Eigen::VectorXd a_, a_base_;  // algorithmic accelerations at t_{n+1}, t_n

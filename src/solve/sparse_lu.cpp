@@ -26,6 +26,8 @@ struct SparseLU::Impl {
 
 SparseLU::SparseLU() : impl_(std::make_unique<Impl>()) {}
 SparseLU::~SparseLU() = default;
+SparseLU::SparseLU(SparseLU&&) noexcept = default;
+SparseLU& SparseLU::operator=(SparseLU&&) noexcept = default;
 
 bool SparseLU::factorize(const SparseMatrix& A) {
   Impl& s = *impl_;

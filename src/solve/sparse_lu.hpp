@@ -13,6 +13,8 @@ class SparseLU {
  public:
   SparseLU();
   ~SparseLU();
+  SparseLU(SparseLU&&) noexcept;
+  SparseLU& operator=(SparseLU&&) noexcept;
   // Numeric factorization; the first call (or a pattern change) also analyzes the pattern.
   // Returns false when the matrix is singular (the message says where).
   bool factorize(const SparseMatrix& A);

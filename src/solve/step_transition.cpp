@@ -18,7 +18,10 @@
 // exp(psi) and T(psi) of each node's rotation, so dF/du keeps the model's sparsity pattern
 // (the columns of a node share their rows) and is factored sparse; dF/dy_n Y is K and C
 // times a few scaled copies of the rows of Y.
+#include "solve/step_transition.hpp"
+
 #include "math/rotation.hpp"
+#include "model/model.hpp"
 #include "solve/generalized_alpha.hpp"
 
 namespace colibri {
@@ -30,58 +33,56 @@ bool GeneralizedAlpha::last_step_transition(const State& end, Eigen::MatrixXd& P
 
 bool GeneralizedAlpha::apply_last_step_transition(const State& end, const Eigen::MatrixXd& Y,
                                                   Eigen::MatrixXd& PhiY) {
-  const Eigen::Index n = model_.dof_count(), k = Y.cols();
-  if (last_substeps_ != 1 || Y.rows() != 4 * n || &Y == &PhiY) return false;
-  const double h = last_h_;
-  const double s = (1.0 - alpha_f_) / (1.0 - alpha_m_);
-  const double a_vd = alpha_f_ / (1.0 - alpha_m_), a_a = -alpha_m_ / (1.0 - alpha_m_);
-  // Newmark coefficients of q1 and v1 on (v_n, vdot_n, a_n, u) (rotations: times T).
-  const double q_v = h, q_d = h * h * beta_ * a_vd, q_a = h * h * (0.5 - beta_) + h * h * beta_ * a_a,
-               q_u = h * h * beta_ * s;
-  const double v_d = h * gamma_ * a_vd, v_a = h * (1.0 - gamma_) + h * gamma_ * a_a,
-               v_u = h * gamma_ * s;
-  const auto YQ = Y.topRows(n), YV = Y.middleRows(n, n), YD = Y.middleRows(2 * n, n),
-             YA = Y.bottomRows(n);
+  return capture_last_step_transition(end, transition_) && transition_.apply(Y, PhiY, transition_scratch_);
+}
 
-  // Zq = dq1/dy_n Y, Zv = dv1/dy_n Y (the parts through y_n at fixed u).
-  Zq_.resize(n, k);
-  Zv_.resize(n, k);
-  Zq_.noalias() = q_v * YV + q_d * YD + q_a * YA;  // the rate terms, before T
-  Zv_.noalias() = YV + v_d * YD + v_a * YA;
-  // Node rotations: exp(psi) on Q, T(psi) on the rate terms; psi = h dq_phi of the step.
-  std::vector<Mat3>& T = tangent_;
-  for (size_t i = 0; i < model_.nodes().size(); ++i) {
+bool GeneralizedAlpha::capture_last_step_transition(const State& end, StepTransition& out) {
+  const Eigen::Index n = model_.dof_count();
+  if (last_substeps_ != 1) return false;
+  const double h = last_h_;
+  StepTransition& t = out;
+  t.model_ = nullptr;  // until captured whole
+  t.h_ = h;
+  t.s_ = (1.0 - alpha_f_) / (1.0 - alpha_m_);
+  t.a_vd_ = alpha_f_ / (1.0 - alpha_m_);
+  t.a_a_ = -alpha_m_ / (1.0 - alpha_m_);
+  t.q_v_ = h;
+  t.q_d_ = h * h * beta_ * t.a_vd_;
+  t.q_a_ = h * h * (0.5 - beta_) + h * h * beta_ * t.a_a_;
+  t.q_u_ = h * h * beta_ * t.s_;
+  t.v_d_ = h * gamma_ * t.a_vd_;
+  t.v_a_ = h * (1.0 - gamma_) + h * gamma_ * t.a_a_;
+  t.v_u_ = h * gamma_ * t.s_;
+  const double q_u = t.q_u_, v_u = t.v_u_;
+
+  // Node rotations: psi = h dq_phi of the step.
+  const size_t nodes = model_.nodes().size();
+  t.exp_.assign(nodes, Mat3::Identity());
+  t.tangent_.assign(nodes, Mat3::Identity());
+  for (size_t i = 0; i < nodes; ++i) {
     const int d = model_.first_dof(static_cast<int>(i));
     if (d < 0) continue;
     const Vec3 psi = h * (v_base_.segment<3>(d + 3) + h * (0.5 - beta_) * a_start_.segment<3>(d + 3) +
                           h * beta_ * a_.segment<3>(d + 3));
-    T[i] = tangent_so3(psi);
-    Zq_.middleRows<3>(d) += YQ.middleRows<3>(d);
-    Zq_.middleRows<3>(d + 3) = exp_so3(psi) * YQ.middleRows<3>(d + 3) + T[i] * Zq_.middleRows<3>(d + 3);
+    t.tangent_[i] = tangent_so3(psi);
+    t.exp_[i] = exp_so3(psi);
   }
-  const DofMap& dofs = model_.dof_map();
-  for (size_t i = 0; i < model_.scalars().size(); ++i) {
-    const int d = model_.scalar_dof(static_cast<int>(i));
-    if (dofs.second_order(d)) {
-      Zq_.row(d) += YQ.row(d);
-    } else {  // q1 = u; v1 = 2 (u - q_n)/h - v_n
-      Zq_.row(d).setZero();
-      Zv_.row(d) = -2.0 / h * YQ.row(d) - YV.row(d);
-    }
-  }
+  const std::vector<Mat3>& T = t.tangent_;
 
   // K, C, M at the end of the step. The constraint rows (they enter K only) are scaled as
   // in the step, by 1 / (h^2 beta'), so that dF/du stays well conditioned as h shrinks; a
   // row scaling cancels in du/dy.
-  if (K_.nonZeros() == 0) K_ = C_ = M_ = Fu_ = assembler_.pattern();
-  assembler_.assemble(end, JacobianCoefficients{1.0, 0.0, 0.0}, r_, &K_, 1.0 / q_u);
-  assembler_.assemble(end, JacobianCoefficients{0.0, 1.0, 0.0}, r_, &C_);
+  if (M_.nonZeros() == 0) M_ = Fu_ = assembler_.pattern();
+  if (t.K_.nonZeros() == 0) t.K_ = t.C_ = assembler_.pattern();
+  assembler_.assemble(end, JacobianCoefficients{1.0, 0.0, 0.0}, r_, &t.K_, 1.0 / q_u);
+  assembler_.assemble(end, JacobianCoefficients{0.0, 1.0, 0.0}, r_, &t.C_);
   assembler_.assemble(end, JacobianCoefficients{0.0, 0.0, 1.0}, r_, &M_);
 
   // dF/du = K dq1/du + C dv1/du + M, in the same pattern: column j takes K's columns of its
   // own 3 x 3 block (node rotations: q_u T(:, b)) or its own (q_u; first-order: 1).
+  const DofMap& dofs = model_.dof_map();
   const int* outer = Fu_.outerIndexPtr();
-  const double *Kv = K_.valuePtr(), *Cv = C_.valuePtr(), *Mv = M_.valuePtr();
+  const double *Kv = t.K_.valuePtr(), *Cv = t.C_.valuePtr(), *Mv = M_.valuePtr();
   double* Fv = Fu_.valuePtr();
   for (Eigen::Index j = 0; j < n; ++j) {
     const int begin = outer[j], rows = outer[j + 1] - outer[j];
@@ -104,29 +105,67 @@ bool GeneralizedAlpha::apply_last_step_transition(const State& end, const Eigen:
       for (int e = 0; e < rows; ++e) Fv[begin + e] += c * Kv[source + e];
     }
   }
-  if (!transition_lu_.factorize(Fu_) || !(transition_lu_.rcond() > 1e-14)) return false;
+  if (!t.Fu_lu_.factorize(Fu_) || !(t.Fu_lu_.rcond() > 1e-14)) return false;
+  t.model_ = &model_;
+  return true;
+}
+
+bool StepTransition::apply(const Eigen::MatrixXd& Y, Eigen::MatrixXd& PhiY,
+                           TransitionScratch& w) const {
+  if (!model_) return false;
+  const Model& model = *model_;
+  const Eigen::Index n = model.dof_count(), k = Y.cols();
+  if (Y.rows() != 4 * n || &Y == &PhiY) return false;
+  const double h = h_;
+  const auto YQ = Y.topRows(n), YV = Y.middleRows(n, n), YD = Y.middleRows(2 * n, n),
+             YA = Y.bottomRows(n);
+
+  // Zq = dq1/dy_n Y, Zv = dv1/dy_n Y (the parts through y_n at fixed u).
+  Eigen::MatrixXd& Zq = w.Zq;
+  Eigen::MatrixXd& Zv = w.Zv;
+  Zq.resize(n, k);
+  Zv.resize(n, k);
+  Zq.noalias() = q_v_ * YV + q_d_ * YD + q_a_ * YA;  // the rate terms, before T
+  Zv.noalias() = YV + v_d_ * YD + v_a_ * YA;
+  // Node rotations: exp(psi) on Q, T(psi) on the rate terms.
+  for (size_t i = 0; i < model.nodes().size(); ++i) {
+    const int d = model.first_dof(static_cast<int>(i));
+    if (d < 0) continue;
+    Zq.middleRows<3>(d) += YQ.middleRows<3>(d);
+    Zq.middleRows<3>(d + 3) = exp_[i] * YQ.middleRows<3>(d + 3) + tangent_[i] * Zq.middleRows<3>(d + 3);
+  }
+  const DofMap& dofs = model.dof_map();
+  for (size_t i = 0; i < model.scalars().size(); ++i) {
+    const int d = model.scalar_dof(static_cast<int>(i));
+    if (dofs.second_order(d)) {
+      Zq.row(d) += YQ.row(d);
+    } else {  // q1 = u; v1 = 2 (u - q_n)/h - v_n
+      Zq.row(d).setZero();
+      Zv.row(d) = -2.0 / h * YQ.row(d) - YV.row(d);
+    }
+  }
 
   // du = -(dF/du)^-1 (K Zq + C Zv); then the end state's rows.
-  rhs_.resize(n, k);
-  rhs_.noalias() = K_ * Zq_;
-  rhs_.noalias() += C_ * Zv_;
-  rhs_ = -rhs_;
-  transition_lu_.solve(rhs_);  // now du
-  const Eigen::MatrixXd& du = rhs_;
+  Eigen::MatrixXd& du = w.rhs;
+  du.resize(n, k);
+  du.noalias() = K_ * Zq;
+  du.noalias() += C_ * Zv;
+  du = -du;
+  Fu_lu_.solve(du);
   PhiY.resize(4 * n, k);
-  PhiY.topRows(n) = Zq_;
-  PhiY.middleRows(n, n) = Zv_;
+  PhiY.topRows(n) = Zq;
+  PhiY.middleRows(n, n) = Zv;
   PhiY.middleRows(2 * n, n) = du;
-  PhiY.bottomRows(n) = a_vd * YD + a_a * YA + s * du;
+  PhiY.bottomRows(n) = a_vd_ * YD + a_a_ * YA + s_ * du;
   for (Eigen::Index d = 0; d < n; ++d) {  // the u terms of q1 and v1
     const bool first_order = !dofs.second_order(static_cast<int>(d));
-    PhiY.row(d) += (first_order ? 1.0 : q_u) * du.row(d);
-    PhiY.row(n + d) += (first_order ? 2.0 / h : v_u) * du.row(d);
+    PhiY.row(d) += (first_order ? 1.0 : q_u_) * du.row(d);
+    PhiY.row(n + d) += (first_order ? 2.0 / h : v_u_) * du.row(d);
   }
-  for (size_t i = 0; i < model_.nodes().size(); ++i) {  // rotations: q_u T du, not q_u du
-    const int d = model_.first_dof(static_cast<int>(i));
+  for (size_t i = 0; i < model.nodes().size(); ++i) {  // rotations: q_u T du, not q_u du
+    const int d = model.first_dof(static_cast<int>(i));
     if (d < 0) continue;
-    PhiY.middleRows<3>(d + 3).noalias() += q_u * (T[i] - Mat3::Identity()) * du.middleRows<3>(d + 3);
+    PhiY.middleRows<3>(d + 3).noalias() += q_u_ * (tangent_[i] - Mat3::Identity()) * du.middleRows<3>(d + 3);
   }
   return PhiY.allFinite();
 }

@@ -1,0 +1,49 @@
+// The linearized revolution of a periodic orbit: the step transitions of one revolution,
+// captured while the revolution is integrated and kept, so that the monodromy
+// Phi = Phi_N ... Phi_1 can be applied to any block of vectors afterwards without
+// integrating again (solve/step_transition.hpp). One application costs, per step, two
+// sparse products and one pass through that step's sparse factors: for the 4-blade elastic
+// rotor (481 dofs, 120 steps) about a hundredth of the revolution it linearizes. Dense
+// monodromies (the small models, the test oracle) apply it to the identity; Krylov methods
+// (shooting by GMRES on Phi - I, Floquet by Krylov-Schur) apply it to one vector at a time.
+//
+// Memory: per step the matrices K and C and the factors of dF/du (about 1 MB per step for
+// the 4-blade elastic rotor with 10 elements per blade).
+#pragma once
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "solve/step_transition.hpp"
+
+namespace colibri {
+
+class LinearizedRevolution {
+ public:
+  // N slots (kept from one revolution to the next: their storage and sparse analysis are
+  // reused); `captured` counts the steps filled since.
+  void reset(int steps);
+  StepTransition& slot(int k) { return steps_[static_cast<size_t>(k)]; }
+  void mark_captured() { ++captured_; }
+  bool complete() const { return captured_ == static_cast<int>(steps_.size()) && captured_ > 0; }
+  int steps() const { return static_cast<int>(steps_.size()); }
+
+  // PhiY = Phi Y over the revolution (Y with 4 dof_count() rows; Y and PhiY different
+  // matrices); in `history`, when given, the products after 0, 1, .., N steps. False when
+  // the revolution is not complete or a product is not finite.
+  bool apply(const Eigen::MatrixXd& Y, Eigen::MatrixXd& PhiY,
+             std::vector<Eigen::MatrixXd>* history = nullptr) const;
+  // How many times apply() ran, and the columns it carried (Krylov methods report them).
+  long applications() const { return applications_; }
+  long columns() const { return columns_; }
+
+ private:
+  std::vector<StepTransition> steps_;
+  int captured_ = 0;
+  mutable TransitionScratch scratch_;
+  mutable Eigen::MatrixXd work_;
+  mutable long applications_ = 0, columns_ = 0;
+};
+
+}  // namespace colibri
