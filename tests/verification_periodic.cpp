@@ -428,3 +428,32 @@ TEST(PeriodicOrbit, ElasticBladesUnderCyclicEqualALongMarch) {
   EXPECT_LE(error, 1e-4 * amplitude);
   EXPECT_LE(o.residual, 1e-9);
 }
+
+// The shooting's two Newton corrections, one orbit: GMRES on Phi - I with the stored step
+// transitions (periodic.jacobian: krylov) against the dense Phi - I factored, on the elastic
+// articulated rotor under cyclic. The orbits agree to the periodicity tolerance (both are
+// fixed points of the same map; the tolerance 1e-9 is on the scaled state, and blade 1's
+// tip elevation differs by less than 1e-8 of its amplitude).
+TEST(PeriodicOrbit, KrylovAndDenseCorrectionsReachTheSameOrbit) {
+  CaseSpec spec = read_case("cases/articulated_rotor_cyclic_periodic.yaml");
+  spec.periodic.jacobian = "dense";
+  const Results dense = run_sweep(spec, case_analysis(spec), nullptr);
+  spec.periodic.jacobian = "krylov";
+  const Results krylov = run_sweep(spec, case_analysis(spec), nullptr);
+  ASSERT_EQ(dense.points.size(), 1u);
+  ASSERT_EQ(krylov.points.size(), 1u);
+  const OrbitRecord& d = dense.points[0].orbit;
+  const OrbitRecord& k = krylov.points[0].orbit;
+  EXPECT_EQ(d.krylov_iterations, 0);
+  EXPECT_GT(k.krylov_iterations, 0);
+  EXPECT_LE(d.residual, 1e-9);
+  EXPECT_LE(k.residual, 1e-9);
+  ASSERT_EQ(d.flap.rows(), k.flap.rows());
+  const double amplitude = d.flap.col(0).cwiseAbs().maxCoeff();
+  const double difference = (d.flap - k.flap).cwiseAbs().maxCoeff();
+  std::printf("dense: %d shooting iterations; krylov: %d, %d GMRES iterations; tip elevation "
+              "difference %.2e of the amplitude\n",
+              d.iterations, k.iterations, k.krylov_iterations, difference / amplitude);
+  EXPECT_LE(difference, 1e-8 * amplitude);
+  EXPECT_NEAR(k.thrust, d.thrust, 1e-8 * d.thrust);
+}

@@ -28,6 +28,8 @@ class LinearizedRevolution {
   void mark_captured() { ++captured_; }
   bool complete() const { return captured_ == static_cast<int>(steps_.size()) && captured_ > 0; }
   int steps() const { return static_cast<int>(steps_.size()); }
+  // Rows of the state y = (q, v, vdot, a): 4 dof_count() (0 before a capture).
+  Eigen::Index rows() const { return complete() ? steps_.front().rows() : 0; }
 
   // PhiY = Phi Y over the revolution (Y with 4 dof_count() rows; Y and PhiY different
   // matrices); in `history`, when given, the products after 0, 1, .., N steps. False when

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "analysis/monodromy_krylov.hpp"
 #include "model/input_schedule.hpp"
 #include "rotor/operating_point.hpp"
 #include "solve/generalized_alpha.hpp"
@@ -133,9 +134,17 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
 
   const std::vector<int> kept = fixed_entries(model);
   const Eigen::VectorXd scale = entry_scales(model, h)(kept);
-  // The kept entries' unit columns, for the dense monodromy P = Phi E.
-  Eigen::MatrixXd E = Eigen::MatrixXd::Zero(4 * n, static_cast<Eigen::Index>(kept.size())), P;
-  for (size_t j = 0; j < kept.size(); ++j) E(kept[j], static_cast<Eigen::Index>(j)) = 1.0;
+  const bool krylov = options.jacobian == ShootingJacobian::krylov ||
+                      (options.jacobian == ShootingJacobian::automatic &&
+                       static_cast<int>(kept.size()) > kDenseShootingLimit);
+  orbit.krylov = krylov;
+  // Dense: the kept entries' unit columns, for the monodromy P = Phi E.
+  Eigen::MatrixXd E, P;
+  if (!krylov) {
+    E = Eigen::MatrixXd::Zero(4 * n, static_cast<Eigen::Index>(kept.size()));
+    for (size_t j = 0; j < kept.size(); ++j) E(kept[j], static_cast<Eigen::Index>(j)) = 1.0;
+  }
+  if (krylov) workspace.valid = workspace.revolution.complete();
   State state = start;
 
   // One revolution from (start, vdot, a); with `transitions` the product of the step
@@ -289,7 +298,13 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
     base_residual = orbit.residual = residual;
     have_base = true;
     rebuilding = false;
-    if (fresh) {
+    if (krylov && !fresh && !workspace.revolution.complete()) {
+      // The stored transitions are of a revolution that failed: linearize at this iterate.
+      take_step(0.0);
+      fresh = rebuilding = true;
+      continue;
+    }
+    if (fresh && !krylov) {
       // Factored in the scaled entries (S^-1 (Phi - I) S, S the entry sizes): unscaled, the
       // stiff modes' entries span many decades and the condition estimate means nothing.
       if (!workspace.revolution.apply(E, P)) {
@@ -310,9 +325,23 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
         return orbit;
       }
     }
+    if (fresh && krylov) workspace.valid = true;
     step_fresh = fresh;
     step.setZero();
-    step(kept) = -scale.cwiseProduct(workspace.lu.solve(Rk.cwiseQuotient(scale)));
+    if (krylov) {
+      Eigen::VectorXd x;
+      const KrylovReport k = solve_monodromy_system(workspace.revolution, kept, scale,
+                                                    Rk.cwiseQuotient(scale), x,
+                                                    options.krylov_tolerance);
+      orbit.krylov_iterations += k.iterations;
+      if (!k.converged) {
+        orbit.message = k.message;
+        return orbit;
+      }
+      step(kept) = -scale.cwiseProduct(x);
+    } else {
+      step(kept) = -scale.cwiseProduct(workspace.lu.solve(Rk.cwiseQuotient(scale)));
+    }
     lambda = 1.0;
     take_step(1.0);
     fresh = slow;

@@ -44,6 +44,13 @@ class SteadySchedule final : public InputSchedule {
   OperatingPoint op_;
 };
 
+// How the shooting solves its Newton correction with Phi - I: dense forms Phi from the
+// stored step transitions (one column per fixed entry) and factors Phi - I; krylov runs
+// GMRES on it, one application of the stored transitions per iteration; automatic is
+// krylov above kDenseShootingLimit fixed entries.
+enum class ShootingJacobian { automatic, dense, krylov };
+constexpr int kDenseShootingLimit = 400;
+
 struct ShootingOptions {
   int steps_per_revolution = 180;
   double rho_inf = 0.9;          // periodic work: < 1, or parasitic multipliers sit at -1
@@ -54,6 +61,8 @@ struct ShootingOptions {
   // false: no Newton, the march goes on revolution by revolution until the same residual
   // is met (the march to settlement that shooting replaces: benchmarks compare the two).
   bool newton = true;
+  ShootingJacobian jacobian = ShootingJacobian::automatic;
+  double krylov_tolerance = 1e-8;  // GMRES, relative to the scaled residual
 };
 
 // The integrator's state at azimuth 0: q and v in `state`, vdot and a beside it (empty:
@@ -64,8 +73,8 @@ struct OrbitStart {
   Eigen::VectorXd algorithmic;    // a, dof_count()
 };
 
-// The factorization of Phi - I (in the scaled entries), kept from one solve to the next
-// (the chord iterations).
+// The factorization of Phi - I (in the scaled entries; dense) or the step transitions it
+// is applied with (krylov), kept from one solve to the next (the chord iterations).
 struct ShootingWorkspace {
   Eigen::PartialPivLU<Eigen::MatrixXd> lu;
   bool valid = false;
@@ -84,6 +93,8 @@ struct PeriodicOrbit {
   int revolutions = 0;       // integrated, settling included
   int transition_revolutions = 0;  // of which with the step transitions
   long step_iterations = 0;  // the integrator's Newton iterations, all steps
+  bool krylov = false;       // the corrections came from GMRES (else a dense Phi - I)
+  int krylov_iterations = 0; // GMRES iterations, all corrections (one application each)
 };
 
 // The orbit at `op` from `guess` (an equilibrium frozen at azimuth 0, or a previous orbit).

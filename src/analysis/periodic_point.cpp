@@ -18,6 +18,9 @@ ShootingOptions shooting_options(const PeriodicSpec& spec) {
   o.max_iterations = spec.max_iterations;
   o.settle_revolutions = spec.settle_revolutions;
   o.step_tolerance = spec.step_tolerance;
+  o.jacobian = spec.jacobian == "dense"    ? ShootingJacobian::dense
+               : spec.jacobian == "krylov" ? ShootingJacobian::krylov
+                                           : ShootingJacobian::automatic;
   return o;
 }
 
@@ -116,6 +119,7 @@ OrbitRecord orbit_record(const RotorModel& rotor, const OperatingPoint& op,
   r.iterations = orbit.iterations;
   r.revolutions = orbit.revolutions;
   r.transition_revolutions = orbit.transition_revolutions;
+  r.krylov_iterations = orbit.krylov_iterations;
   r.residual = orbit.residual;
   const auto rows = static_cast<Eigen::Index>(orbit.states.size());
   const auto blades = static_cast<Eigen::Index>(rotor.blades.size());

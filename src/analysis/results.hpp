@@ -68,6 +68,9 @@ struct OrbitRecord {
   int iterations = 0;   // shooting iterations (all orbits of a trim)
   int revolutions = 0;  // revolutions integrated (all orbits of a trim)
   int transition_revolutions = 0;  // of which with the step transitions
+  // GMRES iterations of the Newton corrections (one application of the stored step
+  // transitions each; 0: the corrections came from a dense Phi - I).
+  int krylov_iterations = 0;
   double residual = 0.0;  // scaled periodicity residual
   // Means over the revolution [N, W]; coefficients as rotor_performance's.
   double thrust = 0.0, power = 0.0, ct = 0.0, cp = 0.0;

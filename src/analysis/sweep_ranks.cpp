@@ -143,7 +143,7 @@ std::string pack_point(const SweepPoint& p) {
                      o.flap1c, o.flap1s, o.thrust_target, o.trim_residual, o.jacobian_condition})
       w.put(x);
     for (int x : {o.steps_per_revolution, o.iterations, o.revolutions, o.transition_revolutions,
-                  o.trim_iterations, static_cast<int>(o.trimmed)})
+                  o.krylov_iterations, o.trim_iterations, static_cast<int>(o.trimmed)})
       w.put(x);
     w.put_matrix(o.azimuth);
     w.put_matrix(o.flap);
@@ -206,7 +206,7 @@ SweepPoint unpack_point(const std::string& bytes, size_t& offset) {
                       &o.jacobian_condition})
       *x = r.get<double>();
     for (int* x : {&o.steps_per_revolution, &o.iterations, &o.revolutions,
-                   &o.transition_revolutions, &o.trim_iterations})
+                   &o.transition_revolutions, &o.krylov_iterations, &o.trim_iterations})
       *x = r.get<int>();
     o.trimmed = r.get<int>() != 0;
     r.get_matrix(o.azimuth);

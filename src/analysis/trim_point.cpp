@@ -46,7 +46,7 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
   ShootingWorkspace factor;
   Eigen::Matrix3d J = Eigen::Matrix3d::Zero();  // d(errors)/d(controls)
   bool have_jacobian = false;
-  int shooting_iterations = 0, revolutions = 0, transition_revolutions = 0;
+  int shooting_iterations = 0, revolutions = 0, transition_revolutions = 0, krylov_iterations = 0;
 
   // A Jacobian column's orbit needs no more than its difference resolves: its error over
   // the control step stays below 1e-3 of the derivative.
@@ -63,6 +63,7 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
     shooting_iterations += it.orbit.iterations;
     revolutions += it.orbit.revolutions;
     transition_revolutions += it.orbit.transition_revolutions;
+    krylov_iterations += it.orbit.krylov_iterations;
     if (!it.orbit.converged) return false;
     it.record = orbit_record(rotor, op, it.orbit);
     it.errors = {(it.record.thrust - trim.thrust) / trim.thrust, it.record.flap1c, it.record.flap1s};
@@ -74,6 +75,7 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
     r.iterations = shooting_iterations;
     r.revolutions = revolutions;
     r.transition_revolutions = transition_revolutions;
+    r.krylov_iterations = krylov_iterations;
     r.trimmed = trimmed;
     r.thrust_target = trim.thrust;
     r.trim_iterations = iterations;

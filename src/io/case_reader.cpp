@@ -1102,6 +1102,7 @@ PeriodicSpec read_periodic(const Value& value) {
   p.max_iterations = m.integer("max_iterations");
   p.settle_revolutions = m.integer("settle_revolutions");
   p.step_tolerance = m.number("step_tolerance");
+  p.jacobian = m.choice("jacobian");
   if (!(p.step_tolerance <= p.tolerance))
     m.at(m.has("step_tolerance") ? "step_tolerance" : "tolerance")
         .fail("found step_tolerance " + format(p.step_tolerance) + " above tolerance " +

@@ -713,6 +713,13 @@ std::vector<Section> build_schema() {
           .example_value("1.0e-11")
           .means("the time step's Newton tolerance on the position error relative to L "
                  "(below `tolerance`: the map must be computed finer than its fixed point)"),
+      choice_key("jacobian", {"auto", "dense", "krylov"})
+          .defaults("auto")
+          .example_value("auto")
+          .means("the shooting's Newton correction: dense forms the monodromy Phi (one "
+                 "column per state entry) and factors Phi - I; krylov solves with Phi - I by "
+                 "GMRES, one application of the stored step transitions per iteration; auto: "
+                 "krylov above 400 state entries"),
   }});
   s.push_back({"trim", {
       number_key("thrust", "N", positive())

@@ -236,6 +236,7 @@ void ResultsWriter::Impl::write_point(const SweepPoint& p) {
     write_attr(go, "shooting_iterations", o.iterations);
     write_attr(go, "revolutions", o.revolutions);
     write_attr(go, "transition_revolutions", o.transition_revolutions);
+    write_attr(go, "krylov_iterations", o.krylov_iterations);
     write_attr(go, "periodicity_residual", o.residual);
     write_attr(go, "thrust", o.thrust);
     write_attr(go, "power", o.power);

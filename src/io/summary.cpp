@@ -98,6 +98,7 @@ nlohmann::json summary_json(const Results& r) {
                         {"shooting_iterations", o.iterations},
                         {"revolutions", o.revolutions},
                         {"transition_revolutions", o.transition_revolutions},
+                        {"krylov_iterations", o.krylov_iterations},
                         {"periodicity_residual", number(o.residual)},
                         {"thrust", number(o.thrust)},
                         {"power", number(o.power)},
@@ -224,10 +225,13 @@ std::string summary_table(const Results& r) {
       const double deg = 180.0 / M_PI;
       s += format("  periodic orbit: mu %.4g (V %.4g m/s, shaft tilt %.4g deg), %d steps per "
                   "revolution, %d shooting iterations, %d revolutions (%d with transitions), "
-                  "periodicity residual %.2e\n",
+                  "periodicity residual %.2e%s\n",
                   o.advance_ratio, o.forward_velocity, o.shaft_tilt * deg,
                   o.steps_per_revolution, o.iterations, o.revolutions, o.transition_revolutions,
-                  o.residual);
+                  o.residual,
+                  o.krylov_iterations > 0
+                      ? format(", %d GMRES iterations", o.krylov_iterations).c_str()
+                      : "");
       s += format("  controls: theta0 %.6g deg, theta1c %.6g deg, theta1s %.6g deg\n",
                   o.theta0 * deg, o.theta1c * deg, o.theta1s * deg);
       s += format("  mean thrust %.6g N, power %.6g W, CT %.5g, CP %.5g\n", o.thrust, o.power,

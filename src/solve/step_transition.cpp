@@ -110,6 +110,8 @@ bool GeneralizedAlpha::capture_last_step_transition(const State& end, StepTransi
   return true;
 }
 
+Eigen::Index StepTransition::rows() const { return model_ ? 4 * model_->dof_count() : 0; }
+
 bool StepTransition::apply(const Eigen::MatrixXd& Y, Eigen::MatrixXd& PhiY,
                            TransitionScratch& w) const {
   if (!model_) return false;

@@ -32,6 +32,7 @@ class StepTransition {
   // has the wrong size, the transition was never captured, or the result is not finite.
   bool apply(const Eigen::MatrixXd& Y, Eigen::MatrixXd& PhiY, TransitionScratch& w) const;
   bool captured() const { return model_ != nullptr; }
+  Eigen::Index rows() const;  // 4 dof_count() of the model (0 before a capture)
 
  private:
   friend class GeneralizedAlpha;

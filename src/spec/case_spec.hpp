@@ -270,6 +270,7 @@ struct PeriodicSpec {
   int max_iterations = 20;       // shooting iterations per orbit
   int settle_revolutions = 1;    // plain revolutions before Newton
   double step_tolerance = 1e-11; // the integrator's Newton, relative to the model size
+  std::string jacobian = "auto";  // auto, dense or krylov (the shooting's Newton correction)
   SourceLines source;
 };
 
