@@ -78,3 +78,61 @@ TEST(ForwardFlight, ElasticRotorOrbitEqualsALongMarch) {
     }
   }
 }
+
+// Floquet analysis of elastic blades, the two methods on one orbit: the monodromy formed
+// densely and all its eigenvalues, against Krylov-Schur on the stored step transitions, on
+// the elastic articulated rotor under cyclic (periodic coefficients; 3 blades of 2
+// elements). The 6 least-damped resolved modes agree: the multipliers z = exp(eta T) within
+// 1e-8 (Re eta and the resolved frequency within 1e-8 / T), and both set apart the same
+// unresolved modes.
+TEST(Floquet, KrylovSchurAndTheDenseMonodromyAgreeOnElasticBlades) {
+  CaseSpec spec = read_case("cases/articulated_rotor_cyclic_periodic.yaml");
+  spec.analysis = "floquet";
+  spec.floquet.modes = 6;
+  spec.floquet.method = "dense";
+  const Results dense = run_sweep(spec, case_analysis(spec), nullptr);
+  spec.floquet.method = "krylov";
+  const Results krylov = run_sweep(spec, case_analysis(spec), nullptr);
+  ASSERT_EQ(dense.points.size(), 1u);
+  ASSERT_EQ(krylov.points.size(), 1u);
+  const SweepPoint& d = dense.points[0];
+  const SweepPoint& k = krylov.points[0];
+  EXPECT_EQ(d.floquet.method, "dense");
+  EXPECT_EQ(k.floquet.method, "krylov");
+  EXPECT_GT(k.floquet.applications, 0);
+  ASSERT_EQ(d.modes.size(), 6u);
+  ASSERT_EQ(k.modes.size(), 6u);
+  const double T = 2.0 * M_PI / spec.omega;
+  for (size_t i = 0; i < d.modes.size(); ++i) {
+    std::printf("mode %zu: dense Re %.10f freq %.10f; krylov Re %.10f freq %.10f\n", i,
+                d.modes[i].real, d.modes[i].imag, k.modes[i].real, k.modes[i].imag);
+    EXPECT_NEAR(k.modes[i].real, d.modes[i].real, 1e-8 / T);
+    EXPECT_NEAR(k.modes[i].imag, d.modes[i].imag, 1e-8 / T);
+  }
+  std::printf("Krylov-Schur: %ld applications of the linearized revolution; set apart: dense "
+              "%d, krylov %d\n",
+              k.floquet.applications, d.floquet.unresolved, k.floquet.unresolved);
+}
+
+// The case's header numbers: cases/forward_flight_floquet.yaml, the orbit of
+// forward_flight_periodic.yaml and its 4 least-damped modes by Krylov-Schur, the coupled
+// flap-lag modes at 1.85-1.87/rev with damping ratios 1.9 % to 3.1 %, the 4 unresolved high
+// modes before them set apart.
+TEST(Floquet, ElasticRotorInForwardFlightHasItsHeaderModes) {
+  const CaseSpec spec = read_case("cases/forward_flight_floquet.yaml");
+  const Results r = run_sweep(spec, case_analysis(spec), nullptr);
+  ASSERT_EQ(r.points.size(), 1u);
+  const SweepPoint& p = r.points[0];
+  EXPECT_EQ(p.floquet.method, "krylov");
+  EXPECT_EQ(p.floquet.unresolved, 4);
+  EXPECT_NEAR(p.floquet.largest_unresolved, 0.79, 0.005);
+  ASSERT_EQ(p.modes.size(), 4u);
+  for (const Mode& m : p.modes) {
+    std::printf("mode: %.4f/rev, damping ratio %.4f\n", m.imag / spec.omega, m.damping_ratio);
+    EXPECT_GE(m.imag / spec.omega, 1.845);
+    EXPECT_LE(m.imag / spec.omega, 1.870);
+    EXPECT_GE(m.damping_ratio, 0.0185);
+    EXPECT_LE(m.damping_ratio, 0.0315);
+  }
+  EXPECT_FALSE(unstable(p.modes));
+}

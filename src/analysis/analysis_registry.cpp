@@ -241,24 +241,11 @@ void admit_trim(CaseSpec& c) {
             "analysis trim needs a thrust target; expected trim.thrust [N] or trim.ct > 0");
 }
 
-// Floquet analysis is verified on rigid blades. On elastic ones the high modes that the
-// scheme damps numerically (multipliers near rho_inf^N) fold into a cluster of exponents near
-// N ln(rho_inf) / T that no stated rule yet tells from the physical modes (measured on the
-// 4-blade hover rotor: a dozen modes at Re eta about -10 1/s beside the flap roots at
-// -10.7): refused rather than reported.
-void refuse_floquet_of_elastic_blades(const CaseSpec& c) {
-  if (!c.rotor.rigid_blade.enabled)
-    fail_at(c.rotor.source, "blade",
-            "found elastic blades with analysis " + c.analysis +
-                ": Floquet analysis of elastic blades is not verified yet (the scheme's "
-                "numerically damped high modes are not yet told from the physical ones); "
-                "expected rigid blades (rotor.rigid_blade), analysis eigen or fan_plot for a "
-                "time-invariant rotor, or analysis periodic or march");
-}
-
+// Floquet analysis on rigid and elastic blades alike: the modes the time step does not
+// resolve (the elastic blades' high modes, which the scheme damps numerically to multipliers
+// near rho_inf^N) are set apart by the analysis itself (analysis/floquet_point.hpp).
 void admit_floquet(CaseSpec& c) {
   admit_periodic(c);
-  refuse_floquet_of_elastic_blades(c);
 }
 
 // Floquet analysis at every value of sweep.parameter (an advance ratio, a damper), changes
@@ -279,7 +266,6 @@ void admit_floquet_fan_plot(CaseSpec& c) {
       fail_at(c.source, "sweep",
               "found a rotor speed of " + format(w) + " rad/s with analysis " + c.analysis +
                   "; expected speeds > 0 (a periodic orbit is one revolution long)");
-  refuse_floquet_of_elastic_blades(c);
   refuse_bemt_in_edgewise_flight(c);
   resolve_frame(c);
 }
@@ -330,11 +316,11 @@ const std::vector<AnalysisRow>& analyses() {
       {"trim_sweep", SweepKeys::parameter, false, admit_trim_sweep, trim_point, "", false, true,
        AnalysisOutput::points, true, true},
       {"floquet", SweepKeys::none, false, admit_floquet, floquet_point, "", false, false,
-       AnalysisOutput::points, true, false},
+       AnalysisOutput::points, true, false, true},
       {"floquet_sweep", SweepKeys::parameter, false, admit_floquet_sweep, floquet_point, "",
-       true, true, AnalysisOutput::points, true, false},
+       true, true, AnalysisOutput::points, true, false, true},
       {"floquet_fan_plot", SweepKeys::rotor_speed, false, admit_floquet_fan_plot, floquet_point,
-       "", true, false, AnalysisOutput::points, true, false},
+       "", true, false, AnalysisOutput::points, true, false, true},
   };
   return rows;
 }

@@ -43,10 +43,11 @@ struct AnalysisRow {
   bool locate_boundaries = false;  // bisects every change of stability between points
   bool reports_parameter = false;  // summaries give each point's parameter value
   AnalysisOutput output = AnalysisOutput::points;
-  // Case sections it reads besides the common ones: `periodic` (the shooting settings) and
-  // `trim` (the trim targets); refused by the others.
+  // Case sections it reads besides the common ones: `periodic` (the shooting settings),
+  // `trim` (the trim targets) and `floquet` (the modes wanted); refused by the others.
   bool periodic = false;
   bool trim = false;
+  bool floquet = false;
 };
 
 const std::vector<AnalysisRow>& analyses();

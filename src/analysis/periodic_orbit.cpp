@@ -47,6 +47,8 @@ void scatter_rates(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& 
 // accelerations against L / h^2, h the time step: the changes of the positions that an error
 // in them makes within one step, which is what the step's Newton resolves (its tolerance is
 // on the positions), so that periodic.tolerance and periodic.step_tolerance compare.
+}  // namespace
+
 Eigen::VectorXd entry_scales(const Model& model, double h) {
   const Eigen::Index n = model.dof_count();
   const double L = model.length_scale();
@@ -67,8 +69,6 @@ Eigen::VectorXd entry_scales(const Model& model, double h) {
   }
   return s;
 }
-
-}  // namespace
 
 std::vector<int> fixed_entries(const Model& model) {
   const int n = model.dof_count();

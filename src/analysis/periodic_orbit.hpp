@@ -103,6 +103,10 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
                                    const OrbitStart& guess, const ShootingOptions& options,
                                    ShootingWorkspace& workspace);
 
+// The size every entry of y = (q, v, vdot, a) is measured against at the step h (the
+// periodicity residual's scaling, see the .cpp), 4 dof_count() entries.
+Eigen::VectorXd entry_scales(const Model& model, double h);
+
 // The entries of y that an orbit fixes, as indices into y = (q, v, vdot, a) of 4 dof_count()
 // entries: all but the rates of algebraic states and multipliers (see the .cpp).
 std::vector<int> fixed_entries(const Model& model);

@@ -101,6 +101,16 @@ struct OrbitRecord {
 };
 
 // One point of a sweep (or the single point of an eigen analysis).
+// How a Floquet point found its modes (analysis/floquet_point.hpp).
+struct FloquetRecord {
+  bool present = false;
+  std::string method;        // "dense" (all multipliers of the formed Phi) or "krylov"
+  long applications = 0;     // krylov: applications of the linearized revolution (vectors)
+  int multipliers = 0;       // found above the parasitic floor (one per conjugate pair)
+  int unresolved = 0;        // set apart: fewer than 8 steps per period of the mode
+  double largest_unresolved = 0.0;  // the largest |z| of those
+};
+
 struct SweepPoint {
   double omega = 0.0;       // [rad/s]
   double collective = 0.0;  // blade root pitch [rad]
@@ -108,6 +118,7 @@ struct SweepPoint {
   Equilibrium equilibrium;
   std::vector<Mode> modes;  // sorted by frequency
   OrbitRecord orbit;        // periodic and trim analyses
+  FloquetRecord floquet;    // Floquet analyses
   double seconds = 0.0;     // compute time of this point [s]
 };
 

@@ -158,6 +158,13 @@ std::string pack_point(const SweepPoint& p) {
     }
     for (double x : {o.hub_other_harmonics, o.ch, o.cy}) w.put(x);
   }
+  const FloquetRecord& f = p.floquet;
+  w.put(static_cast<int>(f.present));
+  w.put_string(f.method);
+  w.put(f.applications);
+  w.put(f.multipliers);
+  w.put(f.unresolved);
+  w.put(f.largest_unresolved);
   return w.bytes;
 }
 
@@ -222,6 +229,13 @@ SweepPoint unpack_point(const std::string& bytes, size_t& offset) {
     }
     for (double* x : {&o.hub_other_harmonics, &o.ch, &o.cy}) *x = r.get<double>();
   }
+  FloquetRecord& f = p.floquet;
+  f.present = r.get<int>() != 0;
+  f.method = r.get_string();
+  f.applications = r.get<long>();
+  f.multipliers = r.get<int>();
+  f.unresolved = r.get<int>();
+  f.largest_unresolved = r.get<double>();
   return p;
 }
 

@@ -1151,6 +1151,15 @@ EquilibriumSpec read_equilibrium(const Value& value) {
   return e;
 }
 
+FloquetSpec read_floquet(const Value& value) {
+  const MapReader m(value, "floquet");
+  FloquetSpec f;
+  f.modes = m.integer("modes");
+  f.method = m.choice("method");
+  f.source = m.lines();
+  return f;
+}
+
 EigenSpec read_eigen(const Value& value) {
   const MapReader m(value, "eigen");
   EigenSpec e;
@@ -1417,6 +1426,13 @@ CaseSpec read_case(const std::string& path) {
   }
   if (m.has("equilibrium")) c.equilibrium = read_equilibrium(m.at("equilibrium"));
   if (m.has("eigen")) c.eigen = read_eigen(m.at("eigen"));
+  if (m.has("floquet")) {
+    if (!analysis.floquet)
+      m.at("floquet").fail("found 'floquet' with analysis " + c.analysis +
+                           "; expected it only with analysis floquet, floquet_sweep or "
+                           "floquet_fan_plot");
+    c.floquet = read_floquet(m.at("floquet"));
+  }
   // Which rotors the analysis suits, and eigen.frame (analysis/analysis_registry.cpp).
   analysis.admissible(c);
   if (m.has("output")) {

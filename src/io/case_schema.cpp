@@ -137,6 +137,11 @@ std::vector<Section> build_schema() {
           .accepts("only with `trim`")
           .optional_in_template()
           .means("wind-tunnel trim targets: the mean thrust, and no first-harmonic flapping"),
+      map_key("floquet", "floquet")
+          .default_is("all defaults")
+          .accepts("only with `floquet`, `floquet_sweep` and `floquet_fan_plot`")
+          .optional_in_template()
+          .means("Floquet analysis: the modes wanted and how the multipliers are found"),
       map_key("output", "output").default_is("all defaults").accepts("see below").means(
           "results file"),
       map_key("aerodynamics", "aerodynamics")
@@ -804,6 +809,20 @@ std::vector<Section> build_schema() {
           .briefly("damping ratios within +- this count as neutral in stability verdicts and "
                    "boundaries (the finite-volume beam's own O(h^2) damping of coupled modes; "
                    "0: rounding only)"),
+  }});
+  s.push_back({"floquet", {
+      integer_key("modes", 1, kMaxModes)
+          .defaults(12)
+          .example_value("12")
+          .means("least-damped modes reported (the multipliers of largest modulus; a conjugate "
+                 "pair is one mode), after the modes the time step does not resolve are set "
+                 "apart (fewer than 8 steps per period of the mode)"),
+      choice_key("method", {"auto", "dense", "krylov"})
+          .defaults("auto")
+          .means("the monodromy's eigenvalues: dense forms Phi (one column per state entry the "
+                 "orbit fixes) and takes all of them; krylov finds the wanted ones by "
+                 "Krylov-Schur (SLEPc), one application of the stored step transitions per "
+                 "vector; auto: krylov above 400 state entries"),
   }});
   s.push_back({"output", {
       text_key("file")

@@ -193,6 +193,13 @@ void ResultsWriter::Impl::write_point(const SweepPoint& p) {
   write_attr(g, "collective", p.collective);
   write_attr(g, "parameter", p.parameter);
   write_attr(g, "seconds", p.seconds);
+  if (p.floquet.present) {  // how the Floquet modes were found (docs/output.md)
+    write_attr(g, "floquet_method", p.floquet.method);
+    write_attr(g, "floquet_applications", static_cast<int>(p.floquet.applications));
+    write_attr(g, "floquet_multipliers", p.floquet.multipliers);
+    write_attr(g, "floquet_unresolved", p.floquet.unresolved);
+    write_attr(g, "floquet_largest_unresolved", p.floquet.largest_unresolved);
+  }
 
   const Equilibrium& eq = p.equilibrium;
   H5::Group ge = g.createGroup("equilibrium");

@@ -85,6 +85,12 @@ nlohmann::json summary_json(const Results& r) {
                         {"inflow", number(eq.inflow)},
                         {"mach_out_of_range", eq.mach_out_of_range},
                         {"bemt_unconverged", eq.bemt_unconverged}};
+    if (p.floquet.present)
+      point["floquet"] = {{"method", p.floquet.method},
+                          {"applications", p.floquet.applications},
+                          {"multipliers", p.floquet.multipliers},
+                          {"unresolved", p.floquet.unresolved},
+                          {"largest_unresolved", number(p.floquet.largest_unresolved)}};
     if (p.orbit.present) {
       const OrbitRecord& o = p.orbit;
       const double deg = 180.0 / M_PI;
@@ -254,6 +260,18 @@ std::string summary_table(const Results& r) {
                     "%.2e, Jacobian condition %.3g\n",
                     o.trimmed ? "trimmed" : "NOT TRIMMED", o.trim_iterations, o.thrust_target,
                     o.trim_residual, o.jacobian_condition);
+    }
+    if (p.floquet.present) {
+      const FloquetRecord& f = p.floquet;
+      s += format("  Floquet: %s monodromy, %d multipliers above 1e-6", f.method.c_str(),
+                  f.multipliers);
+      if (f.method == "krylov")
+        s += format(" (of the largest, by Krylov-Schur: %ld applications of the linearized "
+                    "revolution)", f.applications);
+      if (f.unresolved > 0)
+        s += format("; %d set apart, not resolved by the step (fewer than 8 steps per period; "
+                    "|z| up to %.3g)", f.unresolved, f.largest_unresolved);
+      s += "\n";
     }
     if (p.modes.empty()) {
       if (!p.orbit.present) s += "  no modes\n";

@@ -274,6 +274,14 @@ struct PeriodicSpec {
   SourceLines source;
 };
 
+// Floquet analysis (analyses floquet, floquet_sweep, floquet_fan_plot;
+// analysis/floquet_point.hpp).
+struct FloquetSpec {
+  int modes = 12;               // least-damped modes reported (a conjugate pair is one)
+  std::string method = "auto";  // auto, dense or krylov (the monodromy's eigenvalues)
+  SourceLines source;
+};
+
 // Wind-tunnel trim (analysis trim): the controls theta0, theta1c, theta1s found so that the
 // mean thrust is `thrust` and blade flapping has no first harmonics (beta1c = beta1s = 0:
 // the tip-path plane normal to the shaft).
@@ -304,6 +312,7 @@ struct CaseSpec {
   SpeedSpec speed;     // march only
   MarchSpec march;     // march only
   PeriodicSpec periodic;  // periodic and trim
+  FloquetSpec floquet;    // Floquet analyses only
   TrimSpec trim;          // trim only
   std::string output;  // HDF5 results file ("" = none)
   SourceLines source;  // where its keys are in the case file (spec/source_lines.hpp)
