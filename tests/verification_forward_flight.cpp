@@ -136,3 +136,66 @@ TEST(Floquet, ElasticRotorInForwardFlightHasItsHeaderModes) {
   }
   EXPECT_FALSE(unstable(p.modes));
 }
+
+// Constant coefficients on elastic blades: in hover the orbit is the equilibrium and the
+// Floquet exponents of the integrator's map are the eigenvalues of the linearized rotor up
+// to the scheme's own error, second order in the step. The coupled flap-lag group of
+// cases/hover_elastic_rotor.yaml (4 modes at 1.87-1.89/rev) by Floquet at 60 and 120 steps
+// per revolution against the eigen analysis of the same case: each mode's exponent s (real
+// part and frequency) within 1e-3 |s| at 120 steps, and the error falls by 3 to 5 from 60 to
+// 120 steps (4 at second order). Found on the way (the case's eigen analysis asks for 12
+// modes and does not see it): the torsion group at 14.6/rev grows at 0.096 1/s (damping
+// ratio -5.5e-4) in the eigen analysis with 80 modes, and the Floquet analysis at 120 steps
+// finds it growing too, at 167 rad/s (the scheme's period error at 8.6 steps per period).
+TEST(Floquet, ElasticRotorInHoverEqualsTheEigenAnalysisAtSecondOrder) {
+  const CaseSpec eigen = read_case("cases/hover_elastic_rotor.yaml");
+  const Results e = run_sweep(eigen, case_analysis(eigen), nullptr);
+  ASSERT_EQ(e.points.size(), 1u);
+  std::vector<Mode> group;  // the eigen modes of the flap-lag group
+  for (const Mode& m : e.points[0].modes)
+    if (m.imag > 1.5 * eigen.omega && m.imag < 2.5 * eigen.omega) group.push_back(m);
+  ASSERT_EQ(group.size(), 4u);
+  double error[2] = {0.0, 0.0};
+  int level = 0;
+  for (int steps : {60, 120}) {
+    CaseSpec spec = eigen;
+    spec.analysis = "floquet";
+    spec.periodic.steps_per_revolution = steps;
+    // At 120 steps the 11/rev lag and the 14.6/rev torsion modes are resolved too and come
+    // first (less damped: the torsion group grows, as in the eigen analysis, below).
+    spec.floquet.modes = steps == 60 ? 4 : 12;
+    const Results f = run_sweep(spec, case_analysis(spec), nullptr);
+    ASSERT_EQ(f.points.size(), 1u);
+    std::vector<Mode> modes;
+    for (const Mode& m : f.points[0].modes)
+      if (m.imag > 1.5 * eigen.omega && m.imag < 2.5 * eigen.omega) modes.push_back(m);
+    ASSERT_EQ(modes.size(), 4u);
+    for (const Mode& m : modes) {
+      // The nearest eigen mode of the group.
+      const Mode* best = nullptr;
+      double distance = 1e300;
+      for (const Mode& g : group) {
+        const double d = std::hypot(m.real - g.real, m.imag - g.imag);
+        if (d < distance) {
+          distance = d;
+          best = &g;
+        }
+      }
+      const double relative = distance / std::hypot(best->real, best->imag);
+      std::printf("%d steps: Floquet %.6f %+.6fi, eigen %.6f %+.6fi: %.2e of |s|\n", steps,
+                  m.real, m.imag, best->real, best->imag, relative);
+      error[level] = std::max(error[level], relative);
+    }
+    ++level;
+  }
+  std::printf("largest error: %.3e at 60 steps, %.3e at 120 (ratio %.2f)\n", error[0], error[1],
+              error[0] / error[1]);
+  EXPECT_LE(error[1], 1e-3);
+  // The scheme's relative period error, (w h)^2 / 12 to leading order (that of the
+  // trapezoidal rule, which generalized-alpha's physical roots share), at the group's
+  // highest frequency: 8.0e-4 at 120 steps; measured 8.25e-4.
+  const double wh = group.back().imag * (2.0 * M_PI / eigen.omega / 120.0);
+  EXPECT_NEAR(error[1], wh * wh / 12.0, 0.1 * wh * wh / 12.0);
+  EXPECT_GE(error[0] / error[1], 3.0);
+  EXPECT_LE(error[0] / error[1], 5.0);
+}
