@@ -126,6 +126,7 @@ TEST(Floquet, ElasticRotorInForwardFlightHasItsHeaderModes) {
   EXPECT_EQ(p.floquet.method, "krylov");
   EXPECT_EQ(p.floquet.unresolved, 4);
   EXPECT_NEAR(p.floquet.largest_unresolved, 0.79, 0.005);
+  EXPECT_FALSE(p.floquet.liouville);  // nodes: tr A is not formed for them
   ASSERT_EQ(p.modes.size(), 4u);
   for (const Mode& m : p.modes) {
     std::printf("mode: %.4f/rev, damping ratio %.4f\n", m.imag / spec.omega, m.damping_ratio);

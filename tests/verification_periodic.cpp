@@ -457,3 +457,34 @@ TEST(PeriodicOrbit, KrylovAndDenseCorrectionsReachTheSameOrbit) {
   EXPECT_LE(difference, 1e-8 * amplitude);
   EXPECT_NEAR(k.thrust, d.thrust, 1e-8 * d.thrust);
 }
+
+// Liouville's check reported with every dense Floquet point of second-order coordinates:
+// ln of the product of the physical multipliers against the integral of tr A along the
+// orbit (analysis/liouville.hpp; the formula verified in tests/verification_liouville.cpp).
+// On cases/rigid_flap_floquet_sweep.yaml at mu = 0.3 (3 rigid flapping blades): the two
+// differ by the scheme's O(h^2) error, so the difference falls by 3.5 to 4.5 from 180 to 360
+// steps per revolution and is below 2e-4 of the integral at 180 (measured 1.5e-4, ratio
+// 4.00).
+TEST(Floquet, ReportsLiouvillesCheckAtSecondOrder) {
+  CaseSpec spec = read_case("cases/rigid_flap_floquet_sweep.yaml");
+  spec.analysis = "floquet";
+  spec.aero.forward_velocity = 0.3 * spec.omega * tip_radius(spec.rotor) / std::cos(spec.aero.shaft_tilt);
+  double difference[2] = {0.0, 0.0};
+  int level = 0;
+  for (int steps : {180, 360}) {
+    spec.periodic.steps_per_revolution = steps;
+    const Results r = run_sweep(spec, case_analysis(spec), nullptr);
+    ASSERT_EQ(r.points.size(), 1u);
+    const FloquetRecord& f = r.points[0].floquet;
+    ASSERT_TRUE(f.liouville);
+    std::printf("%d steps: ln det %.9f, integral of tr A %.9f\n", steps, f.log_det,
+                f.trace_integral);
+    EXPECT_LT(f.trace_integral, 0.0);
+    difference[level++] = std::abs(f.log_det - f.trace_integral) / std::abs(f.trace_integral);
+  }
+  std::printf("relative difference %.3e at 180, %.3e at 360 (ratio %.2f)\n", difference[0],
+              difference[1], difference[0] / difference[1]);
+  EXPECT_LE(difference[0], 2e-4);
+  EXPECT_GE(difference[0] / difference[1], 3.5);
+  EXPECT_LE(difference[0] / difference[1], 4.5);
+}

@@ -6,6 +6,7 @@
 #include <complex>
 
 #include "analysis/linearized_revolution.hpp"
+#include "analysis/liouville.hpp"
 #include "analysis/monodromy_krylov.hpp"
 #include "analysis/periodic_orbit.hpp"
 #include "analysis/periodic_point.hpp"
@@ -138,7 +139,8 @@ PointOutcome floquet_point(const CaseSpec& spec, const RotorModel& rotor, const 
 
   std::string message;
   LinearizedRevolution revolution;
-  if (!linearize_orbit(rotor, op, start, options, revolution, message)) {
+  std::vector<State> states;
+  if (!linearize_orbit(rotor, op, start, options, revolution, message, &states)) {
     out.message = "monodromy: " + message;
     return out;
   }
@@ -173,6 +175,19 @@ PointOutcome floquet_point(const CaseSpec& spec, const RotorModel& rotor, const 
     for (Eigen::Index i = 0; i < m; ++i) {
       const Eigen::VectorXcd v = scale.cast<std::complex<double>>().cwiseProduct(es.eigenvectors().col(i));
       candidates.push_back({es.eigenvalues()[i], v.normalized()});
+    }
+    // Liouville: all multipliers above the parasitic floor, both members of each pair.
+    if (LiouvilleTrace::refusal(model).empty()) {
+      LiouvilleTrace trace(model);
+      double integral = 0.0, log_det = 0.0;
+      if (trace.integral(states, 2.0 * M_PI / op.omega, SteadySchedule(rotor, op), 1, integral,
+                         message)) {
+        for (const Candidate& c : candidates)
+          if (std::abs(c.z) >= kParasitic) log_det += std::log(std::abs(c.z));
+        record.liouville = true;
+        record.log_det = log_det;
+        record.trace_integral = integral;
+      }
     }
     keep_physical(candidates);
     if (!resolve_modes(resolution, candidates, fs.modes, out.point.modes, record)) {

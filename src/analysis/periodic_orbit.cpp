@@ -360,7 +360,7 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
 
 bool linearize_orbit(const RotorModel& rotor, const OperatingPoint& op, const OrbitStart& start,
                      const ShootingOptions& options, LinearizedRevolution& revolution,
-                     std::string& message) {
+                     std::string& message, std::vector<State>* states) {
   const Model& model = rotor.model;
   const Eigen::Index n = model.dof_count();
   const int N = options.steps_per_revolution;
@@ -376,6 +376,7 @@ bool linearize_orbit(const RotorModel& rotor, const OperatingPoint& op, const Or
   inputs.set(0.0, state);
   integrator.set_algorithmic_state(start.accelerations, start.algorithmic);
   revolution.reset(N);
+  if (states) states->assign(1, state);
   for (int k = 1; k <= N; ++k) {
     const double step = k == N ? period - state.time : h;
     const StepStatus st = integrator.step(state, step, inputs);
@@ -390,6 +391,7 @@ bool linearize_orbit(const RotorModel& rotor, const OperatingPoint& op, const Or
       return false;
     }
     revolution.mark_captured();
+    if (states) states->push_back(state);
   }
   return true;
 }

@@ -115,9 +115,10 @@ std::vector<int> fixed_entries(const Model& model);
 // integrated once more with each step's transition captured in `revolution` (then
 // revolution.apply(Y, ..) is Phi Y, Phi the monodromy: Floquet analysis). False (with
 // `message`) when a step fails or needs cutting.
+// `states`, when given, receives the revolution's N + 1 states.
 bool linearize_orbit(const RotorModel& rotor, const OperatingPoint& op, const OrbitStart& start,
                      const ShootingOptions& options, LinearizedRevolution& revolution,
-                     std::string& message);
+                     std::string& message, std::vector<State>* states = nullptr);
 
 // Phi Y along a converged orbit (linearize_orbit, then apply), in `history` (when given)
 // the products after 0, 1, .., N steps.

@@ -109,6 +109,11 @@ struct FloquetRecord {
   int multipliers = 0;       // found above the parasitic floor (one per conjugate pair)
   int unresolved = 0;        // set apart: fewer than 8 steps per period of the mode
   double largest_unresolved = 0.0;  // the largest |z| of those
+  // Liouville's check (dense method, models of second-order coordinates only:
+  // analysis/liouville.hpp): ln of the product of the physical multipliers (all of them,
+  // resolved or not, both of a pair) against int_0^T tr A dt along the orbit.
+  bool liouville = false;
+  double log_det = 0.0, trace_integral = 0.0;
 };
 
 struct SweepPoint {

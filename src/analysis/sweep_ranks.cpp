@@ -165,6 +165,9 @@ std::string pack_point(const SweepPoint& p) {
   w.put(f.multipliers);
   w.put(f.unresolved);
   w.put(f.largest_unresolved);
+  w.put(static_cast<int>(f.liouville));
+  w.put(f.log_det);
+  w.put(f.trace_integral);
   return w.bytes;
 }
 
@@ -236,6 +239,9 @@ SweepPoint unpack_point(const std::string& bytes, size_t& offset) {
   f.multipliers = r.get<int>();
   f.unresolved = r.get<int>();
   f.largest_unresolved = r.get<double>();
+  f.liouville = r.get<int>() != 0;
+  f.log_det = r.get<double>();
+  f.trace_integral = r.get<double>();
   return p;
 }
 

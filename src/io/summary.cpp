@@ -91,6 +91,10 @@ nlohmann::json summary_json(const Results& r) {
                           {"multipliers", p.floquet.multipliers},
                           {"unresolved", p.floquet.unresolved},
                           {"largest_unresolved", number(p.floquet.largest_unresolved)}};
+    if (p.floquet.liouville) {
+      point["floquet"]["log_det"] = number(p.floquet.log_det);
+      point["floquet"]["trace_integral"] = number(p.floquet.trace_integral);
+    }
     if (p.orbit.present) {
       const OrbitRecord& o = p.orbit;
       const double deg = 180.0 / M_PI;
@@ -272,6 +276,10 @@ std::string summary_table(const Results& r) {
         s += format("; %d set apart, not resolved by the step (fewer than 8 steps per period; "
                     "|z| up to %.3g)", f.unresolved, f.largest_unresolved);
       s += "\n";
+      if (f.liouville)
+        s += format("  Liouville: ln of the product of the multipliers %.6g, integral of tr A "
+                    "over the revolution %.6g (difference %.2e: the scheme's O(h^2))\n",
+                    f.log_det, f.trace_integral, f.log_det - f.trace_integral);
     }
     if (p.modes.empty()) {
       if (!p.orbit.present) s += "  no modes\n";
