@@ -111,6 +111,7 @@ LinearizedSystem reduce(const LinearizedSystem& sys, const SparseMatrix& N) {
   r.M = Nt * sys.M * N;
   r.G = Nt * sys.G * N;
   r.K = Nt * sys.K * N;
+  r.K_spurious = Nt * sys.K_spurious * N;
   return r;
 }
 

@@ -2,6 +2,7 @@
 
 #include "analysis/constraint_reduction.hpp"
 #include "analysis/solver_runtime.hpp"
+#include "analysis/spurious_damping.hpp"
 #include "analysis/zero_roots.hpp"
 
 #include <slepceps.h>
@@ -182,6 +183,7 @@ LinearizedSystem linearize(Assembler& assembler, const State& state) {
   assembler.assemble(state, JacobianCoefficients{1.0, 0.0, 0.0}, r, &sys.K);
   assembler.assemble(state, JacobianCoefficients{0.0, 1.0, 0.0}, r, &sys.G);
   assembler.assemble(state, JacobianCoefficients{0.0, 0.0, 1.0}, r, &sys.M);
+  sys.K_spurious = spurious_stiffness(assembler.model(), state);
   return sys;
 }
 
@@ -435,7 +437,7 @@ std::vector<EigenPair> eigen_pairs(const LinearizedSystem& sys, const EigenSpec&
   for (const std::vector<int>& dofs : parts) {
     for (size_t i = 0; i < dofs.size(); ++i) local[static_cast<size_t>(dofs[i])] = static_cast<int>(i);
     LinearizedSystem sub{restrict_to(sys.M, dofs, local), restrict_to(sys.G, dofs, local),
-                         restrict_to(sys.K, dofs, local)};
+                         restrict_to(sys.K, dofs, local), SparseMatrix()};
     bool empty = true;  // a part with no stiffness, damping or mass (an unused dof): no roots
     for (const SparseMatrix* A : {&sub.K, &sub.G, &sub.M}) empty = empty && A->norm() == 0.0;
     if (!empty)
@@ -462,6 +464,7 @@ Mode mode_of(const EigenPair& pair) {
   mode.frequency = std::abs(pair.s);
   mode.damping_ratio = mode.frequency > 0.0 ? -pair.s.real() / mode.frequency : 0.0;
   mode.vector = pair.q.normalized();
+  mode.spurious_real = pair.spurious_real;
   return mode;
 }
 
@@ -471,11 +474,14 @@ std::vector<Mode> eigen_modes(const RotorModel& rotor, const State& state,
   if (has_constraints(rotor.model)) {
     // Joints: the roots of the constrained system, without the multipliers' infinite ones.
     const SparseMatrix N = constraint_null_space(rotor.model, sys);
-    pairs = eigen_pairs(reduce(sys, N), options);
+    const LinearizedSystem reduced = reduce(sys, N);
+    pairs = eigen_pairs(reduced, options);
+    spurious_real_parts(reduced, pairs);
     const Eigen::SparseMatrix<std::complex<double>> Nc = N.cast<std::complex<double>>();
     for (EigenPair& p : pairs) p.q = Nc * p.q;
   } else {
     pairs = eigen_pairs(sys, options);
+    spurious_real_parts(sys, pairs);
   }
   // A free structure's rigid-body roots, from the strain energy instead of the rounding
   // of the assembled K; their repeated zeros get the purest basis again.

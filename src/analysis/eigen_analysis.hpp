@@ -18,14 +18,21 @@ namespace colibri {
 
 struct LinearizedSystem {
   SparseMatrix M, G, K;
+  // The spurious (discretization) part of K: the non-symmetric part of the stiffness of the
+  // elements that approximate a potential, less the rotations' connection term
+  // (analysis/spurious_damping.hpp); no entries when there are none (or not assembled).
+  SparseMatrix K_spurious;
 };
 
+// K, G, M at `state`, and K_spurious.
 LinearizedSystem linearize(Assembler& assembler, const State& state);
 
 // A root s of M s^2 + G s + K = 0 and its eigenvector q (displacement part).
 struct EigenPair {
   std::complex<double> s;
   Eigen::VectorXcd q;
+  // The share of Re s that K_spurious makes (analysis/spurious_damping.hpp) [1/s].
+  double spurious_real = 0.0;
 };
 
 // The roots nearest the target, upper half plane only (one per conjugate pair), sorted by

@@ -1,5 +1,7 @@
 #include "analysis/multiblade.hpp"
 
+#include "analysis/spurious_damping.hpp"
+
 #include <Eigen/LU>
 #include <algorithm>
 #include <cmath>
@@ -107,6 +109,10 @@ LinearizedSystem to_multiblade(const MultibladeCoordinates& mbc, const Linearize
   z.M = lu.solve(M * T).sparseView();
   z.G = lu.solve(G * T + 2.0 * omega * M * T1).sparseView();
   z.K = lu.solve(K * T + omega * G * T1 + omega * omega * M * T2).sparseView();
+  if (at_psi.K_spurious.nonZeros() > 0)
+    z.K_spurious = lu.solve(Eigen::MatrixXd(at_psi.K_spurious) * T).sparseView();
+  else
+    z.K_spurious.resize(z.K.rows(), z.K.cols());
   return z;
 }
 
@@ -207,8 +213,10 @@ std::vector<Mode> multiblade_modes(const RotorModel& rotor, Assembler& assembler
           "would be wrong here (it needs Floquet analysis)";
     throw std::runtime_error(os.str());
   }
+  std::vector<EigenPair> pairs = eigen_pairs(z, options);
+  spurious_real_parts(z, pairs);
   std::vector<Mode> modes;
-  for (const EigenPair& pair : eigen_pairs(z, options)) {
+  for (const EigenPair& pair : pairs) {
     Mode mode = mode_of(pair);
     classify(rotor, mbc, z, omega, pair.q, mode);
     modes.push_back(std::move(mode));

@@ -13,6 +13,9 @@ struct Mode {
   double imag = 0.0;           // Im(s) [rad/s]
   double frequency = 0.0;      // |s| [rad/s] (undamped natural frequency)
   double damping_ratio = 0.0;  // -Re(s)/|s|
+  // The discretization's spurious part of Re(s), estimated to first order from the
+  // finite-volume beams' non-symmetric stiffness (analysis/spurious_damping.hpp) [1/s].
+  double spurious_real = 0.0;
   std::string label;           // "flap", "lag", "torsion", "axial", "rigid"
   // Displacement share per kind, sum 1: flap, lag, torsion, axial.
   double share[4] = {0, 0, 0, 0};
@@ -137,10 +140,17 @@ struct Results {
 // The least stable mode's real part, and whether it counts as growing: Re s above
 // kNeutralRealPart times the largest |s|. Rounding of a neutral (undamped) mode stays below
 // (it reaches a few 1e-9 beside a defective zero pair, free hinges at Omega = 0); a growth
-// rate that small doubles over some 1e7 periods. With neutral_ratio > 0
+// rate that small doubles over some 1e7 periods. Nor does a mode grow whose Re s is within
+// its discretization bound, kSpuriousSafety |spurious_real| (the sign of Re s is not
+// resolved by the mesh: "neutral within discretization error"). With neutral_ratio > 0
 // (eigen.neutral_damping_ratio), a mode grows only if its damping ratio is below
 // -neutral_ratio too.
 constexpr double kNeutralRealPart = 1e-8;
+// The first-order estimate of the spurious part of Re s, times this, bounds it
+// (docs/formulation.md, "Spurious damping of the finite-volume beam": the estimate is
+// within a few percent of the measured spurious Re s on the conservative blades tested).
+constexpr double kSpuriousSafety = 3.0;
+double discretization_bound(const Mode& mode);  // kSpuriousSafety |spurious_real| [1/s]
 bool unstable(const std::vector<Mode>& modes, const Mode** least_stable = nullptr,
               double neutral_ratio = 0.0);
 

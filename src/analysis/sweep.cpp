@@ -16,6 +16,8 @@
 
 namespace colibri {
 
+double discretization_bound(const Mode& mode) { return kSpuriousSafety * std::abs(mode.spurious_real); }
+
 bool unstable(const std::vector<Mode>& modes, const Mode** least_stable, double neutral_ratio) {
   const Mode* worst = nullptr;
   double size = 1.0;
@@ -27,8 +29,8 @@ bool unstable(const std::vector<Mode>& modes, const Mode** least_stable, double 
   // largest real part.
   const Mode* growing = nullptr;
   for (const Mode& m : modes)
-    if (m.real > kNeutralRealPart * size && -m.damping_ratio > neutral_ratio &&
-        (!growing || m.real > growing->real))
+    if (m.real > kNeutralRealPart * size && m.real > discretization_bound(m) &&
+        -m.damping_ratio > neutral_ratio && (!growing || m.real > growing->real))
       growing = &m;
   if (least_stable) *least_stable = growing ? growing : worst;
   return growing != nullptr;

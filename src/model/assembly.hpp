@@ -15,6 +15,8 @@ class Assembler {
  public:
   explicit Assembler(const Model& model);
 
+  const Model& model() const { return model_; }
+
   // A matrix with the model's pattern (all blocks any element touches), values zero.
   const SparseMatrix& pattern() const { return pattern_; }
 

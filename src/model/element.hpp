@@ -89,6 +89,15 @@ class Element {
   // and their product loses nothing, where u^T K u is a difference of large entries.
   // Returns false where that does not hold (the default: an element whose stiffness is not
   // a strain stiffness, or a stressed or moving state).
+  // Whether the element's loads approximate the gradient of a potential (the strain energy
+  // of a continuum) without being one exactly, so that the non-symmetric part of its
+  // stiffness, less the connection term of the rotations, is a discretization error: the
+  // finite-volume beam. The eigen analysis estimates the spurious damping of the modes from
+  // it (analysis/spurious_damping.hpp). False (the default) for elements that are exact
+  // gradients (springs, rigid inertia) and for non-conservative physics (aerodynamics,
+  // dampers, inflow), whose non-symmetric stiffness is physical.
+  virtual bool approximates_potential() const { return false; }
+
   virtual int stiffness_factor_rows() const { return 0; }
   virtual bool stiffness_factor(const State& /*state*/, Eigen::Ref<Eigen::MatrixXd> /*P*/,
                                 Eigen::Ref<Eigen::MatrixXd> /*Q*/) const {

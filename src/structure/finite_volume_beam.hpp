@@ -44,6 +44,9 @@ class FiniteVolumeBeam final : public Element {
   int node(int i) const override { return nodes_[static_cast<size_t>(i)]; }
   void add(const State& state, Eigen::Ref<Eigen::VectorXd> r, Eigen::Ref<Eigen::MatrixXd>* J,
            const JacobianCoefficients& c) const override;
+  // Not variational: its bending stiffness is slightly non-symmetric (docs/formulation.md,
+  // "Energy" and "Spurious damping of the finite-volume beam").
+  bool approximates_potential() const override { return true; }
   // Kinetic energy of the three node volumes; strain energy of the quadratic form whose
   // gradient the finite-volume equations are for a straight linear element (see .cpp).
   void add_energy(const State& state, EnergyBalance& balance) const override;
