@@ -126,7 +126,7 @@ std::string pack_point(const SweepPoint& p) {
   w.put_matrix(e.spanwise);
   w.put(static_cast<long>(p.modes.size()));
   for (const Mode& m : p.modes) {
-    for (double x : {m.real, m.imag, m.frequency, m.damping_ratio}) w.put(x);
+    for (double x : {m.real, m.imag, m.frequency, m.damping_ratio, m.spurious_real}) w.put(x);
     w.put_string(m.label);
     for (double x : m.share) w.put(x);
     w.put_matrix(m.shape_real);
@@ -187,7 +187,8 @@ SweepPoint unpack_point(const std::string& bytes, size_t& offset) {
   const long n = r.get<long>();
   for (long i = 0; i < n; ++i) {
     Mode m;
-    for (double* x : {&m.real, &m.imag, &m.frequency, &m.damping_ratio}) *x = r.get<double>();
+    for (double* x : {&m.real, &m.imag, &m.frequency, &m.damping_ratio, &m.spurious_real})
+      *x = r.get<double>();
     m.label = r.get_string();
     for (double& x : m.share) x = r.get<double>();
     r.get_matrix(m.shape_real);

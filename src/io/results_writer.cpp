@@ -81,7 +81,8 @@ struct ResultsWriter::Impl {
   bool open = false;
   int points = 0;
   hsize_t columns = 0;  // current n_modes_max of /sweep
-  H5::DataSet omega, frequency, damping_ratio, real, imag, track, label;
+  H5::DataSet omega, frequency, damping_ratio, real, imag, track, spurious_real,
+      discretization_bound, label;
 
   void write_point(const SweepPoint& p);
   void append_sweep(const SweepPoint& p);
@@ -118,6 +119,8 @@ ResultsWriter::ResultsWriter(const std::string& path, const std::string& case_pa
     impl_->real = create_extendible(s, "real", dbl, 2, &nan);
     impl_->imag = create_extendible(s, "imag", dbl, 2, &nan);
     impl_->track = create_extendible(s, "track", dbl, 2, &nan);
+    impl_->spurious_real = create_extendible(s, "spurious_real", dbl, 2, &nan);
+    impl_->discretization_bound = create_extendible(s, "discretization_bound", dbl, 2, &nan);
     impl_->label = create_extendible(s, "label", label_string(), 2, empty);
     impl_->file.flush(H5F_SCOPE_GLOBAL);
   } catch (const H5::Exception& e) {
@@ -271,7 +274,7 @@ void ResultsWriter::Impl::write_point(const SweepPoint& p) {
   const std::vector<Mode>& modes = p.modes;
   const hsize_t n = modes.size();
   const hsize_t nodes = modes.empty() ? 0 : static_cast<hsize_t>(modes[0].shape_real.rows());
-  std::vector<double> re(n), im(n), freq(n), zeta(n), share(4 * n);
+  std::vector<double> re(n), im(n), freq(n), zeta(n), spurious(n), bound(n), share(4 * n);
   std::vector<double> shape_re(n * nodes * 6), shape_im(n * nodes * 6);
   std::vector<const char*> labels(n);
   for (hsize_t m = 0; m < n; ++m) {
@@ -280,6 +283,8 @@ void ResultsWriter::Impl::write_point(const SweepPoint& p) {
     im[m] = mode.imag;
     freq[m] = mode.frequency;
     zeta[m] = mode.damping_ratio;
+    spurious[m] = mode.spurious_real;
+    bound[m] = colibri::discretization_bound(mode);
     std::copy(mode.share, mode.share + 4, share.begin() + 4 * m);
     labels[m] = mode.label.c_str();
     for (hsize_t i = 0; i < nodes; ++i) {
@@ -296,6 +301,8 @@ void ResultsWriter::Impl::write_point(const SweepPoint& p) {
   write_doubles(gm, "imag", {n}, im.data());
   write_doubles(gm, "frequency", {n}, freq.data());
   write_doubles(gm, "damping_ratio", {n}, zeta.data());
+  write_doubles(gm, "spurious_real", {n}, spurious.data());
+  write_doubles(gm, "discretization_bound", {n}, bound.data());
   write_doubles(gm, "share", {n, 4}, share.data());
   write_doubles(gm, "shape_real", {n, nodes, 6}, shape_re.data());
   write_doubles(gm, "shape_imag", {n, nodes, 6}, shape_im.data());
@@ -329,7 +336,9 @@ void ResultsWriter::Impl::append_sweep(const SweepPoint& p) {
   const hsize_t dims2[2] = {row + 1, columns};
   const H5::PredType& dbl = H5::PredType::NATIVE_DOUBLE;
   const H5::StrType lab = label_string();
-  H5::DataSet* numeric[5] = {&frequency, &damping_ratio, &real, &imag, &track};
+  constexpr int kNumeric = 7;
+  H5::DataSet* numeric[kNumeric] = {&frequency, &damping_ratio, &real, &imag, &track,
+                                    &spurious_real, &discretization_bound};
   for (H5::DataSet* d : numeric) d->extend(dims2);
   label.extend(dims2);
 
@@ -341,7 +350,7 @@ void ResultsWriter::Impl::append_sweep(const SweepPoint& p) {
     write_block(label, lab, 0, old_columns, row, added, blank.data());
   }
 
-  std::vector<double> values[5];
+  std::vector<double> values[kNumeric];
   for (std::vector<double>& v : values) v.assign(columns, kNaN);
   std::vector<char> labels(columns * kLabelChars, '\0');
   for (hsize_t m = 0; m < n; ++m) {
@@ -351,10 +360,13 @@ void ResultsWriter::Impl::append_sweep(const SweepPoint& p) {
     values[2][m] = mode.real;
     values[3][m] = mode.imag;
     values[4][m] = mode.track;
+    values[5][m] = mode.spurious_real;
+    values[6][m] = colibri::discretization_bound(mode);
     const std::size_t len = std::min<std::size_t>(mode.label.size(), kLabelChars);
     std::memcpy(&labels[m * kLabelChars], mode.label.data(), len);
   }
-  for (int k = 0; k < 5; ++k) write_block(*numeric[k], dbl, row, 0, 1, columns, values[k].data());
+  for (int k = 0; k < kNumeric; ++k)
+    write_block(*numeric[k], dbl, row, 0, 1, columns, values[k].data());
   write_block(label, lab, row, 0, 1, columns, labels.data());
 }
 
@@ -395,6 +407,8 @@ void ResultsWriter::close() {
     impl_->real.close();
     impl_->imag.close();
     impl_->track.close();
+    impl_->spurious_real.close();
+    impl_->discretization_bound.close();
     impl_->label.close();
     impl_->file.flush(H5F_SCOPE_GLOBAL);
     impl_->file.close();

@@ -54,6 +54,8 @@ nlohmann::json summary_json(const Results& r) {
                        {"damping_ratio", number(m.damping_ratio)},
                        {"real", number(m.real)},
                        {"imag", number(m.imag)},
+                       {"spurious_real", number(m.spurious_real)},
+                       {"discretization_bound", number(discretization_bound(m))},
                        {"label", m.label},
                        {"track", m.track},
                        {"mac", number(m.mac)},
@@ -255,15 +257,21 @@ std::string summary_table(const Results& r) {
       if (!p.orbit.present) s += "  no modes\n";
       continue;
     }
+    // Re s and its discretization bound (the finite-volume beam's spurious part, times
+    // kSpuriousSafety) in 1/s, when any mode has one.
+    bool bounded = false;
+    for (const Mode& m : p.modes) bounded = bounded || discretization_bound(m) > 0.0;
     s += "  mode  freq [rad/s]   freq [Hz]  per-rev     damping  label            flap   lag  "
-         "tors  axial\n";
+         "tors  axial";
+    s += bounded ? "   Re s [1/s]  +-disc. [1/s]\n" : "\n";
     for (std::size_t i = 0; i < p.modes.size(); ++i) {
       const Mode& m = p.modes[i];
       const std::string per_rev =
           p.omega > 0.0 ? format("%7.4g", m.frequency / p.omega) : std::string("      -");
-      s += format("  %4zu  %12.6g  %10.6g  %s  %10.3e  %-15s  %4.2f  %4.2f  %4.2f  %5.2f\n", i + 1,
+      s += format("  %4zu  %12.6g  %10.6g  %s  %10.3e  %-15s  %4.2f  %4.2f  %4.2f  %5.2f", i + 1,
                   m.frequency, m.frequency / kTwoPi, per_rev.c_str(), m.damping_ratio,
                   m.label.c_str(), m.share[0], m.share[1], m.share[2], m.share[3]);
+      s += bounded ? format("  %11.3e  %13.1e\n", m.real, discretization_bound(m)) : "\n";
     }
     // Stability verdict: the least stable mode, and how fast it grows if it does. Real
     // parts within 1e-8 of the largest |s| are rounding (an undamped system): neutral.
@@ -278,11 +286,24 @@ std::string summary_table(const Results& r) {
     const bool grows = unstable(p.modes, &least, neutral);
     if (grows) worst = static_cast<std::size_t>(least - p.modes.data());
     const Mode& w = p.modes[worst];
+    // A mode whose Re s is within its discretization bound (beyond rounding) has a sign the
+    // mesh does not resolve; of those, the least damped.
+    const Mode* unresolved = nullptr;
+    for (const Mode& m : p.modes)
+      if (std::abs(m.real) <= discretization_bound(m) &&
+          std::abs(m.real) > kNeutralRealPart * size && (!unresolved || m.real > unresolved->real))
+        unresolved = &m;
     if (grows)
       s += format(
           "  UNSTABLE: mode %zu (%s, %.6g rad/s) grows at %.4g 1/s (damping ratio %.3e): its "
           "amplitude doubles every %.3g s\n",
           worst + 1, w.label.c_str(), w.imag, w.real, w.damping_ratio, std::log(2.0) / w.real);
+    else if (unresolved)
+      s += format(
+          "  neutral within discretization error: mode %zu (%s, %.6g rad/s) has Re s = %.3e "
+          "+- %.1e 1/s (the finite-volume beam's spurious part, times %g)\n",
+          static_cast<std::size_t>(unresolved - p.modes.data()) + 1, unresolved->label.c_str(),
+          unresolved->imag, unresolved->real, discretization_bound(*unresolved), kSpuriousSafety);
     else if (std::abs(w.real) <= kNeutralRealPart * size)
       s += format(
           "  neutral: no mode damped beyond rounding (least damped: mode %zu, %s, %.6g "
