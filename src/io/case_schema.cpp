@@ -787,16 +787,16 @@ std::vector<Section> build_schema() {
       number_key("neutral_damping_ratio", "", closed(0.0, 1e-2))
           .defaults(0.0)
           .example_value("0.0")
-          .means("damping ratios within +- this count as neutral in the stability verdicts and "
-                 "boundaries (a mode grows only below minus it, so the bisected boundaries are "
-                 "where the damping ratio crosses minus it: a real band comes out slightly "
-                 "narrower): for the finite-volume beam's own spurious damping, which falls as "
-                 "the element size squared (about 1e-5 on a 10-element swept blade, "
-                 "`cases/swept_tip_fan_plot.yaml`); 0: only rounding (real parts within 1e-8 "
-                 "of the largest root) is neutral")
+          .means("the user's own threshold: damping ratios within +- this count as neutral in "
+                 "the stability verdicts and boundaries (a mode grows only below minus it, so "
+                 "the bisected boundaries are where the damping ratio crosses minus it: a real "
+                 "band comes out slightly narrower). Without it the verdicts already take as "
+                 "neutral a real part within rounding (1e-8 of the largest root) and one within "
+                 "its discretization bound, 3 times the finite-volume beam's spurious part of "
+                 "it (docs/formulation.md, \"Spurious damping of the finite-volume beam\")")
           .briefly("damping ratios within +- this count as neutral in stability verdicts and "
-                   "boundaries (the finite-volume beam's own O(h^2) damping of coupled modes; "
-                   "0: rounding only)"),
+                   "boundaries (the user's threshold; rounding and the beam's spurious part are "
+                   "neutral without it)"),
   }});
   s.push_back({"output", {
       text_key("file")

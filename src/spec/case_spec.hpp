@@ -249,9 +249,9 @@ struct EigenSpec {
   // blades and the hub in the fixed frame; time-invariant for identical blades on any hub).
   // Resolved by the reader: multiblade when the hub is anisotropic, rotating otherwise.
   std::string frame = "rotating";
-  // Damping ratios within +- this count as neutral (a mode grows only with a damping ratio
-  // below minus it): the finite-volume beam's own spurious damping, O(h^2), where a
-  // conservative structure is coupled (swept tips). 0: only rounding is neutral.
+  // The user's own threshold: damping ratios within +- this count as neutral (a mode grows
+  // only with a damping ratio below minus it). 0: only rounding and a real part within its
+  // discretization bound (analysis/results.hpp, unstable) are neutral.
   double neutral_damping_ratio = 0.0;
   SourceLines source;  // where its keys are in the case file (spec/source_lines.hpp)
 };
