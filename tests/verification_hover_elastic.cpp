@@ -111,6 +111,12 @@ TEST(HoverElastic, SoftBladeGrowsAtTheRateOfTheLeastStableMode) {
   ASSERT_TRUE(r.points[0].equilibrium.converged);
   const Mode& unstable = least_stable(r.points[0].modes);
   ASSERT_GT(unstable.real, 0.05) << "flap-lag instability of the soft blade";
+  // The verdict: its Re s is resolved, far beyond its discretization bound (the
+  // finite-volume beam's spurious share of it, times 3; measured 1.47e-3 1/s, 0.6 %).
+  EXPECT_TRUE(colibri::unstable(r.points[0].modes));
+  EXPECT_LT(discretization_bound(unstable), 1e-2 * unstable.real);
+  std::printf("soft blade: Re s %.4f 1/s, discretization bound %.2e 1/s\n", unstable.real,
+              discretization_bound(unstable));
 
   // March from the equilibrium, disturbed by a short lag force pulse at every blade tip
   // (the same on all: the collective mode), and fit the growth of the lag response.
