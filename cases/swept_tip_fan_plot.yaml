@@ -9,9 +9,12 @@
 # 3e-6 in size: the finite-volume beam is not variational (its stiffness is slightly
 # non-symmetric), which leaves a spurious damping ratio that falls with the element size
 # squared (1e-5 with 10 elements, 2.5e-6 with 20, 6e-7 with 40 on the second lag mode;
-# tests/verification_hinges.cpp checks that order). eigen.neutral_damping_ratio: 1e-5 tells
-# the stability verdicts to take damping ratios within +-1e-5 as neutral: no boundary is
-# reported (without it, a spurious one near 0.06 rad/s).
+# tests/verification_hinges.cpp checks that order). The stability verdicts know that part
+# (each mode's spurious share of Re s, docs/formulation.md): with default settings every
+# point is neutral within discretization error and no boundary is reported (before they knew
+# it, a spurious boundary near 0.06 rad/s; tests/verification_spurious_damping.cpp sweeps
+# this blade to 50 rad/s). eigen.neutral_damping_ratio: 1e-5, the user's own threshold, is
+# kept: damping ratios within +-1e-5 count as neutral too.
 # Run:  colibri run cases/swept_tip_fan_plot.yaml
 # Plot: /usr/bin/python3 postproc/fan_plot.py swept_tip_fan_plot.h5
 title: "Hingeless blade with a 20 deg swept tip, fan plot in vacuum"

@@ -8,8 +8,10 @@
 # What to expect: at 12 rad/s first flap 1.07/rev, first lag 1.44/rev, and the torsion mode
 # (10.7/rev) coupled with the third flap mode through the offset (shares about 0.2/0.8).
 # Coupled modes carry the finite-volume beam's spurious damping (O(h^2): about 1e-5 with 10
-# elements, 2.7e-6 with these 20; docs/formulation.md, Known limits), so
-# eigen.neutral_damping_ratio takes +-1e-5 as neutral: no boundary is reported.
+# elements, 2.7e-6 with these 20; docs/formulation.md, "Spurious damping of the
+# finite-volume beam"), which the stability verdicts know: no boundary is reported, with
+# default settings too (tests/verification_spurious_damping.cpp sweeps this blade to 50
+# rad/s); eigen.neutral_damping_ratio takes +-1e-5 as neutral besides, the user's threshold.
 # tests/verification_beam.cpp checks a tip mass against the cantilever frequency equation
 # (within 1.6e-4).
 # Run:  colibri run cases/tip_mass_fan_plot.yaml
