@@ -41,7 +41,9 @@ CaseSpec swept_blade(int elements) { return from_case("cases/swept_tip_fan_plot.
 CaseSpec slender_extensible_blade(int elements) {
   return from_case("cases/slender_extensible_blade_fan_plot.yaml", elements);
 }
-CaseSpec tip_mass_blade(int elements) { return from_case("cases/tip_mass_fan_plot.yaml", elements); }
+CaseSpec tip_mass_blade(int elements) {
+  return from_case("cases/tip_mass_fan_plot.yaml", elements);
+}
 
 struct Blade {
   const char* name;
@@ -92,7 +94,7 @@ TEST(SpuriousDamping, ConnectionTermCancelsTheSkewPartOfAnExactGradient) {
   element_spurious_stiffness(element, state, A);
   const double skew = (0.5 * (J - J.transpose())).norm();
   std::printf("rigid body: |J| %.3e, |skew J| %.3e, |K_sp| %.3e\n", J.norm(), skew, A.norm());
-  EXPECT_GT(skew, 1e-2 * J.norm());     // the connection term is there ...
+  EXPECT_GT(skew, 1e-2 * J.norm());       // the connection term is there ...
   EXPECT_LT(A.norm(), 1e-13 * J.norm());  // ... and it is all of the skew part
 }
 

@@ -59,7 +59,7 @@ void spurious_real_parts(const LinearizedSystem& sys, std::vector<EigenPair>& pa
     const std::complex<double> m = x.dot(M * x), b = x.dot(G * x);  // x.dot(y) = x^H y
     const double slope = (2.0 * p.s * m + b).imag();                // Im x^H P'(s) x
     const double size = 2.0 * std::abs(p.s) * std::abs(m) + std::abs(b);
-    const double work = x.dot(K * x).imag();                        // Im x^H K_sp x
+    const double work = x.dot(K * x).imag();  // Im x^H K_sp x
     if (!(size > 0.0)) continue;
     // Below kSlopeFloor of its size the slope is a coalescence's, not a neutral mode's.
     const double floor = kSlopeFloor * size;

@@ -16,7 +16,9 @@
 
 namespace colibri {
 
-double discretization_bound(const Mode& mode) { return kSpuriousSafety * std::abs(mode.spurious_real); }
+double discretization_bound(const Mode& mode) {
+  return kSpuriousSafety * std::abs(mode.spurious_real);
+}
 
 bool unstable(const std::vector<Mode>& modes, const Mode** least_stable, double neutral_ratio) {
   const Mode* worst = nullptr;
