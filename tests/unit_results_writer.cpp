@@ -46,6 +46,7 @@ Mode make_mode(int nodes, double freq, double zeta, const std::string& label, in
   m.real = -zeta * freq;
   m.imag = freq * std::sqrt(1.0 - zeta * zeta);
   m.label = label;
+  m.spurious_real = 1e-6 * (seed - 1.5);  // either sign
   m.share[0] = 0.1 * seed;
   m.share[1] = 0.2;
   m.share[2] = 0.3;
@@ -140,7 +141,8 @@ void expect_point(const H5::H5File& f, int k, const SweepPoint& p) {
 
   const hsize_t n = p.modes.size();
   H5::Group gm = g.openGroup("modes");
-  for (const char* v : {"real", "imag", "frequency", "damping_ratio", "label"}) {
+  for (const char* v : {"real", "imag", "frequency", "damping_ratio", "spurious_real",
+                        "discretization_bound", "label"}) {
     EXPECT_EQ(dims_of(gm.openDataSet(v)), (std::vector<hsize_t>{n})) << v;
   }
   EXPECT_EQ(dims_of(gm.openDataSet("share")), (std::vector<hsize_t>{n, 4}));
@@ -149,6 +151,8 @@ void expect_point(const H5::H5File& f, int k, const SweepPoint& p) {
   const std::vector<double> re = read_doubles(gm, "real"), im = read_doubles(gm, "imag");
   const std::vector<double> fr = read_doubles(gm, "frequency");
   const std::vector<double> ze = read_doubles(gm, "damping_ratio");
+  const std::vector<double> sp = read_doubles(gm, "spurious_real");
+  const std::vector<double> db = read_doubles(gm, "discretization_bound");
   const std::vector<double> sh = read_doubles(gm, "share");
   const std::vector<double> sr = read_doubles(gm, "shape_real");
   const std::vector<double> si = read_doubles(gm, "shape_imag");
@@ -165,6 +169,8 @@ void expect_point(const H5::H5File& f, int k, const SweepPoint& p) {
     EXPECT_EQ(im[m], mode.imag);
     EXPECT_EQ(fr[m], mode.frequency);
     EXPECT_EQ(ze[m], mode.damping_ratio);
+    EXPECT_EQ(sp[m], mode.spurious_real);
+    EXPECT_EQ(db[m], 3.0 * std::abs(mode.spurious_real));
     EXPECT_EQ(std::string(labels[m]), mode.label);
     for (int c = 0; c < 4; ++c) EXPECT_EQ(sh[m * 4 + c], mode.share[c]);
     for (hsize_t i = 0; i < nodes; ++i) {
@@ -211,8 +217,9 @@ TEST(ResultsWriter, WritesCasePointsAndSweepWithNaNPadding) {
   H5::Group s = f.openGroup("/sweep");
   EXPECT_EQ(dims_of(s.openDataSet("omega")), (std::vector<hsize_t>{2}));
   EXPECT_EQ(read_doubles(s, "omega"), (std::vector<double>{10.0, 20.0}));
-  const char* names[4] = {"frequency", "damping_ratio", "real", "imag"};
-  for (int k = 0; k < 4; ++k) {
+  const char* names[6] = {"frequency", "damping_ratio", "real",
+                          "imag",      "spurious_real", "discretization_bound"};
+  for (int k = 0; k < 6; ++k) {
     SCOPED_TRACE(names[k]);
     H5::DataSet d = s.openDataSet(names[k]);
     EXPECT_EQ(dims_of(d), (std::vector<hsize_t>{2, 3}));
@@ -230,7 +237,9 @@ TEST(ResultsWriter, WritesCasePointsAndSweepWithNaNPadding) {
           continue;
         }
         const Mode& mode = p.modes[static_cast<std::size_t>(m)];
-        const double expected[4] = {mode.frequency, mode.damping_ratio, mode.real, mode.imag};
+        const double expected[6] = {mode.frequency,     mode.damping_ratio,
+                                    mode.real,          mode.imag,
+                                    mode.spurious_real, 3.0 * std::abs(mode.spurious_real)};
         EXPECT_EQ(x, expected[k]) << "row " << row << " col " << m;
       }
     }
@@ -370,6 +379,8 @@ TEST(Summary, JsonTextParsesBackWithTheNumbers) {
       }
       EXPECT_EQ(jm.at("real").get<double>(), mode.real);
       EXPECT_EQ(jm.at("imag").get<double>(), mode.imag);
+      EXPECT_EQ(jm.at("spurious_real").get<double>(), mode.spurious_real);
+      EXPECT_EQ(jm.at("discretization_bound").get<double>(), 3.0 * std::abs(mode.spurious_real));
       EXPECT_EQ(jm.at("label"), mode.label);
       EXPECT_EQ(jm.at("share").at("flap").get<double>(), mode.share[0]);
       EXPECT_EQ(jm.at("share").at("lag").get<double>(), mode.share[1]);
