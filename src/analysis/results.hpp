@@ -13,8 +13,8 @@ struct Mode {
   double imag = 0.0;           // Im(s) [rad/s]
   double frequency = 0.0;      // |s| [rad/s] (undamped natural frequency)
   double damping_ratio = 0.0;  // -Re(s)/|s|
-  // The discretization's spurious part of Re(s), estimated to first order from the
-  // finite-volume beams' non-symmetric stiffness (analysis/spurious_damping.hpp) [1/s].
+  // The discretization's spurious part of Re(s): the share of it that the finite-volume
+  // beams' non-symmetric stiffness makes (analysis/spurious_damping.hpp) [1/s].
   double spurious_real = 0.0;
   std::string label;           // "flap", "lag", "torsion", "axial", "rigid"
   // Displacement share per kind, sum 1: flap, lag, torsion, axial.
@@ -146,9 +146,9 @@ struct Results {
 // (eigen.neutral_damping_ratio), a mode grows only if its damping ratio is below
 // -neutral_ratio too.
 constexpr double kNeutralRealPart = 1e-8;
-// The first-order estimate of the spurious part of Re s, times this, bounds it
-// (docs/formulation.md, "Spurious damping of the finite-volume beam": the estimate is
-// within a few percent of the measured spurious Re s on the conservative blades tested).
+// The spurious share of Re s times this bounds what is neutral (docs/formulation.md,
+// "Spurious damping of the finite-volume beam": the share equals the Re s of conservative
+// blades within 2 %; the margin covers the slope floor and a damped mode's share's error).
 constexpr double kSpuriousSafety = 3.0;
 double discretization_bound(const Mode& mode);  // kSpuriousSafety |spurious_real| [1/s]
 bool unstable(const std::vector<Mode>& modes, const Mode** least_stable = nullptr,
