@@ -42,13 +42,13 @@ void scatter_rates(const Model& model, const Eigen::Ref<const Eigen::VectorXd>& 
   for (size_t i = 0; i < s.scalars.size(); ++i) s.scalars[i].v = v[model.scalar_dof(static_cast<int>(i))];
 }
 
+}  // namespace
+
 // The size every entry of y is measured against: lengths against the model size L
 // (rotations against 1, scalars against their scale), rates against L / h and
 // accelerations against L / h^2, h the time step: the changes of the positions that an error
 // in them makes within one step, which is what the step's Newton resolves (its tolerance is
 // on the positions), so that periodic.tolerance and periodic.step_tolerance compare.
-}  // namespace
-
 Eigen::VectorXd entry_scales(const Model& model, double h) {
   const Eigen::Index n = model.dof_count();
   const double L = model.length_scale();

@@ -276,7 +276,8 @@ std::string summary_table(const Results& r) {
                     "revolution)", f.applications);
       if (f.unresolved > 0)
         s += format("; %d set apart, not resolved by the step (fewer than 8 steps per period; "
-                    "|z| up to %.3g)", f.unresolved, f.largest_unresolved);
+                    "|z| up to %.3g; more periodic.steps_per_revolution resolves them)",
+                    f.unresolved, f.largest_unresolved);
       s += "\n";
       if (f.liouville)
         s += format("  Liouville: ln of the product of the multipliers %.6g, integral of tr A "
