@@ -35,6 +35,7 @@ struct Orbit {
   OrbitRecord record;
   double seconds = 0.0;
   bool converged = false;
+  double application_ms = 0.0;  // one vector through the stored step transitions
 };
 
 // The orbit at `op` from the axial-flight equilibrium, `steps` per revolution.
@@ -57,6 +58,14 @@ Orbit orbit(const CaseSpec& spec, const RotorModel& rotor, const OperatingPoint&
   ShootingWorkspace factor;
   const PeriodicOrbit p = solve_periodic_orbit(rotor, op, guess, o, factor);
   out.seconds = seconds_since(t0);
+  if (newton && factor.revolution.complete()) {
+    // The cost unit of GMRES and Krylov-Schur: one application of the stored transitions.
+    const auto t1 = std::chrono::steady_clock::now();
+    Eigen::MatrixXd y = Eigen::MatrixXd::Ones(factor.revolution.rows(), 1), py;
+    const int applications = 20;
+    for (int i = 0; i < applications; ++i) factor.revolution.apply(y, py);
+    out.application_ms = 1e3 * seconds_since(t1) / applications;
+  }
   out.converged = p.converged;
   if (p.converged) out.record = orbit_record(rotor, op, p);
   out.record.revolutions = p.revolutions;
@@ -73,10 +82,12 @@ void shooting_against_settling(const char* path) {
   const Orbit shoot = orbit(e, *elastic, elastic->case_point, 120, true, 20);
   const Orbit settle = orbit(e, *elastic, elastic->case_point, 120, false, 3000);
   std::printf("   shooting: %d revolutions (%d with transitions), %.2f s; march to settlement: "
-              "%d revolutions, %.2f s (%s); %.1fx\n",
+              "%d revolutions, %.2f s (%s); %.1fx; one application of the stored step "
+              "transitions %.2f ms\n",
               shoot.record.revolutions, shoot.record.transition_revolutions, shoot.seconds,
               settle.record.revolutions, settle.seconds,
-              settle.converged ? "settled" : "NOT settled", settle.seconds / shoot.seconds);
+              settle.converged ? "settled" : "NOT settled", settle.seconds / shoot.seconds,
+              shoot.application_ms);
 }
 
 }  // namespace

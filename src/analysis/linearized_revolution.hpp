@@ -3,7 +3,7 @@
 // Phi = Phi_N ... Phi_1 can be applied to any block of vectors afterwards without
 // integrating again (solve/step_transition.hpp). One application costs, per step, two
 // sparse products and one pass through that step's sparse factors: for the 4-blade elastic
-// rotor (481 dofs, 120 steps) about a hundredth of the revolution it linearizes. Dense
+// rotor (481 dofs, 120 steps) 4.5 ms, a fortieth of the plain revolution it linearizes. Dense
 // monodromies (the small models, the test oracle) apply it to the identity; Krylov methods
 // (shooting by GMRES on Phi - I, Floquet by Krylov-Schur) apply it to one vector at a time.
 //

@@ -106,6 +106,13 @@ bool GeneralizedAlpha::capture_last_step_transition(const State& end, StepTransi
     }
   }
   if (!t.Fu_lu_.factorize(Fu_) || !(t.Fu_lu_.rcond() > 1e-14)) return false;
+  t.u_in_q_.resize(n);
+  t.u_in_v_.resize(n);
+  for (Eigen::Index d = 0; d < n; ++d) {
+    const bool first_order = !dofs.second_order(static_cast<int>(d));
+    t.u_in_q_[d] = first_order ? 1.0 : q_u;
+    t.u_in_v_[d] = first_order ? 2.0 / h : v_u;
+  }
   t.model_ = &model_;
   return true;
 }
@@ -159,11 +166,8 @@ bool StepTransition::apply(const Eigen::MatrixXd& Y, Eigen::MatrixXd& PhiY,
   PhiY.middleRows(n, n) = Zv;
   PhiY.middleRows(2 * n, n) = du;
   PhiY.bottomRows(n) = a_vd_ * YD + a_a_ * YA + s_ * du;
-  for (Eigen::Index d = 0; d < n; ++d) {  // the u terms of q1 and v1
-    const bool first_order = !dofs.second_order(static_cast<int>(d));
-    PhiY.row(d) += (first_order ? 1.0 : q_u_) * du.row(d);
-    PhiY.row(n + d) += (first_order ? 2.0 / h : v_u_) * du.row(d);
-  }
+  PhiY.topRows(n).noalias() += u_in_q_.asDiagonal() * du;  // the u terms of q1 and v1
+  PhiY.middleRows(n, n).noalias() += u_in_v_.asDiagonal() * du;
   for (size_t i = 0; i < model.nodes().size(); ++i) {  // rotations: q_u T du, not q_u du
     const int d = model.first_dof(static_cast<int>(i));
     if (d < 0) continue;

@@ -43,6 +43,9 @@ class StepTransition {
   double v_d_ = 0.0, v_a_ = 0.0, v_u_ = 0.0;
   double a_vd_ = 0.0, a_a_ = 0.0, s_ = 0.0;
   std::vector<Mat3> exp_, tangent_;  // exp(psi), T(psi) of each node (identity: no dofs)
+  // Per dof, the coefficients of u in q1 and v1 (q_u, v_u; first-order and algebraic
+  // scalars 1 and 2 / h): the end rows as two diagonal scalings of du.
+  Eigen::VectorXd u_in_q_, u_in_v_;
   SparseMatrix K_, C_;               // at the end of the step
   SparseLU Fu_lu_;                   // dF/du
 };
