@@ -6,15 +6,17 @@
 // and orientations, velocities, accelerations, the algorithmic accelerations of the
 // generalized-alpha scheme), so that the orbit is a fixed point of the very map the march
 // follows: y = F(y), F = N steps of size T/N, T = 2 pi / Omega. Newton on F(y) - y uses
-// Phi - I, Phi = dF/dy the product of the exact step transitions (GeneralizedAlpha::
-// apply_last_step_transition), dense here (4 dof_count() columns per step: the small
-// models; large ones need a reduced basis, issue 13). The residual is the tangent-space
+// Phi - I, Phi = dF/dy the product of the exact step transitions, captured once per Newton
+// revolution (GeneralizedAlpha::capture_last_step_transition, LinearizedRevolution) and
+// then applied: formed on the fixed entries and factored (dense, small models) or by GMRES
+// on the stored transitions (krylov, ShootingJacobian). The residual is the tangent-space
 // difference y_N - y_0 (retract / difference for the orientations), each entry scaled by
 // the size the time step resolves (lengths by the model size L, rates by L / h,
 // accelerations by L / h^2, h the step; scalars by their scale): the periodicity residual is
 // its largest entry.
 //
-// A solve reuses the factorization of Phi - I that its workspace holds from an earlier solve
+// A solve reuses the factorization of Phi - I (or the stored transitions) that its workspace
+// holds from an earlier solve
 // (a chord iteration, no transitions integrated) while the residual falls fast: the trim's
 // control perturbations and iterates pay plain revolutions (each point of a sweep starts a
 // workspace of its own).
