@@ -177,7 +177,7 @@ KrylovReport dominant_multipliers(const LinearizedRevolution& revolution,
       os << "Krylov-Schur on the monodromy found " << nconv << " of the " << nev
          << " multipliers wanted in " << its << " restarts"
          << (c.failed ? " (a linearized revolution that is not finite)" : "")
-         << "; ask for fewer (floquet.multipliers) or use floquet.method: dense";
+         << "; ask for fewer (floquet.modes) or use floquet.method: dense";
       report.message = os.str();
     }
   }
