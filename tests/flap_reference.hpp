@@ -133,6 +133,15 @@ struct FlapFlight {
   double forward_velocity = 0.0;  // V [m/s]
   double shaft_tilt = 0.0;        // alpha_s [rad], positive forward
   double climb_velocity = 0.0;    // [m/s]
+  double shaft_roll = 0.0;        // phi_s [rad], the shaft's top towards the advancing side
+  // The air past the hub in F: the flight path's freestream (V, 0, 0) in the wind axes seen
+  // from the shaft turned by alpha_s about y and then by phi_s about its own x, plus the climb
+  // along the shaft.
+  Eigen::Vector3d air_F() const {
+    const double V = forward_velocity, a = shaft_tilt, p = shaft_roll;
+    return Eigen::Vector3d(V * std::cos(a), V * std::sin(a) * std::sin(p),
+                           -V * std::sin(a) * std::cos(p) - climb_velocity);
+  }
   double advance_ratio(const FlapRotor& r) const {
     return forward_velocity * std::cos(shaft_tilt) / (r.omega * r.radius);
   }
@@ -159,6 +168,9 @@ struct FlapControls {
 // blade azimuth psi, flap angle beta [rad] and rate beta_dot [rad/s].
 struct FlapLoads {
   double moment = 0.0, thrust = 0.0;
+  // The blade's resultant air force and its moment about the hub centre, in the blade's axes
+  // (r_hat, t, z) [N, N m].
+  Eigen::Vector3d force = Eigen::Vector3d::Zero(), hub_moment = Eigen::Vector3d::Zero();
 };
 
 class FlapReference {
@@ -175,9 +187,9 @@ class FlapReference {
   FlapLoads loads(double psi, double beta, double beta_dot) const {
     using V3 = Eigen::Vector3d;
     const double W = rotor_.omega;
-    const double Vx = flight_.forward_velocity * std::cos(flight_.shaft_tilt);
-    const double Az = -flight_.forward_velocity * std::sin(flight_.shaft_tilt) - flight_.climb_velocity;
-    const V3 A(Vx * std::cos(psi), -Vx * std::sin(psi), Az);  // blade axes (r_hat, t, z)
+    const V3 AF = flight_.air_F();
+    const V3 A(AF.x() * std::cos(psi) + AF.y() * std::sin(psi),
+               -AF.x() * std::sin(psi) + AF.y() * std::cos(psi), AF.z());  // blade axes
     const V3 z = V3::UnitZ(), t = V3::UnitY();
     const V3 u(std::cos(beta), 0.0, std::sin(beta)), du(-std::sin(beta), 0.0, std::cos(beta));
     const V3 n = u.cross(t);
@@ -194,6 +206,8 @@ class FlapReference {
       const V3 f = k * (cl * u3) * c + k * (-cl * u2) * m;
       out.moment += weight * s * du.dot(f);
       out.thrust += weight * z.dot(f);
+      out.force += weight * f;
+      out.hub_moment += weight * p.cross(f);
     }
     return out;
   }
@@ -205,11 +219,11 @@ class FlapReference {
     for (const auto& [s, weight] : stations_) {
       (void)weight;
       // u2 = c . w with c = cos(theta) t + sin(theta) n (as in loads()).
-      const double Vx = flight_.forward_velocity * std::cos(flight_.shaft_tilt);
-      const double Az =
-          -flight_.forward_velocity * std::sin(flight_.shaft_tilt) - flight_.climb_velocity;
-      const double wt = -Vx * std::sin(psi) - rotor_.omega * s * std::cos(beta);
-      const double wn = -std::sin(beta) * Vx * std::cos(psi) + std::cos(beta) * Az - s * beta_dot;
+      const Eigen::Vector3d AF = flight_.air_F();
+      const double Ar = AF.x() * std::cos(psi) + AF.y() * std::sin(psi);
+      const double At = -AF.x() * std::sin(psi) + AF.y() * std::cos(psi);
+      const double wt = At - rotor_.omega * s * std::cos(beta);
+      const double wn = -std::sin(beta) * Ar + std::cos(beta) * AF.z() - s * beta_dot;
       if (std::cos(theta) * wt + std::sin(theta) * wn > 0.0) ++count;
     }
     return count;
@@ -260,6 +274,9 @@ struct FlapOrbit {
   std::vector<double> blade_thrust;  // T_b along the shaft [N]
   double beta0 = 0.0, beta1c = 0.0, beta1s = 0.0;  // Fourier over the revolution [rad]
   double thrust = 0.0;             // rotor thrust: blades x mean T_b over the revolution [N]
+  // The rotor's mean air force and moment about the hub in F (blades x the mean of one
+  // blade's, turned from its axes to F at its azimuth) [N, N m].
+  Eigen::Vector3d force_F = Eigen::Vector3d::Zero(), moment_F = Eigen::Vector3d::Zero();
   // (beta, beta_dot) at any blade azimuth: one RK4 step from the sample before it.
   Eigen::Vector2d state_at(const FlapReference& ref, double psi_b) const {
     double p = std::fmod(psi_b, 2.0 * M_PI);
@@ -341,8 +358,13 @@ inline FlapOrbit flap_orbit(const FlapReference& ref, int steps, double toleranc
     o.psi.push_back(p);
     o.beta.push_back(x[0]);
     o.beta_dot.push_back(x[1]);
-    const double Tb = ref.loads(p, x[0], x[1]).thrust;
+    const FlapLoads L = ref.loads(p, x[0], x[1]);
+    const double Tb = L.thrust;
     o.blade_thrust.push_back(Tb);
+    const Eigen::Vector3d r_hat(std::cos(p), std::sin(p), 0.0), t(-std::sin(p), std::cos(p), 0.0);
+    o.force_F += L.force.x() * r_hat + L.force.y() * t + L.force.z() * Eigen::Vector3d::UnitZ();
+    o.moment_F += L.hub_moment.x() * r_hat + L.hub_moment.y() * t +
+                  L.hub_moment.z() * Eigen::Vector3d::UnitZ();
     T += Tb;
     o.beta0 += x[0];
     o.beta1c += x[0] * std::cos(p);
@@ -353,6 +375,8 @@ inline FlapOrbit flap_orbit(const FlapReference& ref, int steps, double toleranc
   o.beta1c *= 2.0 / steps;
   o.beta1s *= 2.0 / steps;
   o.thrust = ref.rotor().blades * T / steps;
+  o.force_F *= static_cast<double>(ref.rotor().blades) / steps;
+  o.moment_F *= static_cast<double>(ref.rotor().blades) / steps;
   return o;
 }
 
@@ -401,6 +425,82 @@ inline FlapTrim flap_trim(const FlapRotor& rotor, const FlapFlight& flight, doub
     }
   }
   throw std::runtime_error("flap_trim: Newton did not converge");
+}
+
+// Free-flight (propulsive) trim of the rotor on a point airframe: weight W, flat-plate drag
+// D = 1/2 rho V^2 f along the flight path, both at the centre of mass a height h below the
+// hub on the shaft, and a fuselage pitching moment M_f (nose up, about F's y). Written from
+// the statics of the airframe in the shaft frame F: the wind axes' down (0, 0, -1) and
+// downstream (1, 0, 0) seen in F (the shaft turned by alpha_s about y, then by phi_s about
+// its own x) are g = (-sin a, sin p cos a, -cos p cos a) and d = (cos a, sin p sin a,
+// -cos p sin a); the rotor's mean force F_r and moment M_r (about the hub, FlapOrbit) act on
+// the hub, at h e_z from the centre of mass. Balance: F_r + W g + D d = 0 and the pitch and
+// roll parts of M_r + h e_z x F_r + M_f e_y = 0 (the torque about the shaft is a tail rotor's).
+// Unknowns (theta0, theta1c, theta1s, alpha_s, phi_s) by Newton with a forward-difference
+// 5x5 Jacobian (steps 1e-6 rad), to |update| <= 1e-11 rad.
+struct FlapAirframe {
+  double weight = 0.0, drag_area = 0.0, cg_below_hub = 0.0, pitching_moment = 0.0;
+};
+struct FlapFreeFlightTrim {
+  FlapControls controls;
+  double shaft_tilt = 0.0, shaft_roll = 0.0;  // [rad]
+  FlapOrbit orbit;
+  int iterations = 0;
+};
+
+inline FlapFreeFlightTrim flap_free_flight_trim(const FlapRotor& rotor, double forward_velocity,
+                                                const FlapAirframe& airframe,
+                                                FlapControls guess, double tilt_guess,
+                                                int steps = 1000) {
+  using V5 = Eigen::Matrix<double, 5, 1>;
+  FlapFlight flight;
+  flight.forward_velocity = forward_velocity;
+  FlapReference ref(rotor, flight, guess);
+  Eigen::Vector2d x0(rotor.lock_number() * guess.theta0 / 8.0, 0.0);
+  const double W = airframe.weight, h = airframe.cg_below_hub, R = rotor.radius;
+  const double D = 0.5 * rotor.rho * forward_velocity * forward_velocity * airframe.drag_area;
+  auto evaluate = [&](const V5& u, FlapOrbit& orbit) {
+    FlapFlight f = flight;
+    f.shaft_tilt = u[3];
+    f.shaft_roll = u[4];
+    FlapReference r(rotor, f, FlapControls{u[0], u[1], u[2]});
+    orbit = flap_orbit(r, steps, 1e-13, &x0);
+    const double a = u[3], p = u[4];
+    const Eigen::Vector3d g(-std::sin(a), std::sin(p) * std::cos(a), -std::cos(p) * std::cos(a));
+    const Eigen::Vector3d d(std::cos(a), std::sin(p) * std::sin(a), -std::cos(p) * std::sin(a));
+    const Eigen::Vector3d F = orbit.force_F, M = orbit.moment_F;
+    V5 e;
+    e.head<3>() = (F + W * g + D * d) / W;
+    e[3] = (M.x() - h * F.y()) / (W * R);
+    e[4] = (M.y() + h * F.x() + airframe.pitching_moment) / (W * R);
+    return e;
+  };
+  V5 u;
+  u << guess.theta0, guess.theta1c, guess.theta1s, tilt_guess, 0.0;
+  FlapFreeFlightTrim out;
+  for (int it = 1; it <= 30; ++it) {
+    FlapOrbit o;
+    const V5 e = evaluate(u, o);
+    x0 = Eigen::Vector2d(o.beta[0], o.beta_dot[0]);
+    Eigen::Matrix<double, 5, 5> J;
+    for (int j = 0; j < 5; ++j) {
+      V5 du = V5::Zero();
+      du[j] = 1e-6;
+      FlapOrbit oj;
+      J.col(j) = (evaluate(u + du, oj) - e) / 1e-6;
+    }
+    const V5 step = J.partialPivLu().solve(e);
+    u -= step;
+    if (step.norm() <= 1e-11) {
+      out.iterations = it;
+      out.controls = FlapControls{u[0], u[1], u[2]};
+      out.shaft_tilt = u[3];
+      out.shaft_roll = u[4];
+      evaluate(u, out.orbit);
+      return out;
+    }
+  }
+  throw std::runtime_error("flap_free_flight_trim: Newton did not converge");
 }
 
 // The classical first-harmonic flap solution of the articulated rotor: e = 0 (nu = 1), no

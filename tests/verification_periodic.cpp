@@ -177,6 +177,111 @@ TEST(Trim, RigidFlappingBladeCyclicMatchesTheIndependentTrim) {
   }
 }
 
+// Free-flight trim (trim.free_flight) against the reference's own (tests/flap_reference.hpp
+// flap_free_flight_trim: the airframe's statics written there again, the orbit by RK4): the
+// controls and the shaft's tilt and roll within 1e-4 rad at mu 0.15 and 0.35 (the time
+// discretization's error, as for the wind-tunnel trim above), and the balance itself on the
+// product's record: the rotor's mean force tilted forward by the drag, its line of action
+// through the centre of mass.
+TEST(Trim, FreeFlightMatchesTheIndependentTrim) {
+  const FlapRotor rotor = lock8_rotor(product_table());
+  FlapAirframe airframe;
+  airframe.weight = 30000.0;         // N
+  airframe.drag_area = 1.5;          // m^2
+  airframe.cg_below_hub = 1.2;       // m
+  airframe.pitching_moment = -3000;  // N m, nose down
+  for (const double mu : {0.15, 0.35}) {
+    const double V = mu * rotor.omega * rotor.radius;
+    const FlapControls guess{8.0 * kDeg, 0.0, 0.0};
+    const FlapFreeFlightTrim exact =
+        flap_free_flight_trim(rotor, V, airframe, guess, 2.0 * kDeg, 1000);
+    FlapFlight flight;
+    flight.forward_velocity = V;
+    flight.shaft_tilt = 2.0 * kDeg;  // the product's first guess
+    std::ostringstream block;
+    block.precision(17);
+    block << periodic_block(rotor.omega) << "trim:\n  free_flight: {weight: " << airframe.weight
+          << ", drag_area: " << airframe.drag_area << ", cg_below_hub: " << airframe.cg_below_hub
+          << ", pitching_moment: " << airframe.pitching_moment << "}\n";
+    std::string text = block.str();
+    text.replace(text.find("analysis: periodic"), 18, "analysis: trim");
+    const SweepPoint p = run_case(rotor, flight, guess, text,
+                                  "free_flight" + std::to_string(static_cast<int>(100 * mu)));
+    const OrbitRecord& o = p.orbit;
+    std::printf("mu %.2f free flight: theta0 %.8f (reference %.8f), theta1c %.8f (%.8f), "
+                "theta1s %.8f (%.8f), tilt %.8f (%.8f), roll %.8f (%.8f) rad; %d iterations "
+                "(reference %d), condition %.3g\n",
+                mu, o.theta0, exact.controls.theta0, o.theta1c, exact.controls.theta1c,
+                o.theta1s, exact.controls.theta1s, o.shaft_tilt, exact.shaft_tilt, o.shaft_roll,
+                exact.shaft_roll, o.trim_iterations, exact.iterations, o.jacobian_condition);
+    ASSERT_TRUE(o.trimmed);
+    EXPECT_EQ(o.trim_kind, "free_flight");
+    EXPECT_NEAR(o.theta0, exact.controls.theta0, 1e-4);
+    EXPECT_NEAR(o.theta1c, exact.controls.theta1c, 1e-4);
+    EXPECT_NEAR(o.theta1s, exact.controls.theta1s, 1e-4);
+    EXPECT_NEAR(o.shaft_tilt, exact.shaft_tilt, 1e-4);
+    EXPECT_NEAR(o.shaft_roll, exact.shaft_roll, 1e-4);
+    // The balance on the product's own numbers: vertical, the weight and the drag's share;
+    // along the shaft's normal, the force through the centre of mass (M_y + h F_x + M_f = 0).
+    const double D = 0.5 * rotor.rho * V * V * airframe.drag_area;
+    EXPECT_NEAR(o.drag, D, 1e-12 * D);
+    const double a = o.shaft_tilt, ph = o.shaft_roll;
+    EXPECT_NEAR(o.air_force.z(), (airframe.weight * std::cos(a) + D * std::sin(a)) * std::cos(ph),
+                1e-7 * airframe.weight);
+    EXPECT_NEAR(o.air_moment.y() + airframe.cg_below_hub * o.air_force.x() +
+                    airframe.pitching_moment,
+                0.0, 1e-7 * airframe.weight * rotor.radius);
+    // No drag in the airfoil, no induced inflow: all the power is parasite (propulsive), and
+    // in balance that is the airframe's drag times the speed.
+    EXPECT_NEAR(o.parasite_power, o.power, 1e-5 * o.power);
+    EXPECT_NEAR(o.parasite_power, D * V, 1e-7 * D * V);
+    EXPECT_NEAR(o.induced_power, 0.0, 1e-12 * o.power);
+  }
+}
+
+// The power split of a free-flight trim with drag and Glauert's momentum inflow
+// (cases/rigid_rotor_free_flight_sweep.yaml at 45 m/s, mu 0.3): induced, parasite and
+// profile power add up to the shaft power (energy over a periodic orbit; 1e-5, the
+// scheme's error in the mean of the flapping's work), the parasite power is the airframe's
+// D V, and the induced power is Glauert's T v_i with v_i solved here from the thrust, speed
+// and shaft tilt, v_i = T / (2 rho A sqrt((V cos a)^2 + (V sin a + v_i)^2)): at each azimuth
+// to 1e-6, and within 0.5 % from the mean thrust (measured 0.13 %).
+TEST(Trim, FreeFlightPowerSplitAddsUpAndFollowsGlauert) {
+  CaseSpec spec = read_case(std::string(COLIBRI_SOURCE_DIR) +
+                            "/cases/rigid_rotor_free_flight_sweep.yaml");
+  spec.sweep_values = {45.0};
+  spec.output.clear();
+  const Results r = run_sweep(spec, case_analysis(spec), nullptr);
+  ASSERT_EQ(r.points.size(), 1u);
+  const OrbitRecord& o = r.points[0].orbit;
+  ASSERT_TRUE(o.trimmed);
+  const double rho = spec.aero.density, R = 5.0, A = M_PI * R * R, V = 45.0;
+  const double D = 0.5 * rho * V * V * spec.trim.airframe.drag_area;
+  auto glauert = [&](double T) {  // the induced velocity of thrust T at the trimmed attitude
+    double v = std::sqrt(std::abs(T) / (2.0 * rho * A));
+    for (int it = 0; it < 200; ++it)
+      v = T / (2.0 * rho * A *
+               std::hypot(V * std::cos(o.shaft_tilt), V * std::sin(o.shaft_tilt) + v));
+    return v;
+  };
+  // Uniform momentum inflow is algebraic: it follows the 3/rev thrust, so the induced power is
+  // the mean of T v_i(T) over the revolution, a little above T v_i(T) of the mean thrust (by
+  // about the thrust's relative variance).
+  const Eigen::Index N = o.thrust_history.size() - 1;
+  double per_azimuth = 0.0;
+  for (Eigen::Index k = 0; k < N; ++k)
+    per_azimuth += o.thrust_history[k] * glauert(o.thrust_history[k]) / static_cast<double>(N);
+  const double v = glauert(o.thrust);
+  std::printf("power %.6g W: induced %.6g (Glauert %.6g of the mean thrust, %.6g over the "
+              "azimuths), parasite %.6g (D V %.6g), profile %.6g; sum - power %.3g W\n",
+              o.power, o.induced_power, o.thrust * v, per_azimuth, o.parasite_power, D * V,
+              o.profile_power, o.induced_power + o.parasite_power + o.profile_power - o.power);
+  EXPECT_NEAR(o.induced_power + o.parasite_power + o.profile_power, o.power, 1e-5 * o.power);
+  EXPECT_NEAR(o.parasite_power, D * V, 1e-7 * D * V);
+  EXPECT_NEAR(o.induced_power, per_azimuth, 1e-6 * per_azimuth);
+  EXPECT_NEAR(o.induced_power, o.thrust * v, 5e-3 * o.thrust * v);
+}
+
 // A thrust the rotor cannot reach (30 times the stall-free range of this blade): the trim
 // stops with a failure naming the target that failed, never a silent answer.
 TEST(Trim, AnUnreachableThrustNamesTheTarget) {

@@ -134,7 +134,7 @@ void RigidBladeAerodynamics::add_pitch_derivative(const State& state, double sca
   if (inflow_state_ >= 0) column[1] -= scale * state.load_factor * sum.dT_pitch;
 }
 
-void RigidBladeAerodynamics::loads(const State& state, double& thrust, double& torque) const {
+BladeAirloads RigidBladeAerodynamics::loads(const State& state) const {
   const ScalarState& q = state.scalars[static_cast<size_t>(coordinate_)];
   const double v0 = inflow_state_ >= 0 ? state.scalars[static_cast<size_t>(inflow_state_)].q : 0.0;
   const HubFrameMotion& fr = state.frame;
@@ -145,7 +145,7 @@ void RigidBladeAerodynamics::loads(const State& state, double& thrust, double& t
   const Vec3 n = hinge_ == Hinge::flap ? Vec3(u.cross(t)) : z;
   const double theta = pitch(state), ct = std::cos(theta), st_ = std::sin(theta);
   const Vec3 ch = ct * t + st_ * n, m = -st_ * t + ct * n;
-  thrust = torque = 0.0;
+  BladeAirloads out;
   for (const RigidBladeStation& st : stations_) {
     const Vec3 p = e_ * r_hat_ + st.s * u;
     const Vec3 w = fr.air_velocity - v0 * z - (fr.omega.cross(p) + st.s * q.v * du);
@@ -156,10 +156,14 @@ void RigidBladeAerodynamics::loads(const State& state, double& thrust, double& t
                              U / env_->speed_of_sound);
     const SectionAirloads L = section_airloads(k, u2, u3, 0.5 * env_->density * st.chord,
                                                st.chord, env_->speed_of_sound, false);
-    const Vec3 f = L.f2 * ch + L.f3 * m;
-    thrust += st.weight * z.dot(f);
-    torque -= st.weight * z.dot(p.cross(f));  // the drag torque the shaft must supply
+    const Vec3 f = st.weight * (L.f2 * ch + L.f3 * m);
+    out.force += f;
+    out.moment += p.cross(f);
+    out.induced_power += v0 * z.dot(f);
+    out.parasite_power -= f.dot(fr.air_velocity);
+    out.profile_power += f.dot(w);
   }
+  return out;
 }
 
 }  // namespace colibri

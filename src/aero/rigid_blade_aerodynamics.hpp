@@ -36,6 +36,18 @@ struct RigidBladeStation {
   double blend = 0.0;
 };
 
+// The air loads of one blade at a state, in the hub frame H: their resultant force and
+// moment about the hub centre, and the power they take from the rotor split by where it goes
+// (the mean of the three over a periodic orbit is the shaft power: docs/formulation.md,
+// "Power and its split"): induced -sum f . i (i the induced velocity), parasite -sum f . A
+// (A the freestream: the work against the flight path), profile sum f . w (w the air relative
+// to the section: the drag's work).
+struct BladeAirloads {
+  Vec3 force = Vec3::Zero();   // [N]
+  Vec3 moment = Vec3::Zero();  // [N m]
+  double induced_power = 0.0, parasite_power = 0.0, profile_power = 0.0;  // [W]
+};
+
 class RigidBladeAerodynamics final : public Element {
  public:
   enum class Hinge { flap, lag };
@@ -59,8 +71,8 @@ class RigidBladeAerodynamics final : public Element {
                             Eigen::Ref<Eigen::VectorXd> column) const;
   double azimuth() const { return azimuth_; }
 
-  // Thrust (along the shaft) and the torque about it that the blade's air loads make [N, N m].
-  void loads(const State& state, double& thrust, double& torque) const;
+  // The blade's air loads (their thrust is z . force, the torque the shaft supplies -z . moment).
+  BladeAirloads loads(const State& state) const;
 
  private:
   std::string label_;

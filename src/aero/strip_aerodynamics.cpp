@@ -441,6 +441,7 @@ std::vector<StationResult> StripAerodynamics::evaluate(const State& state) const
     s.position = e.p + b;
     s.force = e.force / st.weight;
     s.moment = (e.moment - b.cross(e.force)) / st.weight;
+    s.air = e.u_H;
     s.alpha = e.alpha;
     s.mach = e.mach;
     s.cl = e.cl;

@@ -94,6 +94,7 @@ struct StationResult {
   Vec3 position = Vec3::Zero();  // a.c. position, H [m]
   Vec3 force = Vec3::Zero();     // per unit span, H [N/m]
   Vec3 moment = Vec3::Zero();    // per unit span about the a.c., H [N m/m]
+  Vec3 air = Vec3::Zero();       // the air relative to the a.c., H [m/s]
   double alpha = 0.0, mach = 0.0, cl = 0.0, cd = 0.0, cm = 0.0;
   double inflow = 0.0;  // v_i [m/s]
   double weight = 0.0;  // [m]

@@ -220,25 +220,40 @@ void admit_periodic(CaseSpec& c) {
   resolve_frame(c);
 }
 
-// Wind-tunnel trim moves the collective and both cyclics and reads the flapping.
+// A trim moves the collective and both cyclics (and, in free flight, the shaft's tilt and
+// roll) and reads the flapping or the loads on the hub.
 void admit_trim(CaseSpec& c) {
   admit_periodic(c);
   if (!c.aero.enabled)
     fail_at(c.source, "",
-            "analysis trim needs an 'aerodynamics' section (the thrust and flapping it trims "
+            "analysis trim needs an 'aerodynamics' section (the thrust and moments it trims "
             "come from the air loads)");
-  if (c.rotor.rigid_blade.enabled && c.rotor.rigid_blade.hinge != "flap")
+  const RigidBladeSpec& rigid = c.rotor.rigid_blade;
+  if (rigid.enabled && rigid.hinge != "flap")
     fail_at(c.rotor.source, "rigid_blade",
-            "found rigid blades on a " + c.rotor.rigid_blade.hinge +
-                " hinge: trim to beta1c = beta1s = 0 needs flap freedom; expected "
-                "rigid_blade.hinge flap");
-  if (!c.rotor.rigid_blade.enabled && !c.rotor.blade.has_pitch_hinge())
+            "found rigid blades on a " + rigid.hinge +
+                " hinge: a trim tilts the rotor's thrust through the flapping, which needs "
+                "flap freedom; expected rigid_blade.hinge flap");
+  if (!rigid.enabled && !c.rotor.blade.has_pitch_hinge())
     fail_at(c.rotor.source, "blade",
             "trim moves the collective and the cyclic through the blades' pitch bearings; "
             "expected a blade hinge of type pitch (control: prescribed for rigid controls)");
   if (!(c.trim.thrust > 0.0))
     fail_at(c.source, "trim",
             "analysis trim needs a thrust target; expected trim.thrust [N] or trim.ct > 0");
+  // Blades on flap hinges at the shaft carry no moment to the hub.
+  const bool no_hub_moment = rigid.enabled && rigid.hinge_offset == 0.0;
+  if (c.trim.targets == TrimTargets::hub_moments && no_hub_moment)
+    fail_at(c.trim.source, "hub_moments",
+            "found hub-moment targets on rigid blades hinged at the shaft (hinge_offset 0), "
+            "which carry no moment to the hub; expected flapping: zero, or a hinge offset");
+  if (c.trim.targets == TrimTargets::free_flight && no_hub_moment &&
+      c.trim.airframe.cg_below_hub == 0.0)
+    fail_at(c.trim.source, "free_flight",
+            "found a free-flight trim of rigid blades hinged at the shaft with the centre of "
+            "mass at the hub (cg_below_hub 0): the rotor makes no moment about it, so the "
+            "pitch and roll balance cannot set the cyclic; expected "
+            "trim.free_flight.cg_below_hub > 0 or a hinge offset");
 }
 
 // Floquet analysis on rigid and elastic blades alike: the modes the time step does not

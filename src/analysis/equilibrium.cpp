@@ -29,6 +29,7 @@ FlightCondition along(const FlightCondition& from, const FlightCondition& to, do
   f.forward_velocity = along(from.forward_velocity, to.forward_velocity, t);
   f.shaft_tilt = along(from.shaft_tilt, to.shaft_tilt, t);
   f.climb_velocity = along(from.climb_velocity, to.climb_velocity, t);
+  f.shaft_roll = along(from.shaft_roll, to.shaft_roll, t);
   return f;
 }
 
@@ -78,7 +79,8 @@ ContinuationStatus continue_equilibrium(const RotorModel& rotor, NewtonSolver& n
   const bool controls_move = !same(path.from.controls, path.to.controls);
   const bool flight_moves = path.from.flight.forward_velocity != path.to.flight.forward_velocity ||
                             path.from.flight.shaft_tilt != path.to.flight.shaft_tilt ||
-                            path.from.flight.climb_velocity != path.to.flight.climb_velocity;
+                            path.from.flight.climb_velocity != path.to.flight.climb_velocity ||
+                            path.from.flight.shaft_roll != path.to.flight.shaft_roll;
   ContinuationStatus status;
   // Force scale: the residual of the reference configuration under the target loads.
   double force_scale = 0.0;

@@ -7,6 +7,7 @@
 #include "analysis/equilibrium.hpp"
 #include "analysis/time_record.hpp"
 #include "rotor/operating_point.hpp"
+#include "rotor/rotor_performance.hpp"
 
 namespace colibri {
 
@@ -114,6 +115,7 @@ OrbitRecord orbit_record(const RotorModel& rotor, const OperatingPoint& op,
   r.theta1s = op.controls.theta1s;
   r.forward_velocity = op.flight.forward_velocity;
   r.shaft_tilt = op.flight.shaft_tilt;
+  r.shaft_roll = op.flight.shaft_roll;
   const double tip_speed = op.omega * (rotor.aero ? rotor.aero->tip_radius : 1.0);
   r.advance_ratio = op.flight.forward_velocity * std::cos(op.flight.shaft_tilt) / tip_speed;
   r.iterations = orbit.iterations;
@@ -147,6 +149,15 @@ OrbitRecord orbit_record(const RotorModel& rotor, const OperatingPoint& op,
       r.flap(k, b) = std::atan2(tip.z(), std::hypot(tip.x(), tip.y()));
     }
     if (!rigid) r.hub_loads.row(k) = hub_loads(rotor, s, root_loads).transpose();
+    if (rotor.aero && k + 1 < rows) {
+      const RotorPerformance p = rotor_performance(rotor, s);
+      const Mat3 P = Eigen::AngleAxisd(s.frame.azimuth, Vec3::UnitZ()).toRotationMatrix();
+      r.air_force += P * p.force;
+      r.air_moment += P * p.moment;
+      r.induced_power += p.induced_power;
+      r.parasite_power += p.parasite_power;
+      r.profile_power += p.profile_power;
+    }
     r.tip_deflection.row(k) = rec.tip_deflection.row(0);
     r.root_loads.row(k) = rec.root_loads.row(0);
     r.thrust_history[k] = rec.thrust;  // the record's rotor performance
@@ -161,7 +172,11 @@ OrbitRecord orbit_record(const RotorModel& rotor, const OperatingPoint& op,
     }
   }
   const double N = static_cast<double>(rows - 1);
-  for (double* x : {&r.thrust, &r.power, &r.flap0, &r.flap1c, &r.flap1s}) *x /= N;
+  for (double* x : {&r.thrust, &r.power, &r.flap0, &r.flap1c, &r.flap1s, &r.induced_power,
+                    &r.parasite_power, &r.profile_power})
+    *x /= N;
+  r.air_force /= N;
+  r.air_moment /= N;
   if (!rigid) hub_harmonics(static_cast<int>(blades), r);
   if (rotor.aero) {  // coefficients of the means, as rotor_performance makes them
     const double R = rotor.aero->tip_radius, A = M_PI * R * R, V = op.omega * R;

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "math/types.hpp"
+
 namespace colibri {
 
 // One mode of M s^2 + G s + K = 0 (upper half plane: imag(s) >= 0).
@@ -66,6 +68,7 @@ struct OrbitRecord {
   bool present = false;
   double theta0 = 0.0, theta1c = 0.0, theta1s = 0.0;  // controls [rad]
   double forward_velocity = 0.0, shaft_tilt = 0.0;    // [m/s, rad]
+  double shaft_roll = 0.0;     // [rad] (free-flight trim; model/state.hpp FlightCondition)
   double advance_ratio = 0.0;  // V cos(alpha_s) / (Omega R)
   int steps_per_revolution = 0;
   int iterations = 0;   // shooting iterations (all orbits of a trim)
@@ -95,9 +98,20 @@ struct OrbitRecord {
   Eigen::Matrix<double, 6, 1> hub_nrev = Eigen::Matrix<double, 6, 1>::Zero();
   double hub_other_harmonics = 0.0;
   double ch = 0.0, cy = 0.0;
+  // The means of the air loads on the rotor over the revolution, in F (moment about the hub
+  // centre): the mean loads on the hub for rigid and elastic blades alike (the inertia
+  // forces of a periodic motion average to zero), and the mean power split into induced,
+  // parasite (propulsive) and profile parts (rotor/rotor_performance.hpp; their sum is the
+  // mean power up to the work of the section moments and the discretization error).
+  Vec3 air_force = Vec3::Zero(), air_moment = Vec3::Zero();  // [N, N m]
+  double induced_power = 0.0, parasite_power = 0.0, profile_power = 0.0;  // [W]
   // Wind-tunnel trim (analysis trim): the targets and how they were met.
   bool trimmed = false;
-  double thrust_target = 0.0;   // [N]
+  double thrust_target = 0.0;   // [N] (free flight: the weight)
+  // "wind_tunnel_flapping" (thrust, beta1c = beta1s = 0), "wind_tunnel_hub_moments" (thrust,
+  // hub pitch and roll moments zero) or "free_flight" (analysis/trim_point.hpp); "" untrimmed.
+  std::string trim_kind;
+  double drag = 0.0;            // free flight: the airframe's drag 1/2 rho V^2 f [N]
   int trim_iterations = 0;      // Newton iterations on the controls
   double trim_residual = 0.0;   // largest target error: thrust relative, flapping [rad]
   double jacobian_condition = 0.0;  // of the trim Jacobian d(targets)/d(controls)

@@ -156,7 +156,14 @@ std::string pack_point(const SweepPoint& p) {
       w.put(o.hub_mean[i]);
       w.put(o.hub_nrev[i]);
     }
-    for (double x : {o.hub_other_harmonics, o.ch, o.cy}) w.put(x);
+    for (double x : {o.hub_other_harmonics, o.ch, o.cy, o.shaft_roll, o.induced_power,
+                     o.parasite_power, o.profile_power, o.drag})
+      w.put(x);
+    for (int i = 0; i < 3; ++i) {
+      w.put(o.air_force[i]);
+      w.put(o.air_moment[i]);
+    }
+    w.put_string(o.trim_kind);
   }
   const FloquetRecord& f = p.floquet;
   w.put(static_cast<int>(f.present));
@@ -231,7 +238,14 @@ SweepPoint unpack_point(const std::string& bytes, size_t& offset) {
       o.hub_mean[i] = r.get<double>();
       o.hub_nrev[i] = r.get<double>();
     }
-    for (double* x : {&o.hub_other_harmonics, &o.ch, &o.cy}) *x = r.get<double>();
+    for (double* x : {&o.hub_other_harmonics, &o.ch, &o.cy, &o.shaft_roll, &o.induced_power,
+                      &o.parasite_power, &o.profile_power, &o.drag})
+      *x = r.get<double>();
+    for (int i = 0; i < 3; ++i) {
+      o.air_force[i] = r.get<double>();
+      o.air_moment[i] = r.get<double>();
+    }
+    o.trim_kind = r.get_string();
   }
   FloquetRecord& f = p.floquet;
   f.present = r.get<int>() != 0;

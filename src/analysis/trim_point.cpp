@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "analysis/periodic_point.hpp"
@@ -10,17 +11,79 @@ namespace colibri {
 
 namespace {
 
-constexpr double kMaxControlStep = 5.0 * M_PI / 180.0;  // per Newton step [rad]
-const char* const kTargetNames[3] = {"the thrust target (trim.thrust or trim.ct)",
-                                     "beta1c = 0 (longitudinal flapping)",
-                                     "beta1s = 0 (lateral flapping)"};
+constexpr double kMaxStep = 5.0 * M_PI / 180.0;  // per Newton step and unknown [rad]
 
-Controls moved(const Controls& c, const Eigen::Vector3d& du) {
-  Controls m = c;
-  m.theta0 += du[0];
-  m.theta1c += du[1];
-  m.theta1s += du[2];
-  return m;
+// What each target error measures, for the messages (index as in target_errors).
+std::vector<std::string> target_names(TrimTargets targets) {
+  switch (targets) {
+    case TrimTargets::flapping:
+      return {"the thrust target (trim.thrust or trim.ct)", "beta1c = 0 (longitudinal flapping)",
+              "beta1s = 0 (lateral flapping)"};
+    case TrimTargets::hub_moments:
+      return {"the thrust target (trim.thrust or trim.ct)", "the hub roll moment M_x = 0",
+              "the hub pitch moment M_y = 0"};
+    case TrimTargets::free_flight:
+      break;
+  }
+  return {"the longitudinal force balance (drag against the rotor's propulsive force)",
+          "the lateral force balance", "the vertical force balance (the weight)",
+          "the roll moment about the centre of mass", "the pitch moment about the centre of mass"};
+}
+
+const char* kind_name(TrimTargets targets) {
+  switch (targets) {
+    case TrimTargets::flapping: return "wind_tunnel_flapping";
+    case TrimTargets::hub_moments: return "wind_tunnel_hub_moments";
+    case TrimTargets::free_flight: return "free_flight";
+  }
+  return "";
+}
+
+// The unknowns of the trim at an operating point, and the operating point they make.
+Eigen::VectorXd unknowns(const OperatingPoint& op, int n) {
+  Eigen::VectorXd u(n);
+  u.head<3>() << op.controls.theta0, op.controls.theta1c, op.controls.theta1s;
+  if (n == 5) u.tail<2>() << op.flight.shaft_tilt, op.flight.shaft_roll;
+  return u;
+}
+OperatingPoint with_unknowns(OperatingPoint op, const Eigen::VectorXd& u) {
+  op.controls.theta0 = u[0];
+  op.controls.theta1c = u[1];
+  op.controls.theta1s = u[2];
+  if (u.size() == 5) {
+    op.flight.shaft_tilt = u[3];
+    op.flight.shaft_roll = u[4];
+  }
+  return op;
+}
+
+// The airframe's drag along the flight path [N].
+double airframe_drag(const TrimSpec& trim, const RotorModel& rotor, const OperatingPoint& op) {
+  const double V = op.flight.forward_velocity;
+  return 0.5 * rotor.aero->density * V * V * trim.airframe.drag_area;
+}
+
+// The target errors of an orbit (see the header).
+Eigen::VectorXd target_errors(const TrimSpec& trim, const RotorModel& rotor,
+                              const OperatingPoint& op, const OrbitRecord& r) {
+  const double R = rotor.aero->tip_radius;
+  if (trim.targets == TrimTargets::flapping)
+    return Eigen::Vector3d((r.thrust - trim.thrust) / trim.thrust, r.flap1c, r.flap1s);
+  if (trim.targets == TrimTargets::hub_moments)
+    return Eigen::Vector3d((r.thrust - trim.thrust) / trim.thrust,
+                           r.air_moment.x() / (trim.thrust * R),
+                           r.air_moment.y() / (trim.thrust * R));
+  const AirframeSpec& a = trim.airframe;
+  const double W = a.weight, D = airframe_drag(trim, rotor, op), h = a.cg_below_hub;
+  const double ca = std::cos(op.flight.shaft_tilt), sa = std::sin(op.flight.shaft_tilt);
+  const double cp = std::cos(op.flight.shaft_roll), sp = std::sin(op.flight.shaft_roll);
+  const Vec3 g(-sa, sp * ca, -cp * ca), d(ca, sp * sa, -cp * sa);
+  const Vec3& F = r.air_force;
+  const Vec3 force = (F + W * g + D * d) / W;
+  Eigen::VectorXd e(5);
+  e << force, (r.air_moment.x() - h * F.y()) / (W * R),
+      (r.air_moment.y() + h * F.x() + a.pitching_moment) / (W * R);
+  return e;
 }
 
 // One orbit of the trim and its target errors.
@@ -28,7 +91,7 @@ struct Iterate {
   OperatingPoint op;
   PeriodicOrbit orbit;
   OrbitRecord record;
-  Eigen::Vector3d errors = Eigen::Vector3d::Zero();
+  Eigen::VectorXd errors;
 };
 
 }  // namespace
@@ -43,13 +106,15 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
     return out;
   const ShootingOptions shooting = shooting_options(spec.periodic);
   const TrimSpec& trim = spec.trim;
+  const int n = trim.targets == TrimTargets::free_flight ? 5 : 3;
+  const std::vector<std::string> names = target_names(trim.targets);
   ShootingWorkspace factor;
-  Eigen::Matrix3d J = Eigen::Matrix3d::Zero();  // d(errors)/d(controls)
+  Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n, n);  // d(errors)/d(unknowns)
   bool have_jacobian = false;
   int shooting_iterations = 0, revolutions = 0, transition_revolutions = 0, krylov_iterations = 0;
 
   // A Jacobian column's orbit needs no more than its difference resolves: its error over
-  // the control step stays below 1e-3 of the derivative.
+  // the step stays below 1e-3 of the derivative.
   ShootingOptions column_shooting = shooting;
   column_shooting.tolerance = std::max(shooting.tolerance, 1e-3 * trim.perturbation);
   column_shooting.settle_revolutions = 0;
@@ -66,7 +131,7 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
     krylov_iterations += it.orbit.krylov_iterations;
     if (!it.orbit.converged) return false;
     it.record = orbit_record(rotor, op, it.orbit);
-    it.errors = {(it.record.thrust - trim.thrust) / trim.thrust, it.record.flap1c, it.record.flap1s};
+    it.errors = target_errors(trim, rotor, op, it.record);
     return true;
   };
   auto finish = [&](const Iterate& it, bool trimmed, int iterations, double condition) {
@@ -77,7 +142,9 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
     r.transition_revolutions = transition_revolutions;
     r.krylov_iterations = krylov_iterations;
     r.trimmed = trimmed;
+    r.trim_kind = kind_name(trim.targets);
     r.thrust_target = trim.thrust;
+    if (trim.targets == TrimTargets::free_flight) r.drag = airframe_drag(trim, rotor, it.op);
     r.trim_iterations = iterations;
     r.trim_residual = it.errors.lpNorm<Eigen::Infinity>();
     r.jacobian_condition = condition;
@@ -87,18 +154,24 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
     out.algorithmic = it.orbit.start.algorithmic;
     if (trimmed) out.status = PointStatus::converged;
   };
-  auto worst_target = [](const Eigen::Vector3d& e) {
+  auto worst_target = [](const Eigen::VectorXd& e) {
     Eigen::Index k = 0;
     e.cwiseAbs().maxCoeff(&k);
-    return k;
+    return static_cast<size_t>(k);
   };
 
-  // In a sweep, the previous trim's controls start this one (its Jacobian does not: a
-  // fresh difference Jacobian converged in fewer iterations than Broyden's update of the
-  // previous point's, measured on cases/rigid_rotor_trim_sweep.yaml).
+  // In a sweep, the previous trim's controls (and attitude) start this one (its Jacobian
+  // does not: a fresh difference Jacobian converged in fewer iterations than Broyden's
+  // update of the previous point's, measured on cases/rigid_rotor_trim_sweep.yaml).
   OperatingPoint start_op = op0;
   const bool warm_orbit = guess.accelerations.size() > 0;
-  if (warm_orbit) start_op.controls = warm.state.controls;
+  if (warm_orbit) {
+    start_op.controls = warm.state.controls;
+    if (n == 5) {
+      start_op.flight.shaft_tilt = warm.state.flight.shaft_tilt;
+      start_op.flight.shaft_roll = warm.state.flight.shaft_roll;
+    }
+  }
   Iterate current;
   if (!solve(start_op, guess, current, warm_orbit ? iterate_shooting : shooting)) {
     out.message = "periodic orbit at the starting controls: " + current.orbit.message;
@@ -112,14 +185,14 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
     }
     if (iteration == trim.max_iterations) break;
     const bool fresh_jacobian = !have_jacobian;
+    const Eigen::VectorXd u = unknowns(current.op, n);
     if (!have_jacobian) {  // forward differences, each column an orbit from the current one
-      for (int j = 0; j < 3; ++j) {
-        Eigen::Vector3d du = Eigen::Vector3d::Zero();
+      for (int j = 0; j < n; ++j) {
+        Eigen::VectorXd du = Eigen::VectorXd::Zero(n);
         du[j] = trim.perturbation;
-        OperatingPoint op = current.op;
-        op.controls = moved(op.controls, du);
         Iterate column;
-        if (!solve(op, current.orbit.start, column, column_shooting)) {
+        if (!solve(with_unknowns(current.op, u + du), current.orbit.start, column,
+                   column_shooting)) {
           finish(current, false, iteration, condition);
           out.message = "trim Jacobian: periodic orbit with a perturbed control: " +
                         column.orbit.message;
@@ -129,37 +202,36 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
       }
       have_jacobian = true;
     }
-    const Eigen::JacobiSVD<Eigen::Matrix3d> svd(J);
-    const Eigen::Vector3d sv = svd.singularValues();
-    condition = sv[2] > 0.0 ? sv[0] / sv[2] : std::numeric_limits<double>::infinity();
+    const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
+    const Eigen::VectorXd sv = svd.singularValues();
+    condition = sv[n - 1] > 0.0 ? sv[0] / sv[n - 1] : std::numeric_limits<double>::infinity();
     if (!(condition < 1e12)) {
       finish(current, false, iteration, condition);
       std::ostringstream os;
       os << "the trim Jacobian is singular (condition " << condition
-         << "): the controls cannot move the targets independently (no flap freedom, no "
-            "thrust change with collective); worst target "
-         << kTargetNames[worst_target(current.errors)];
+         << "): the unknowns cannot move the targets independently (no flap freedom, no "
+            "thrust change with collective, no moment about the centre of mass); worst target "
+         << names[worst_target(current.errors)];
       out.message = os.str();
       return out;
     }
-    Eigen::Vector3d du = -J.partialPivLu().solve(current.errors);
+    Eigen::VectorXd du = -J.partialPivLu().solve(current.errors);
     const double largest = du.lpNorm<Eigen::Infinity>();
-    if (largest > kMaxControlStep) du *= kMaxControlStep / largest;
+    if (largest > kMaxStep) du *= kMaxStep / largest;
     // The step, halved while it makes no progress (at most 3 times).
     Iterate next;
     bool progress = false;
     std::string orbit_failure;  // why the last orbit of a step did not converge
     for (int halving = 0; halving < 4 && !progress; ++halving, du *= 0.5) {
-      OperatingPoint op = current.op;
-      op.controls = moved(op.controls, du);
-      if (!solve(op, current.orbit.start, next, iterate_shooting)) {
+      if (!solve(with_unknowns(current.op, u + du), current.orbit.start, next,
+                 iterate_shooting)) {
         orbit_failure = next.orbit.message;
         continue;
       }
       progress = next.errors.lpNorm<Eigen::Infinity>() < current.errors.lpNorm<Eigen::Infinity>();
       if (progress) {
         // Broyden's update of J with the step taken.
-        const Eigen::Vector3d de = next.errors - current.errors;
+        const Eigen::VectorXd de = next.errors - current.errors;
         J += (de - J * du) * du.transpose() / du.squaredNorm();
       }
     }
@@ -170,21 +242,28 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
       }
       finish(current, false, iteration, condition);
       std::ostringstream os;
-      os << "no control step reduces the target errors (the rotor cannot reach them: a "
-            "thrust beyond stall, or a flapping it cannot cancel); worst target "
-         << kTargetNames[worst_target(current.errors)] << ", error "
-         << current.errors[worst_target(current.errors)];
+      const size_t worst = worst_target(current.errors);
+      os << "no step of the unknowns reduces the target errors (the rotor cannot reach them: "
+            "a thrust beyond stall, or a flapping or moment it cannot cancel); worst target "
+         << names[worst] << ", error " << current.errors[static_cast<Eigen::Index>(worst)];
       if (!orbit_failure.empty()) os << "; the orbit of the last step tried: " << orbit_failure;
       out.message = os.str();
       return out;
     }
+    // A Broyden step that did not halve the error: its Jacobian has drifted from the
+    // derivative (measured on the free-flight trim at mu = 0.35: 12 slow iterations without
+    // this rebuild, against 7); rebuild it for the next step.
+    if (!fresh_jacobian && next.errors.lpNorm<Eigen::Infinity>() >
+                               0.5 * current.errors.lpNorm<Eigen::Infinity>())
+      have_jacobian = false;
     current = std::move(next);
   }
   finish(current, false, trim.max_iterations, condition);
   std::ostringstream os;
+  const size_t worst = worst_target(current.errors);
   os << "trim did not converge in " << trim.max_iterations << " iterations (tolerance "
-     << trim.tolerance << "); worst target " << kTargetNames[worst_target(current.errors)]
-     << ", error " << current.errors[worst_target(current.errors)]
+     << trim.tolerance << "); worst target " << names[worst] << ", error "
+     << current.errors[static_cast<Eigen::Index>(worst)]
      << "; raise trim.max_iterations, or check that the target is reachable";
   out.message = os.str();
   return out;

@@ -1118,16 +1118,42 @@ PeriodicSpec read_periodic(const Value& value) {
 TrimSpec read_trim(const Value& value, double omega, double tip_radius, double density) {
   const MapReader m(value, "trim");
   TrimSpec t;
-  if (m.has("thrust") == m.has("ct"))
-    value.fail(std::string(m.has("thrust") ? "found both thrust and ct" : "found no target") +
-               "; expected exactly one of trim.thrust [N] and trim.ct");
-  if (m.has("thrust")) {
-    t.thrust = m.number("thrust");
+  if (m.has("free_flight")) {
+    for (const char* key : {"thrust", "ct", "hub_moments", "flapping"})
+      if (m.has(key))
+        m.at(key).fail(std::string("found '") + key +
+                       "' with free_flight; expected no thrust or moment target in a "
+                       "free-flight trim (the weight, the drag and the moment balance about the "
+                       "centre of mass set them)");
+    const MapReader f(m.at("free_flight"), "trim.free_flight");
+    t.targets = TrimTargets::free_flight;
+    t.airframe.weight = f.number("weight");
+    t.airframe.drag_area = f.number("drag_area");
+    t.airframe.cg_below_hub = f.number("cg_below_hub");
+    t.airframe.pitching_moment = f.number("pitching_moment");
+    t.thrust = t.airframe.weight;
   } else {
-    const double tip_speed = omega * tip_radius;
-    t.thrust = m.number("ct") * density * M_PI * tip_radius * tip_radius * tip_speed * tip_speed;
+    if (m.has("thrust") == m.has("ct"))
+      value.fail(std::string(m.has("thrust") ? "found both thrust and ct" : "found no target") +
+                 "; expected exactly one of trim.thrust [N] and trim.ct (or trim.free_flight)");
+    if (m.has("thrust")) {
+      t.thrust = m.number("thrust");
+    } else {
+      const double tip_speed = omega * tip_radius;
+      t.thrust =
+          m.number("ct") * density * M_PI * tip_radius * tip_radius * tip_speed * tip_speed;
+    }
+    if (m.has("hub_moments")) {
+      if (m.has("flapping"))
+        m.at("flapping").fail("found both 'flapping' and 'hub_moments'; expected one moment "
+                              "target (flapping for articulated blades, hub_moments for "
+                              "hingeless ones)");
+      m.choice("hub_moments");
+      t.targets = TrimTargets::hub_moments;
+    } else {
+      m.choice("flapping");
+    }
   }
-  m.choice("flapping");
   t.tolerance = m.number("tolerance");
   t.max_iterations = m.integer("max_iterations");
   t.perturbation = m.number("perturbation");

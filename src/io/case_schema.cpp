@@ -728,21 +728,38 @@ std::vector<Section> build_schema() {
   }});
   s.push_back({"trim", {
       number_key("thrust", "N", positive())
-          .needed_when("one of `thrust` and `ct` required")
+          .needed_when("wind tunnel: one of `thrust` and `ct` required; not with `free_flight`")
           .example_value("3000.0")
           .means("target mean rotor thrust along the shaft"),
       number_key("ct", "dimensionless", positive())
-          .needed_when("one of `thrust` and `ct` required")
+          .needed_when("wind tunnel: one of `thrust` and `ct` required; not with `free_flight`")
           .optional_in_template()
           .means("target thrust coefficient T / (rho pi R^2 (Omega R)^2)"),
       choice_key("flapping", {"zero"})
           .defaults("zero")
           .means("blade 1's first-harmonic flapping: `zero`, beta1c = beta1s = 0 (the tip-path "
-                 "plane normal to the shaft)"),
+                 "plane normal to the shaft); the wind-tunnel moment targets unless "
+                 "`hub_moments` is given"),
+      choice_key("hub_moments", {"zero"})
+          .default_is("not set (flapping targets)")
+          .accepts("`zero`; not with `flapping` or `free_flight`")
+          .optional_in_template()
+          .means("wind tunnel, instead of the flapping: the mean hub pitch and roll moments "
+                 "zero (hingeless rotors, whose flapping is not free)"),
+      map_key("free_flight", "trim.free_flight")
+          .default_is("not set (wind-tunnel trim)")
+          .accepts("see below; not with `thrust`, `ct` or `hub_moments`")
+          .optional_in_template()
+          .means("propulsive trim of the rotor on a simple airframe: the controls and the "
+                 "shaft's tilt and roll balance the weight, the drag and the pitch and roll "
+                 "moments about the centre of mass (`aerodynamics.flight.shaft_tilt_deg` is "
+                 "the first guess of the tilt)"),
       number_key("tolerance", "dimensionless", Range{0.0, 1e-2, true, false})
           .defaults(1e-8)
           .example_value("1.0e-8")
-          .means("on the relative thrust error and on beta1c, beta1s [rad]"),
+          .means("on the relative thrust error and on beta1c, beta1s [rad]; hub moments "
+                 "relative to T R; free flight: forces relative to the weight W, moments to "
+                 "W R (R the tip radius)"),
       integer_key("max_iterations", 1, 1000)
           .defaults(12)
           .example_value("12")
@@ -750,7 +767,28 @@ std::vector<Section> build_schema() {
       number_key("perturbation", "rad", Range{0.0, 0.1, true, false})
           .defaults(1e-4)
           .example_value("1.0e-4")
-          .means("control step of the finite-difference trim Jacobian"),
+          .means("control (and shaft angle) step of the finite-difference trim Jacobian"),
+  }});
+  s.push_back({"trim.free_flight", {
+      number_key("weight", "N", positive())
+          .needed()
+          .example_value("20000.0")
+          .means("`W`: the weight the rotor carries"),
+      number_key("drag_area", "m^2", non_negative())
+          .defaults(0.0)
+          .example_value("1.0")
+          .means("`f`: equivalent flat-plate area of the airframe, drag `1/2 rho V^2 f` along "
+                 "the flight path"),
+      number_key("cg_below_hub", "m", finite())
+          .defaults(0.0)
+          .example_value("1.5")
+          .means("`h`: the centre of mass below the hub centre along the shaft (weight and "
+                 "drag act there)"),
+      number_key("pitching_moment", "N m", finite())
+          .defaults(0.0)
+          .example_value("0.0")
+          .means("the fuselage's own aerodynamic pitching moment about the centre of mass, "
+                 "nose up"),
   }});
   s.push_back({"march.initial[i]", {
       text_key("coordinate")

@@ -246,6 +246,7 @@ void ResultsWriter::Impl::write_point(const SweepPoint& p) {
     write_attr(go, "advance_ratio", o.advance_ratio);
     write_attr(go, "forward_velocity", o.forward_velocity);
     write_attr(go, "shaft_tilt", o.shaft_tilt);
+    write_attr(go, "shaft_roll", o.shaft_roll);
     write_attr(go, "steps_per_revolution", o.steps_per_revolution);
     write_attr(go, "shooting_iterations", o.iterations);
     write_attr(go, "revolutions", o.revolutions);
@@ -259,6 +260,18 @@ void ResultsWriter::Impl::write_point(const SweepPoint& p) {
     write_attr(go, "flap0", o.flap0);
     write_attr(go, "flap1c", o.flap1c);
     write_attr(go, "flap1s", o.flap1s);
+    {
+      const char* names[3] = {"x", "y", "z"};
+      for (int i = 0; i < 3; ++i) {
+        write_attr(go, std::string("air_force_") + names[i], o.air_force[i]);
+        write_attr(go, std::string("air_moment_") + names[i], o.air_moment[i]);
+      }
+    }
+    write_attr(go, "induced_power", o.induced_power);
+    write_attr(go, "parasite_power", o.parasite_power);
+    write_attr(go, "profile_power", o.profile_power);
+    if (!o.trim_kind.empty()) write_attr(go, "trim_kind", o.trim_kind);
+    write_attr(go, "drag", o.drag);
     write_attr(go, "trimmed", o.trimmed ? 1 : 0);
     write_attr(go, "thrust_target", o.thrust_target);
     write_attr(go, "trim_iterations", o.trim_iterations);

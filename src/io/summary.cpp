@@ -119,6 +119,16 @@ nlohmann::json summary_json(const Results& r) {
                         {"flap0_deg", number(o.flap0 * deg)},
                         {"flap1c_deg", number(o.flap1c * deg)},
                         {"flap1s_deg", number(o.flap1s * deg)}};
+      if (o.trim_kind == "free_flight" || o.shaft_roll != 0.0)
+        point["orbit"]["shaft_roll_deg"] = number(o.shaft_roll * deg);
+      auto three = [&](const Vec3& v) {
+        return nlohmann::json::array({number(v[0]), number(v[1]), number(v[2])});
+      };
+      point["orbit"]["air_loads"] = {{"force", three(o.air_force)},
+                                     {"moment", three(o.air_moment)}};
+      point["orbit"]["power_split"] = {{"induced", number(o.induced_power)},
+                                       {"parasite", number(o.parasite_power)},
+                                       {"profile", number(o.profile_power)}};
       if (o.hub_loads.rows() > 0) {
         auto six = [&](const Eigen::Matrix<double, 6, 1>& v) {
           return nlohmann::json::array({number(v[0]), number(v[1]), number(v[2]), number(v[3]),
@@ -130,12 +140,15 @@ nlohmann::json summary_json(const Results& r) {
                                  {"ch", number(o.ch)},
                                  {"cy", number(o.cy)}};
       }
-      if (o.thrust_target > 0.0)
+      if (o.thrust_target > 0.0) {
         point["orbit"]["trim"] = {{"trimmed", o.trimmed},
+                                  {"kind", o.trim_kind},
                                   {"thrust_target", number(o.thrust_target)},
                                   {"iterations", o.trim_iterations},
                                   {"residual", number(o.trim_residual)},
                                   {"jacobian_condition", number(o.jacobian_condition)}};
+        if (o.trim_kind == "free_flight") point["orbit"]["trim"]["drag"] = number(o.drag);
+      }
     }
     if (!r.parameter.empty() && r.reports_parameter)
       point["parameter"] = number(case_value(r, p.parameter));
@@ -250,6 +263,12 @@ std::string summary_table(const Results& r) {
                   o.ct, o.cp);
       s += format("  blade 1 flapping: beta0 %.6g deg, beta1c %.6g deg, beta1s %.6g deg\n",
                   o.flap0 * deg, o.flap1c * deg, o.flap1s * deg);
+      s += format("  mean air loads on the rotor, fixed frame: force %.6g, %.6g, %.6g N, moment "
+                  "about the hub %.6g, %.6g, %.6g N m\n",
+                  o.air_force[0], o.air_force[1], o.air_force[2], o.air_moment[0],
+                  o.air_moment[1], o.air_moment[2]);
+      s += format("  power split: induced %.6g W, parasite (propulsive) %.6g W, profile %.6g W\n",
+                  o.induced_power, o.parasite_power, o.profile_power);
       if (o.hub_loads.rows() > 0) {
         const int nb = static_cast<int>(o.flap.cols());
         s += format("  hub, fixed frame (x downstream, y advancing side): mean force %.6g, %.6g, "
@@ -261,9 +280,17 @@ std::string summary_table(const Results& r) {
                     nb, o.hub_nrev[0], o.hub_nrev[1], o.hub_nrev[2], o.hub_nrev[3], o.hub_nrev[4],
                     o.hub_nrev[5], o.hub_other_harmonics);
       }
-      if (o.thrust_target > 0.0)
-        s += format("  trim: %s in %d iterations, thrust target %.6g N, largest target error "
-                    "%.2e, Jacobian condition %.3g\n",
+      if (o.trim_kind == "free_flight")
+        s += format("  free-flight trim: %s in %d iterations, weight %.6g N, drag %.6g N, shaft "
+                    "tilt %.6g deg, roll %.6g deg, largest balance error %.2e, Jacobian "
+                    "condition %.3g\n",
+                    o.trimmed ? "trimmed" : "NOT TRIMMED", o.trim_iterations, o.thrust_target,
+                    o.drag, o.shaft_tilt * deg, o.shaft_roll * deg, o.trim_residual,
+                    o.jacobian_condition);
+      else if (o.thrust_target > 0.0)
+        s += format("  trim (%s): %s in %d iterations, thrust target %.6g N, largest target "
+                    "error %.2e, Jacobian condition %.3g\n",
+                    o.trim_kind == "wind_tunnel_hub_moments" ? "hub moments" : "flapping",
                     o.trimmed ? "trimmed" : "NOT TRIMMED", o.trim_iterations, o.thrust_target,
                     o.trim_residual, o.jacobian_condition);
     }

@@ -9,8 +9,9 @@ double Controls::pitch(double psi) const {
 }
 
 Vec3 FlightCondition::air_velocity_F() const {
-  return Vec3(forward_velocity * std::cos(shaft_tilt), 0.0,
-              -forward_velocity * std::sin(shaft_tilt) - climb_velocity);
+  const double tilted = forward_velocity * std::sin(shaft_tilt);
+  return Vec3(forward_velocity * std::cos(shaft_tilt), tilted * std::sin(shaft_roll),
+              -tilted * std::cos(shaft_roll) - climb_velocity);
 }
 
 }  // namespace colibri

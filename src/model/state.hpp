@@ -52,13 +52,18 @@ struct Controls {
   double pitch(double psi) const;  // model/state.cpp
 };
 
-// The flight condition, in the non-rotating shaft frame F (x downstream, z up the shaft):
-// the air moves past the hub at (V cos(alpha_s), 0, -V sin(alpha_s) - V_climb) [m/s].
+// The flight condition, in the non-rotating shaft frame F (x downstream, y to the advancing
+// side, z up the shaft): the shaft is turned from the wind axes (x along the flight path's
+// downstream, z up) by the tilt alpha_s forward (about y), then by the roll phi_s (about F's
+// x, the shaft's top towards the advancing side), so that the air moves past the hub at
+// (V cos(alpha_s), V sin(alpha_s) sin(phi_s), -V sin(alpha_s) cos(phi_s) - V_climb) [m/s]
+// (phi_s is zero except where a free-flight trim sets it).
 // The hub frame's air velocity (HubFrameMotion::air_velocity) follows from it at an azimuth.
 struct FlightCondition {
   double forward_velocity = 0.0;  // V [m/s]
   double shaft_tilt = 0.0;        // alpha_s [rad], positive forward (disc tilted into the flow)
-  double climb_velocity = 0.0;    // [m/s]
+  double climb_velocity = 0.0;    // [m/s], along the shaft
+  double shaft_roll = 0.0;        // phi_s [rad], positive towards the advancing side
   Vec3 air_velocity_F() const;    // model/state.cpp
 };
 

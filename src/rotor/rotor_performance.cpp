@@ -14,8 +14,14 @@ RotorPerformance rotor_performance(const RotorModel& rotor, const State& state) 
   for (size_t k = 0; k < rotor.strips.size(); ++k) {
     for (const StationResult& s : rotor.strips[k]->evaluate(state)) {
       const Vec3 F = s.force * s.weight;
+      const Vec3 M = s.position.cross(F) + s.moment * s.weight;
       perf.thrust += n.dot(F);
-      perf.torque -= n.dot(s.position.cross(F) + s.moment * s.weight);
+      perf.torque -= n.dot(M);
+      perf.force += F;
+      perf.moment += M;
+      perf.induced_power += s.inflow * n.dot(F);
+      perf.parasite_power -= F.dot(state.frame.air_velocity);
+      perf.profile_power += F.dot(s.air);
       weighted_inflow += s.inflow * n.dot(F);
       RotorPerformance::Station st;
       st.blade = per_blade > 0 ? static_cast<int>(k / per_blade) : 0;
@@ -30,10 +36,14 @@ RotorPerformance rotor_performance(const RotorModel& rotor, const State& state) 
     }
   }
   for (const RigidBladeAerodynamics* blade : rotor.rigid_strips) {
-    double thrust = 0.0, torque = 0.0;
-    blade->loads(state, thrust, torque);
-    perf.thrust += thrust;
-    perf.torque += torque;
+    const BladeAirloads b = blade->loads(state);
+    perf.thrust += n.dot(b.force);
+    perf.torque -= n.dot(b.moment);
+    perf.force += b.force;
+    perf.moment += b.moment;
+    perf.induced_power += b.induced_power;
+    perf.parasite_power += b.parasite_power;
+    perf.profile_power += b.profile_power;
   }
   const double omega = std::abs(state.frame.omega.dot(n));
   perf.power = omega * perf.torque;

@@ -3,6 +3,10 @@
 //   T = sum n . F,  Q = -n . sum (p x F + M)  (the torque the shaft must supply),
 //   P = Omega Q,  C_T = T / (rho A (Omega R)^2),  C_P = P / (rho A (Omega R)^3),
 //   FM = C_T^(3/2) / (sqrt 2 C_P)  (Leishman, Principles of Helicopter Aerodynamics, 2.4).
+// Also the resultant air load on the rotor (force and moment about the hub centre, hub frame
+// H) and the power split of BladeAirloads (aero/rigid_blade_aerodynamics.hpp): the means of
+// force and moment over a periodic orbit are the mean loads on the hub (the blades' inertia
+// forces average to zero), and the three powers' means add up to the mean shaft power.
 #pragma once
 
 #include <vector>
@@ -17,6 +21,9 @@ struct RotorPerformance {
   double torque = 0.0;  // [N m]
   double power = 0.0;   // [W]
   double ct = 0.0, cp = 0.0, figure_of_merit = 0.0;
+  Vec3 force = Vec3::Zero();   // sum of the air loads, H [N]
+  Vec3 moment = Vec3::Zero();  // their moment about the hub centre, H [N m]
+  double induced_power = 0.0, parasite_power = 0.0, profile_power = 0.0;  // [W]
   double inflow = 0.0;         // v_0 of uniform/linear inflow [m/s], else the thrust-weighted mean
   long mach_out_of_range = 0;  // table look-ups outside the tables' Mach range, whole run
   long bemt_unconverged = 0;   // blade-element momentum station solves out of iterations

@@ -285,9 +285,29 @@ struct FloquetSpec {
 // Wind-tunnel trim (analysis trim): the controls theta0, theta1c, theta1s found so that the
 // mean thrust is `thrust` and blade flapping has no first harmonics (beta1c = beta1s = 0:
 // the tip-path plane normal to the shaft).
+// What a trim balances (analysis/trim_point.hpp).
+enum class TrimTargets {
+  flapping,     // wind tunnel: thrust, beta1c = beta1s = 0 (tip-path plane normal to the shaft)
+  hub_moments,  // wind tunnel: thrust, mean hub pitch and roll moments zero (hingeless rotors)
+  free_flight,  // propulsive: the airframe's force and pitch/roll moment balance
+};
+
+// The airframe of a free-flight trim: a point at the centre of mass below the hub on the
+// shaft, carrying the weight and the drag of an equivalent flat plate along the flight path.
+struct AirframeSpec {
+  double weight = 0.0;           // W [N]
+  double drag_area = 0.0;        // f [m^2]: drag 1/2 rho V^2 f
+  double cg_below_hub = 0.0;     // h [m], along the shaft
+  double pitching_moment = 0.0;  // the fuselage's own, nose up [N m]
+};
+
 struct TrimSpec {
-  double thrust = 0.0;       // target [N] (from thrust, or ct times rho A (Omega R)^2)
-  double tolerance = 1e-8;   // on |T - T*| / T* and on |beta1c|, |beta1s| [rad]
+  TrimTargets targets = TrimTargets::flapping;
+  double thrust = 0.0;       // target [N] (from thrust, or ct times rho A (Omega R)^2); free
+                             // flight: none (the weight and drag set it)
+  AirframeSpec airframe;     // free flight only
+  double tolerance = 1e-8;   // on |T - T*| / T* and on |beta1c|, |beta1s| [rad]; hub moments
+                             // over T* R; free flight: forces over W, moments over W R
   int max_iterations = 12;   // Newton iterations on the controls
   double perturbation = 1e-4;  // control step of the finite-difference Jacobian [rad]
   SourceLines source;
