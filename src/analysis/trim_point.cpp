@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "analysis/periodic_point.hpp"
+#include "rotor/operating_point.hpp"
 
 namespace colibri {
 
@@ -124,11 +125,31 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
   auto solve = [&](const OperatingPoint& op, const OrbitStart& start, Iterate& it,
                    const ShootingOptions& options) {
     it.op = op;
-    it.orbit = solve_periodic_orbit(rotor, op, start, options, factor);
-    shooting_iterations += it.orbit.iterations;
-    revolutions += it.orbit.revolutions;
-    transition_revolutions += it.orbit.transition_revolutions;
-    krylov_iterations += it.orbit.krylov_iterations;
+    auto attempt = [&](const OrbitStart& from, const ShootingOptions& o) {
+      it.orbit = solve_periodic_orbit(rotor, op, from, o, factor);
+      shooting_iterations += it.orbit.iterations;
+      revolutions += it.orbit.revolutions;
+      transition_revolutions += it.orbit.transition_revolutions;
+      krylov_iterations += it.orbit.krylov_iterations;
+    };
+    attempt(start, options);
+    if (!it.orbit.converged && start.accelerations.size() > 0) {
+      // Continued from the previous orbit, the shooting can meet a step that needs cutting
+      // (the captured transitions need whole steps). Once more as from a cold start: the
+      // blades turned by the change of pitch, the accelerations made consistent at the new
+      // unknowns and a plain revolution first (measured on the hingeless elastic rotor on a
+      // prescribed pitch bearing: a 1 deg step of cyclic failed continued and converged this
+      // way; the trim there took 35 s instead of failing).
+      OrbitStart cold;
+      cold.state = start.state;
+      turn_blades(rotor, start.state.controls, op.controls, cold.state);
+      ShootingOptions settled = options;
+      settled.settle_revolutions = std::max(1, options.settle_revolutions);
+      const std::string first = it.orbit.message;
+      attempt(cold, settled);
+      if (!it.orbit.converged) it.orbit.message = first + "; again after a plain revolution: " +
+                                                  it.orbit.message;
+    }
     if (!it.orbit.converged) return false;
     it.record = orbit_record(rotor, op, it.orbit);
     it.errors = target_errors(trim, rotor, op, it.record);
