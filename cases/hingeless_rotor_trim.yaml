@@ -7,9 +7,9 @@
 # the stored step transitions), nested in a Newton on theta0, theta1c, theta1s for a mean
 # thrust of 40 kN with no mean hub roll or pitch moment (`trim.hub_moments: zero`: a
 # hingeless rotor's flapping is not free, its moments are what the shaft feels).
-# What to expect: trimmed in 6 Newton iterations from 8 deg collective, about 35 s (88
-# revolutions, 15 with the step transitions: continued orbits after steps of about 1 deg of
-# cyclic need a plain revolution first; far from the 2 s of issue 13's bench row).
+# What to expect: trimmed in 6 Newton iterations from 8 deg collective, about 25 s (61
+# revolutions, 9 with the step transitions: a continued orbit after a step of a degree or
+# more of cyclic is redone from a plain revolution; far from the 2 s of issue 13's bench row).
 # theta0 8.11 deg, theta1c 0.35 deg, theta1s -3.70 deg (forward stick, against the
 # advancing side's lift: the untrimmed rotor pitches up with 11.7 kN m); blade 1's flapping
 # beta0 9.20 deg, beta1c 1.00 deg, beta1s -1.51 deg (not zero: the moment, not the
@@ -29,7 +29,7 @@ periodic:
 trim:
   thrust: 40000.0          # N
   hub_moments: zero        # mean hub roll and pitch moments
-  tolerance: 1.0e-7
+  tolerance: 1.0e-8
 rotor:
   blades: 4
   hub_radius: 0.0          # m

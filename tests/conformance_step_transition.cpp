@@ -347,3 +347,70 @@ TEST(StepTransition, EigenvaluesWithStructuralDampingAreCayleyOfTheDampedRoots) 
   spec.rotor.blade.damping_frequency = 7.0;
   expect_transition_eigenvalues_are_cayley(spec, true);
 }
+
+// A step the integrator had to cut (with sub-step capture on, as the shooting and Floquet
+// revolutions run it): the product of its sub-steps' transitions is the transition of the
+// two half steps taken one by one and captured as whole steps (each of those is checked
+// against central differences above). The cut is forced by allowing the step's Newton too
+// few iterations for the whole step but enough for each half (found by a search below).
+TEST(StepTransition, CutStepIsTheProductOfItsSubSteps) {
+  const double omega = 6.0;
+  test::UniformBeam beam = test::wright_beam(3);
+  beam.EA = beam.GA = 1e9;
+  test::Solved s = test::solve(test::uniform_case(beam), omega, 0);
+  ASSERT_TRUE(s.status.converged);
+  const Model& model = s.rotor->model;
+  const FunctionSchedule data = test::constant_speed(*s.rotor, omega);
+  State start = s.state;
+  for (size_t i = 0; i < start.nodes.size(); ++i) {
+    const double xi = start.nodes[i].x.x() / 31.623;
+    start.nodes[i].v = Vec3(0.0, 3.0 * xi * xi, 10.0 * xi * xi);
+    start.nodes[i].w = Vec3(0.2 * xi, -0.6 * xi, 0.2 * xi);
+  }
+  GeneralizedAlphaOptions opt;
+  opt.rho_inf = 0.8;
+  opt.tolerance = 1e-13;
+  opt.max_iterations = 60;
+  GeneralizedAlpha marcher(model, opt);
+  ASSERT_TRUE(marcher.initialize(start, data));
+  for (int k = 0; k < 5; ++k) ASSERT_TRUE(marcher.step(start, 0.01, data).converged);
+  const Eigen::VectorXd vdot = marcher.accelerations(), a = marcher.algorithmic_accelerations();
+  const double h = 0.04;
+  const Eigen::Index m = 4 * model.dof_count();
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(m, m);
+  bool found = false;
+  for (int iterations = 2; iterations <= 30 && !found; ++iterations) {
+    GeneralizedAlphaOptions o = opt;
+    o.max_iterations = iterations;
+    GeneralizedAlpha cut(model, o);
+    cut.set_capture_substeps(true);
+    cut.set_algorithmic_state(vdot, a);
+    State end = start;
+    const StepStatus st = cut.step(end, h, data);
+    if (!st.converged || st.substeps != 2) continue;
+    found = true;
+    ASSERT_EQ(cut.substep_transitions(), 2);
+    Eigen::MatrixXd Phi1, Phi_cut;
+    TransitionScratch scratch;
+    ASSERT_TRUE(cut.substep_transition(0).apply(I, Phi1, scratch));
+    ASSERT_TRUE(cut.substep_transition(1).apply(Phi1, Phi_cut, scratch));
+    Eigen::MatrixXd Phi_whole;
+    EXPECT_FALSE(cut.last_step_transition(end, Phi_whole));  // a cut step has no single one
+    // The same two halves as whole steps.
+    GeneralizedAlpha halves(model, o);
+    halves.set_algorithmic_state(vdot, a);
+    State mid = start;
+    ASSERT_TRUE(halves.step(mid, 0.5 * h, data).converged);
+    Eigen::MatrixXd A1, A2;
+    ASSERT_TRUE(halves.last_step_transition(mid, A1));
+    ASSERT_TRUE(halves.step(mid, 0.5 * h, data).converged);
+    ASSERT_TRUE(halves.last_step_transition(mid, A2));
+    const Eigen::MatrixXd Phi_halves = A2 * A1;
+    const double error = (Phi_cut - Phi_halves).lpNorm<Eigen::Infinity>() /
+                         Phi_halves.lpNorm<Eigen::Infinity>();
+    std::printf("cut step (max_iterations %d): product of the sub-steps against the two "
+                "half steps %.3e\n", iterations, error);
+    EXPECT_LT(error, 1e-9);
+  }
+  EXPECT_TRUE(found) << "no Newton iteration limit cut the step in two";
+}

@@ -3,8 +3,16 @@
 namespace colibri {
 
 void LinearizedRevolution::reset(int steps) {
-  if (static_cast<int>(steps_.size()) != steps) steps_.resize(static_cast<size_t>(steps));
-  captured_ = 0;
+  steps_ = steps;
+  used_ = 0;
+  step_end_.clear();
+  step_end_.reserve(static_cast<size_t>(steps));
+  if (pool_.size() < static_cast<size_t>(steps)) pool_.resize(static_cast<size_t>(steps));
+}
+
+StepTransition& LinearizedRevolution::next_transition() {
+  if (static_cast<size_t>(used_) == pool_.size()) pool_.emplace_back();
+  return pool_[static_cast<size_t>(used_++)];
 }
 
 bool LinearizedRevolution::apply(const Eigen::MatrixXd& Y, Eigen::MatrixXd& PhiY,
@@ -16,14 +24,19 @@ bool LinearizedRevolution::apply(const Eigen::MatrixXd& Y, Eigen::MatrixXd& PhiY
     history->clear();
     history->push_back(Y);
   }
-  // Alternate between PhiY and work_ so that the last product lands in PhiY.
+  // Alternate between two buffers, the last product copied into PhiY only when it did not
+  // land there (with sub-steps the count of transitions may be either parity).
   const Eigen::MatrixXd* in = &Y;
-  const size_t N = steps_.size();
-  for (size_t k = 0; k < N; ++k) {
-    Eigen::MatrixXd& out = (N - k) % 2 == 1 ? PhiY : work_;
-    if (!steps_[k].apply(*in, out, scratch_)) return false;
-    if (history) history->push_back(out);
+  const size_t T = static_cast<size_t>(used_);
+  size_t step = 0;
+  for (size_t k = 0; k < T; ++k) {
+    Eigen::MatrixXd& out = (T - k) % 2 == 1 ? PhiY : work_;
+    if (!pool_[k].apply(*in, out, scratch_)) return false;
     in = &out;
+    while (history && step < step_end_.size() && static_cast<size_t>(step_end_[step]) == k + 1) {
+      history->push_back(out);
+      ++step;
+    }
   }
   return true;
 }

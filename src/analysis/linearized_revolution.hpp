@@ -21,15 +21,19 @@ namespace colibri {
 
 class LinearizedRevolution {
  public:
-  // N slots (kept from one revolution to the next: their storage and sparse analysis are
-  // reused); `captured` counts the steps filled since.
+  // A revolution of N steps to capture (the transitions' storage and sparse analysis are
+  // kept from one revolution to the next).
   void reset(int steps);
-  StepTransition& slot(int k) { return steps_[static_cast<size_t>(k)]; }
-  void mark_captured() { ++captured_; }
-  bool complete() const { return captured_ == static_cast<int>(steps_.size()) && captured_ > 0; }
-  int steps() const { return static_cast<int>(steps_.size()); }
+  // The storage of the current step's next transition (one per step; a step the integrator
+  // had to cut has one per sub-step, in order), and the end of the step.
+  StepTransition& next_transition();
+  void end_step() { step_end_.push_back(used_); }
+  bool complete() const { return steps_ > 0 && static_cast<int>(step_end_.size()) == steps_; }
+  int steps() const { return steps_; }
+  // Transitions held (N, or more where steps were cut).
+  int transitions() const { return used_; }
   // Rows of the state y = (q, v, vdot, a): 4 dof_count() (0 before a capture).
-  Eigen::Index rows() const { return complete() ? steps_.front().rows() : 0; }
+  Eigen::Index rows() const { return complete() ? pool_.front().rows() : 0; }
 
   // PhiY = Phi Y over the revolution (Y with 4 dof_count() rows; Y and PhiY different
   // matrices); in `history`, when given, the products after 0, 1, .., N steps. False when
@@ -41,8 +45,9 @@ class LinearizedRevolution {
   long columns() const { return columns_; }
 
  private:
-  std::vector<StepTransition> steps_;
-  int captured_ = 0;
+  std::vector<StepTransition> pool_;  // transitions 0 .. used_ - 1 in use
+  int used_ = 0, steps_ = 0;
+  std::vector<int> step_end_;  // after step k: transitions 0 .. step_end_[k] - 1
   mutable TransitionScratch scratch_;
   mutable Eigen::MatrixXd work_;
   mutable long applications_ = 0, columns_ = 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
 #include "analysis/monodromy_krylov.hpp"
 #include "model/input_schedule.hpp"
@@ -103,6 +104,23 @@ struct Revolution {
   std::string message;
 };
 
+// The transition of the step just taken into the revolution: one capture, or the sub-steps'
+// transitions of a step the integrator cut (their product is the step's). False when one is
+// singular.
+bool capture_step(GeneralizedAlpha& integrator, const State& end, const StepStatus& st,
+                  LinearizedRevolution& revolution) {
+  if (st.substeps > 1) {
+    const int pieces = integrator.substep_transitions();
+    if (pieces != st.substeps) return false;
+    for (int i = 0; i < pieces; ++i)
+      std::swap(revolution.next_transition(), integrator.substep_transition(i));
+  } else if (!integrator.capture_last_step_transition(end, revolution.next_transition())) {
+    return false;
+  }
+  revolution.end_step();
+  return true;
+}
+
 }  // namespace
 
 PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint& op,
@@ -155,6 +173,7 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
     state.time = 0.0;
     integrator.set_algorithmic_state(vdot, a);
     if (transitions) workspace.revolution.reset(N);
+    integrator.set_capture_substeps(transitions);
     if (states) {  // sized once: copies into existing states allocate nothing
       states->resize(static_cast<size_t>(N) + 1, state);
       (*states)[0] = state;
@@ -168,18 +187,13 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
         return rev;
       }
       if (transitions) {
-        if (st.substeps > 1 ||
-            !integrator.capture_last_step_transition(
-                state, workspace.revolution.slot(k - 1))) {
+        if (!capture_step(integrator, state, st, workspace.revolution)) {
           std::ostringstream os;
-          os << "the step at azimuth " << 360.0 * k / N
-             << " deg needed cutting (or its transition is singular): the shooting Jacobian "
-                "needs whole steps; raise periodic.steps_per_revolution (now "
-             << N << ")";
+          os << "the transition of the step at azimuth " << 360.0 * k / N
+             << " deg is singular (dF/du of the step, or of one of its sub-steps)";
           rev.message = os.str();
           return rev;
         }
-        workspace.revolution.mark_captured();
       }
       if (states) (*states)[static_cast<size_t>(k)] = state;
     }
@@ -375,22 +389,21 @@ bool linearize_orbit(const RotorModel& rotor, const OperatingPoint& op, const Or
   state.time = 0.0;
   inputs.set(0.0, state);
   integrator.set_algorithmic_state(start.accelerations, start.algorithmic);
+  integrator.set_capture_substeps(true);
   revolution.reset(N);
   if (states) states->assign(1, state);
   for (int k = 1; k <= N; ++k) {
     const double step = k == N ? period - state.time : h;
     const StepStatus st = integrator.step(state, step, inputs);
-    if (!st.converged || st.substeps > 1 ||
-        !integrator.capture_last_step_transition(state, revolution.slot(k - 1))) {
+    if (!st.converged || !capture_step(integrator, state, st, revolution)) {
       std::ostringstream os;
       os << "the step at azimuth " << 360.0 * k / N << " deg "
-         << (st.converged ? "needed cutting (its transition is a product of sub-steps)"
+         << (st.converged ? "has a singular transition"
                           : "did not converge: " + st.message)
          << "; raise periodic.steps_per_revolution (now " << N << ")";
       message = os.str();
       return false;
     }
-    revolution.mark_captured();
     if (states) states->push_back(state);
   }
   return true;

@@ -134,12 +134,12 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
     };
     attempt(start, options);
     if (!it.orbit.converged && start.accelerations.size() > 0) {
-      // Continued from the previous orbit, the shooting can meet a step that needs cutting
-      // (the captured transitions need whole steps). Once more as from a cold start: the
+      // Continued from the previous orbit after a large step of the controls, the shooting
+      // can wander off (steps whose Newton diverges). Once more as from a cold start: the
       // blades turned by the change of pitch, the accelerations made consistent at the new
-      // unknowns and a plain revolution first (measured on the hingeless elastic rotor on a
-      // prescribed pitch bearing: a 1 deg step of cyclic failed continued and converged this
-      // way; the trim there took 35 s instead of failing).
+      // unknowns and a plain revolution first (measured on cases/hingeless_rotor_trim.yaml,
+      // a prescribed pitch bearing: steps of 1 to 4 deg of cyclic failed continued and
+      // converged this way; the trim takes 24 s with this retry, 216 s without).
       OrbitStart cold;
       cold.state = start.state;
       turn_blades(rotor, start.state.controls, op.controls, cold.state);

@@ -286,18 +286,26 @@ StepStatus GeneralizedAlpha::step(State& state, double h, const InputSchedule& i
   a_start_ = a_base_;
   vdot_start_ = vdot_base_;
   const double t_end = state.time + h;
+  substep_count_ = 0;
   for (int cut = 0; cut <= opt_.max_halvings; ++cut) {
     const int pieces = 1 << cut;
     const double hs = h / pieces;
     bool ok = true;
+    bool captured = true;  // every sub-step's transition so far (capture_substeps_)
     for (int p = 0; p < pieces && ok; ++p) {
       const double target = p == pieces - 1 ? t_end - state.time : hs;
       ok = attempt(state, target, inputs, status);
+      if (ok && pieces > 1 && capture_substeps_ && captured) {
+        if (substep_pool_.size() < static_cast<size_t>(pieces))
+          substep_pool_.resize(static_cast<size_t>(pieces));
+        captured = capture_transition(state, target, a_base_, substep_pool_[static_cast<size_t>(p)]);
+      }
       if (ok) {
         a_base_ = a_;
         vdot_base_ = vdot_;
       }
     }
+    substep_count_ = ok && pieces > 1 && capture_substeps_ && captured ? pieces : 0;
     if (ok) {
       status.converged = true;
       status.substeps = pieces;

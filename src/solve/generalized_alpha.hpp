@@ -84,6 +84,15 @@ class GeneralizedAlpha {
   // linearized revolution stores one per step). Same cost and failures as above, without
   // the solves; `out` keeps its storage and sparse analysis from one capture to the next.
   bool capture_last_step_transition(const State& end, StepTransition& out);
+  // Steps that had to be cut: with capture on, step() also captures the transition of each
+  // sub-step of a cut step (their product, in order, is the step's transition), so that a
+  // shooting or Floquet revolution need not fail where one step needed cutting. After a
+  // step() with substeps > 1: substep_transitions() of them were captured (0 when one of
+  // them was singular), substep_transition(i) the i-th, to be swapped into the caller's
+  // storage (the pool keeps its storage either way).
+  void set_capture_substeps(bool on) { capture_substeps_ = on; }
+  int substep_transitions() const { return substep_count_; }
+  StepTransition& substep_transition(int i) { return substep_pool_[static_cast<size_t>(i)]; }
   // The algorithmic state (vdot, a) the next step starts from, and a way to set it (with a
   // state whose q and v it belongs to): finite-difference checks of the transition.
   const Eigen::VectorXd& accelerations() const { return vdot_base_; }
@@ -95,6 +104,10 @@ class GeneralizedAlpha {
 
  private:
   bool attempt(State& state, double h, const InputSchedule& inputs, StepStatus& status);
+  // The transition of the attempt just made: of size h from the algorithmic accelerations
+  // a_n (those it started from) to `end`.
+  bool capture_transition(const State& end, double h, const Eigen::VectorXd& a_n,
+                          StepTransition& out);
   void update_kinematics(State& state, double h);  // from base_, vdot_ -> q, v, vdot
   // The exponential map's tangent in the iteration matrix: the node rotation columns of
   // the stiffness part times T(psi), psi = h dq_phi the step's rotation increment.
@@ -120,6 +133,9 @@ class GeneralizedAlpha {
   StepTransition transition_;  // of apply_last_step_transition
   TransitionScratch transition_scratch_;
   std::vector<int> dof_node_;  // node of each node dof
+  bool capture_substeps_ = false;
+  std::vector<StepTransition> substep_pool_;  // the sub-steps' transitions of a cut step
+  int substep_count_ = 0;
   State base_;                  // state at t_n
   State start_;                 // state at the start of step(), for step cutting
   Eigen::VectorXd a_, a_base_;  // algorithmic accelerations at t_{n+1}, t_n

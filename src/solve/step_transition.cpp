@@ -37,9 +37,13 @@ bool GeneralizedAlpha::apply_last_step_transition(const State& end, const Eigen:
 }
 
 bool GeneralizedAlpha::capture_last_step_transition(const State& end, StepTransition& out) {
-  const Eigen::Index n = model_.dof_count();
   if (last_substeps_ != 1) return false;
-  const double h = last_h_;
+  return capture_transition(end, last_h_, a_start_, out);
+}
+
+bool GeneralizedAlpha::capture_transition(const State& end, double h, const Eigen::VectorXd& a_n,
+                                          StepTransition& out) {
+  const Eigen::Index n = model_.dof_count();
   StepTransition& t = out;
   t.model_ = nullptr;  // until captured whole
   t.h_ = h;
@@ -62,7 +66,7 @@ bool GeneralizedAlpha::capture_last_step_transition(const State& end, StepTransi
   for (size_t i = 0; i < nodes; ++i) {
     const int d = model_.first_dof(static_cast<int>(i));
     if (d < 0) continue;
-    const Vec3 psi = h * (v_base_.segment<3>(d + 3) + h * (0.5 - beta_) * a_start_.segment<3>(d + 3) +
+    const Vec3 psi = h * (v_base_.segment<3>(d + 3) + h * (0.5 - beta_) * a_n.segment<3>(d + 3) +
                           h * beta_ * a_.segment<3>(d + 3));
     t.tangent_[i] = tangent_so3(psi);
     t.exp_[i] = exp_so3(psi);
