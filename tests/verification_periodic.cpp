@@ -143,12 +143,13 @@ TEST(PeriodicOrbit, InHoverItIsTheStaticEquilibrium) {
 }
 
 // Wind-tunnel trim to beta1c = beta1s = 0 at 30 kN, from the case's controls (the hover
-// collective, no cyclic: a cold start): the controls against the reference's trim within
-// 1e-4 rad, in at most 8 Newton iterations.
+// collective, no cyclic: a cold start) at mu = 0.1 .. 0.4 (mu = 0: the hover test below):
+// the controls against the reference's trim within 1e-4 rad, in at most 8 Newton
+// iterations (issue 13's cold-start bound).
 TEST(Trim, RigidFlappingBladeCyclicMatchesTheIndependentTrim) {
   const FlapRotor rotor = lock8_rotor(product_table());
   const double thrust = 30000.0;
-  for (const double mu : {0.1, 0.3}) {
+  for (const double mu : {0.1, 0.2, 0.3, 0.4}) {
     const FlapFlight flight = FlapFlight::from_ratios(rotor, mu, kLambda);
     const FlapControls guess{8.0 * kDeg, 0.0, 0.0};
     const FlapTrim exact = flap_trim(rotor, flight, thrust, guess, 1000);  // RK4: 1e-9 rad
