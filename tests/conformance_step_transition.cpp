@@ -97,6 +97,16 @@ void perturb(const Model& model, State& s, Eigen::VectorXd& vdot, Eigen::VectorX
     if (model.scalar_dof(static_cast<int>(i)) == d) (block == 0 ? s.scalars[i].q : s.scalars[i].v) += eps;
 }
 
+// A large free vibration of the 31.623 m rotating cantilever: tip flap velocity 10 m/s with
+// some lag and twist (rotations of a step away from zero, where exp's tangent matters).
+void set_free_vibration(State& state) {
+  for (size_t i = 0; i < state.nodes.size(); ++i) {
+    const double xi = state.nodes[i].x.x() / 31.623;
+    state.nodes[i].v = Vec3(0.0, 3.0 * xi * xi, 10.0 * xi * xi);
+    state.nodes[i].w = Vec3(0.2 * xi, -0.6 * xi, 0.2 * xi);
+  }
+}
+
 // Central differences of one step of size h from (start, vdot, a) against the transition;
 // returns the largest column error relative to the largest entry of the transition.
 double transition_error(const Model& model, const FunctionSchedule& data, const State& start,
@@ -167,11 +177,7 @@ TEST(StepTransition, MatchesCentralDifferencesOfTheStep) {
     // A large free vibration: tip flap velocity 10 m/s with some lag and twist; marched a
     // few steps so that vdot and a are the scheme's own.
     State state = s.state;
-    for (size_t i = 0; i < state.nodes.size(); ++i) {
-      const double xi = state.nodes[i].x.x() / 31.623;
-      state.nodes[i].v = Vec3(0.0, 3.0 * xi * xi, 10.0 * xi * xi);
-      state.nodes[i].w = Vec3(0.2 * xi, -0.6 * xi, 0.2 * xi);
-    }
+    set_free_vibration(state);
     GeneralizedAlphaOptions opt;
     opt.rho_inf = rho;
     opt.tolerance = 1e-13;
@@ -327,11 +333,7 @@ TEST(StepTransition, MatchesCentralDifferencesWithStructuralDamping) {
   const Model& model = s.rotor->model;
   const FunctionSchedule data = test::constant_speed(*s.rotor, omega);
   State state = s.state;
-  for (size_t i = 0; i < state.nodes.size(); ++i) {
-    const double xi = state.nodes[i].x.x() / 31.623;
-    state.nodes[i].v = Vec3(0.0, 3.0 * xi * xi, 10.0 * xi * xi);
-    state.nodes[i].w = Vec3(0.2 * xi, -0.6 * xi, 0.2 * xi);
-  }
+  set_free_vibration(state);
   GeneralizedAlphaOptions opt;
   opt.rho_inf = 0.8;
   opt.tolerance = 1e-13;
@@ -362,11 +364,7 @@ TEST(StepTransition, CutStepIsTheProductOfItsSubSteps) {
   const Model& model = s.rotor->model;
   const FunctionSchedule data = test::constant_speed(*s.rotor, omega);
   State start = s.state;
-  for (size_t i = 0; i < start.nodes.size(); ++i) {
-    const double xi = start.nodes[i].x.x() / 31.623;
-    start.nodes[i].v = Vec3(0.0, 3.0 * xi * xi, 10.0 * xi * xi);
-    start.nodes[i].w = Vec3(0.2 * xi, -0.6 * xi, 0.2 * xi);
-  }
+  set_free_vibration(start);
   GeneralizedAlphaOptions opt;
   opt.rho_inf = 0.8;
   opt.tolerance = 1e-13;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <sstream>
 
 #include "analysis/linearized_revolution.hpp"
 #include "analysis/liouville.hpp"
@@ -227,6 +228,15 @@ PointOutcome floquet_point(const CaseSpec& spec, const RotorModel& rotor, const 
     }
   }
   record.multipliers = static_cast<int>(candidates.size());
+  record.wanted = fs.modes;
+  if (out.point.modes.empty() && record.unresolved > 0) {
+    std::ostringstream os;
+    os << "no mode of the orbit is resolved by the time step: all " << record.unresolved
+       << " found have fewer than 8 steps per period (|z| up to " << record.largest_unresolved
+       << "); raise periodic.steps_per_revolution (now " << N << ")";
+    out.message = os.str();
+    return out;
+  }
   std::sort(out.point.modes.begin(), out.point.modes.end(),
             [](const Mode& a, const Mode& b) { return a.frequency < b.frequency; });
   out.status = PointStatus::converged;

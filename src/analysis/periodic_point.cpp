@@ -7,7 +7,6 @@
 #include "analysis/equilibrium.hpp"
 #include "analysis/time_record.hpp"
 #include "rotor/operating_point.hpp"
-#include "rotor/rotor_performance.hpp"
 
 namespace colibri {
 
@@ -149,14 +148,13 @@ OrbitRecord orbit_record(const RotorModel& rotor, const OperatingPoint& op,
       r.flap(k, b) = std::atan2(tip.z(), std::hypot(tip.x(), tip.y()));
     }
     if (!rigid) r.hub_loads.row(k) = hub_loads(rotor, s, root_loads).transpose();
-    if (rotor.aero && k + 1 < rows) {
-      const RotorPerformance p = rotor_performance(rotor, s);
+    if (k + 1 < rows) {  // the record's air loads, turned from H to F
       const Mat3 P = Eigen::AngleAxisd(s.frame.azimuth, Vec3::UnitZ()).toRotationMatrix();
-      r.air_force += P * p.force;
-      r.air_moment += P * p.moment;
-      r.induced_power += p.induced_power;
-      r.parasite_power += p.parasite_power;
-      r.profile_power += p.profile_power;
+      r.air_force += P * rec.air_force;
+      r.air_moment += P * rec.air_moment;
+      r.induced_power += rec.induced_power;
+      r.parasite_power += rec.parasite_power;
+      r.profile_power += rec.profile_power;
     }
     r.tip_deflection.row(k) = rec.tip_deflection.row(0);
     r.root_loads.row(k) = rec.root_loads.row(0);

@@ -125,6 +125,7 @@ struct FloquetRecord {
   long applications = 0;     // krylov: applications of the linearized revolution (vectors)
   int multipliers = 0;       // found above the parasitic floor (one per conjugate pair)
   int unresolved = 0;        // set apart: fewer than 8 steps per period of the mode
+  int wanted = 0;            // floquet.modes: fewer resolved than this is warned about
   double largest_unresolved = 0.0;  // the largest |z| of those
   // Liouville's check (dense method, models of second-order coordinates only:
   // analysis/liouville.hpp): ln of the product of the physical multipliers (all of them,
@@ -208,8 +209,12 @@ struct TimeRecord {
   // The model's generalized coordinates (hinge angles [rad], hub displacements [m], inflow
   // states [m/s]) in the order of the model's scalars; empty without any.
   Eigen::VectorXd coordinates;
-  // Rotor aerodynamics (zero without): thrust [N], shaft power [W], inflow v_0 [m/s].
+  // Rotor aerodynamics (zero without): thrust [N], shaft power [W], inflow v_0 [m/s]; the
+  // resultant air load and its moment about the hub centre in H [N, N m], and the power
+  // split of rotor/rotor_performance.hpp [W].
   double thrust = 0.0, power = 0.0, inflow = 0.0;
+  Vec3 air_force = Vec3::Zero(), air_moment = Vec3::Zero();
+  double induced_power = 0.0, parasite_power = 0.0, profile_power = 0.0;
   long mach_out_of_range = 0, bemt_unconverged = 0;  // counts since the model was built
 };
 

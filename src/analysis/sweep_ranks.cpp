@@ -171,6 +171,7 @@ std::string pack_point(const SweepPoint& p) {
   w.put(f.applications);
   w.put(f.multipliers);
   w.put(f.unresolved);
+  w.put(f.wanted);
   w.put(f.largest_unresolved);
   w.put(static_cast<int>(f.liouville));
   w.put(f.log_det);
@@ -253,6 +254,7 @@ SweepPoint unpack_point(const std::string& bytes, size_t& offset) {
   f.applications = r.get<long>();
   f.multipliers = r.get<int>();
   f.unresolved = r.get<int>();
+  f.wanted = r.get<int>();
   f.largest_unresolved = r.get<double>();
   f.liouville = r.get<int>() != 0;
   f.log_det = r.get<double>();

@@ -104,6 +104,11 @@ void fill_record(const RotorModel& rotor, const State& state, double omega, doub
     rec.thrust = p.thrust;
     rec.power = p.power;
     rec.inflow = p.inflow;
+    rec.air_force = p.force;
+    rec.air_moment = p.moment;
+    rec.induced_power = p.induced_power;
+    rec.parasite_power = p.parasite_power;
+    rec.profile_power = p.profile_power;
     rec.mach_out_of_range = p.mach_out_of_range;
     rec.bemt_unconverged = p.bemt_unconverged;
   }

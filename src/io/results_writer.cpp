@@ -201,6 +201,7 @@ void ResultsWriter::Impl::write_point(const SweepPoint& p) {
     write_attr(g, "floquet_applications", static_cast<int>(p.floquet.applications));
     write_attr(g, "floquet_multipliers", p.floquet.multipliers);
     write_attr(g, "floquet_unresolved", p.floquet.unresolved);
+    write_attr(g, "floquet_wanted", p.floquet.wanted);
     write_attr(g, "floquet_largest_unresolved", p.floquet.largest_unresolved);
     if (p.floquet.liouville) {
       write_attr(g, "floquet_log_det", p.floquet.log_det);

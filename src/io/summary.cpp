@@ -306,6 +306,10 @@ std::string summary_table(const Results& r) {
                     "|z| up to %.3g; more periodic.steps_per_revolution resolves them)",
                     f.unresolved, f.largest_unresolved);
       s += "\n";
+      if (f.unresolved > 0 && static_cast<int>(p.modes.size()) < f.wanted)
+        s += format("  warning: %d of the %d modes asked (floquet.modes) are resolved by the time "
+                    "step; raise periodic.steps_per_revolution to resolve more\n",
+                    static_cast<int>(p.modes.size()), f.wanted);
       if (f.liouville)
         s += format("  Liouville: ln of the product of the multipliers %.6g, integral of tr A "
                     "over the revolution %.6g (difference %.2e: the scheme's O(h^2))\n",
