@@ -300,6 +300,26 @@ TEST(Trim, AnUnreachableThrustNamesTheTarget) {
   }
 }
 
+// A weight the rotor cannot carry in free flight: the trim stops naming the balance that
+// failed (the vertical one), never a silent answer.
+TEST(Trim, AnUnreachableWeightInFreeFlightNamesTheBalance) {
+  const FlapRotor rotor = lock8_rotor(product_table());
+  FlapFlight flight;
+  flight.forward_velocity = 0.3 * rotor.omega * rotor.radius;
+  const FlapControls guess{8.0 * kDeg, 0.0, 0.0};
+  std::string text = periodic_block(rotor.omega) +
+                     "trim:\n  free_flight: {weight: 1.0e6, drag_area: 1.0, cg_below_hub: 1.0}\n"
+                     "  max_iterations: 6\n";
+  text.replace(text.find("analysis: periodic"), 18, "analysis: trim");
+  try {
+    run_case(rotor, flight, guess, text, "free_flight_unreachable");
+    FAIL() << "an unreachable weight was trimmed";
+  } catch (const std::runtime_error& e) {
+    std::printf("unreachable weight: %s\n", e.what());
+    EXPECT_NE(std::string(e.what()).find("vertical force balance"), std::string::npos) << e.what();
+  }
+}
+
 // Hover limit of the trim: at mu = 0 the trimmed cyclic vanishes and the trimmed collective
 // is the hover equilibrium's for the same thrust (the equilibrium at that collective gives
 // the target thrust to 1e-8).
