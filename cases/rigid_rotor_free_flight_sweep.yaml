@@ -13,7 +13,7 @@
 # small (-0.15 to -0.47 deg, against the rotor's lateral force). The collective falls from
 # 6.56 deg in hover to 4.53 deg at 22.5 m/s, then rises to 11.5 deg. The power shows the
 # bucket of a helicopter: 74.5 kW in hover (induced 51.6 kW, the ideal T^1.5 / sqrt(2 rho A)
-# within 2e-4), a minimum of 43.0 kW at 22.5 m/s (mu 0.15), 130 kW at 60 m/s, where the
+# within 1e-6), a minimum of 43.0 kW at 22.5 m/s (mu 0.15), 130 kW at 60 m/s, where the
 # parasite power is the airframe's D V = 79.4 kW exactly (the balance makes it so) and the
 # profile power has doubled (45.0 kW) with the advancing blade.
 # tests/data/summaries/rigid_rotor_free_flight_sweep.json holds these numbers; the free-
