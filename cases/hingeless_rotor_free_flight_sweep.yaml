@@ -8,8 +8,8 @@
 # revolution, GMRES on the stored step transitions) and, by Newton on the airframe's
 # balance, the controls with the shaft's forward tilt and roll (analysis/trim_point.hpp);
 # each point continued from the previous trim.
-# What to expect: every point trimmed in 5 or 6 Newton iterations, about 150 s in all (the
-# elastic trim is slow: 72 to 83 revolutions a point). The power shows the bucket: 192.8 kW
+# What to expect: every point trimmed in 3 Newton iterations, about 100 s in all (the
+# elastic trim is slow: 28 to 52 revolutions a point). The power shows the bucket: 192.8 kW
 # at mu 0.1, 134.4 kW at 0.2, 152.6 kW at 0.3, where the induced power (57.8 kW) is Glauert's
 # momentum value T v_i within 0.1 % (uniform momentum inflow: the same balance, the 4/rev
 # thrust makes the difference), the parasite power the airframe's D V = 57.2 kW, and the

@@ -8,7 +8,7 @@
 # theta1s with the shaft's forward tilt and roll that balance the weight, the drag and the
 # pitch and roll moments about the centre of mass (analysis/trim_point.hpp); each point
 # continued from the previous one's trim (one model for the sweep).
-# What to expect: every point trimmed in 4 to 9 Newton iterations, about 3 s in all. The
+# What to expect: every point trimmed in 3 to 5 Newton iterations, about 2 s in all. The
 # shaft tilts forward with the drag: 2.33 deg at 30 m/s, 9.72 deg at 60 m/s; the roll is
 # small (-0.15 to -0.47 deg, against the rotor's lateral force). The collective falls from
 # 6.56 deg in hover to 4.53 deg at 22.5 m/s, then rises to 11.5 deg. The power shows the

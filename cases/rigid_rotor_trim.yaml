@@ -6,10 +6,10 @@
 # map over one revolution (180 steps), nested in a Newton on the controls theta0, theta1c,
 # theta1s that gives a mean thrust of 8 kN with no first-harmonic flapping (the tip-path
 # plane normal to the shaft).
-# What to expect: trimmed in 6 Newton iterations from the hover collective (6 deg), about
-# 0.3 s; theta0 6.20 deg, theta1c 1.34 deg (lateral: against the coning's 1/rev tilt),
+# What to expect: trimmed in 3 Newton iterations from the hover collective (6 deg), about
+# 0.3 s (14 revolutions); theta0 6.20 deg, theta1c 1.34 deg (lateral: against the coning's 1/rev tilt),
 # theta1s -3.73 deg (forward stick: against the advancing blade's lift), coning beta0 3.39
-# deg, beta1c and beta1s below 1e-8 deg, power 59 kW; periodicity residual 2e-10.
+# deg, beta1c and beta1s below 1e-8 deg, power 59 kW; periodicity residual below 1e-9.
 # tests/verification_periodic.cpp checks this kind of trim (linear airfoil, inflow through
 # the freestream) against an independent solution (RK4 and shooting on the flap equation)
 # to 1e-4 rad; tests/data/summaries/rigid_rotor_trim.json holds these numbers.

@@ -5,7 +5,7 @@
 # What it models: at every advance ratio the periodic orbit by Newton shooting (180 steps
 # per revolution) and the controls by Newton on the targets, each point continued from the
 # previous one's trim (one model for the sweep).
-# What to expect: every point trimmed in 2 to 5 Newton iterations, about 1.5 s in all. The
+# What to expect: every point trimmed in 2 or 3 Newton iterations, about 1.5 s in all. The
 # lateral cyclic theta1c grows from 0 to 1.9 deg with mu (against the coning's 1/rev tilt),
 # the longitudinal theta1s forward (negative) to -5.6 deg at mu = 0.4 (-3.7 deg at 0.3);
 # the collective falls from 6.56 deg in hover to 5.07 deg at mu = 0.15, then rises to

@@ -17,6 +17,16 @@ StepTransition& LinearizedRevolution::next_transition() {
 
 bool LinearizedRevolution::apply(const Eigen::MatrixXd& Y, Eigen::MatrixXd& PhiY,
                                  std::vector<Eigen::MatrixXd>* history) const {
+  return product(Y, PhiY, history, false);
+}
+
+bool LinearizedRevolution::apply_with_inputs(const Eigen::MatrixXd& Y, Eigen::MatrixXd& X,
+                                             std::vector<Eigen::MatrixXd>* history) const {
+  return product(Y, X, history, true);
+}
+
+bool LinearizedRevolution::product(const Eigen::MatrixXd& Y, Eigen::MatrixXd& PhiY,
+                                   std::vector<Eigen::MatrixXd>* history, bool inputs) const {
   if (!complete() || &Y == &PhiY) return false;
   ++applications_;
   columns_ += Y.cols();
@@ -32,6 +42,11 @@ bool LinearizedRevolution::apply(const Eigen::MatrixXd& Y, Eigen::MatrixXd& PhiY
   for (size_t k = 0; k < T; ++k) {
     Eigen::MatrixXd& out = (T - k) % 2 == 1 ? PhiY : work_;
     if (!pool_[k].apply(*in, out, scratch_)) return false;
+    if (inputs) {
+      const Eigen::MatrixXd& G = pool_[k].input_columns();
+      if (G.rows() != out.rows() || G.cols() != out.cols()) return false;
+      out += G;
+    }
     in = &out;
     while (history && step < step_end_.size() && static_cast<size_t>(step_end_[step]) == k + 1) {
       history->push_back(out);

@@ -40,6 +40,13 @@ class LinearizedRevolution {
   // the revolution is not complete or a product is not finite.
   bool apply(const Eigen::MatrixXd& Y, Eigen::MatrixXd& PhiY,
              std::vector<Eigen::MatrixXd>* history = nullptr) const;
+  // The same with the parameters' columns of each transition added after it
+  // (StepTransition::input_columns; Y has one column per parameter): X_{k+1} = Phi_k X_k +
+  // G_k from X_0 = Y, the response of the revolution to its start Y and to the parameters.
+  // From Y = 0, X_N = dy_N/dp at a fixed start. False too when a transition has no such
+  // columns.
+  bool apply_with_inputs(const Eigen::MatrixXd& Y, Eigen::MatrixXd& X,
+                         std::vector<Eigen::MatrixXd>* history = nullptr) const;
   // How many times apply() ran, and the columns it carried (Krylov methods report them).
   long applications() const { return applications_; }
   long columns() const { return columns_; }
@@ -51,6 +58,8 @@ class LinearizedRevolution {
   mutable TransitionScratch scratch_;
   mutable Eigen::MatrixXd work_;
   mutable long applications_ = 0, columns_ = 0;
+  bool product(const Eigen::MatrixXd& Y, Eigen::MatrixXd& PhiY,
+               std::vector<Eigen::MatrixXd>* history, bool inputs) const;
 };
 
 }  // namespace colibri

@@ -372,9 +372,25 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
   return orbit;
 }
 
+void shift_state(const Model& model, State& state, const Eigen::VectorXd& dq,
+                 const Eigen::VectorXd& dv) {
+  Eigen::VectorXd v(model.dof_count());
+  gather_rates(model, state, v);
+  model.retract(state, dq);
+  scatter_rates(model, v + dv, state);
+}
+
+void shift_start(const Model& model, OrbitStart& start, const Eigen::VectorXd& dy) {
+  const Eigen::Index n = model.dof_count();
+  shift_state(model, start.state, dy.segment(0, n), dy.segment(n, n));
+  start.accelerations += dy.segment(2 * n, n);
+  start.algorithmic += dy.segment(3 * n, n);
+}
+
 bool linearize_orbit(const RotorModel& rotor, const OperatingPoint& op, const OrbitStart& start,
                      const ShootingOptions& options, LinearizedRevolution& revolution,
-                     std::string& message, std::vector<State>* states) {
+                     std::string& message, std::vector<State>* states,
+                     const InputPerturbations* perturbations) {
   const Model& model = rotor.model;
   const Eigen::Index n = model.dof_count();
   const int N = options.steps_per_revolution;
@@ -390,6 +406,14 @@ bool linearize_orbit(const RotorModel& rotor, const OperatingPoint& op, const Or
   inputs.set(0.0, state);
   integrator.set_algorithmic_state(start.accelerations, start.algorithmic);
   integrator.set_capture_substeps(true);
+  std::vector<SteadySchedule> perturbed;
+  std::vector<const InputSchedule*> schedules;
+  if (perturbations) {
+    perturbed.reserve(perturbations->points.size());
+    for (const OperatingPoint& p : perturbations->points) perturbed.emplace_back(rotor, p);
+    for (const SteadySchedule& p : perturbed) schedules.push_back(&p);
+    integrator.set_input_perturbations(&schedules, perturbations->step);
+  }
   revolution.reset(N);
   if (states) states->assign(1, state);
   for (int k = 1; k <= N; ++k) {

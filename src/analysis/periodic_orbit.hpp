@@ -113,14 +113,30 @@ Eigen::VectorXd entry_scales(const Model& model, double h);
 // entries: all but the rates of algebraic states and multipliers (see the .cpp).
 std::vector<int> fixed_entries(const Model& model);
 
+// Parameters of the operating point whose effect on the revolution is wanted (the trim's
+// unknowns): the operating points at p + step e_j, one per parameter.
+struct InputPerturbations {
+  std::vector<OperatingPoint> points;
+  double step = 0.0;
+};
+
 // The linearized revolution along a converged orbit: the revolution from `start`
 // integrated once more with each step's transition captured in `revolution` (then
 // revolution.apply(Y, ..) is Phi Y, Phi the monodromy: Floquet analysis). False (with
-// `message`) when a step fails or needs cutting.
-// `states`, when given, receives the revolution's N + 1 states.
+// `message`) when a step fails.
+// `states`, when given, receives the revolution's N + 1 states; with `inputs`, each
+// transition carries its parameter columns too (LinearizedRevolution::apply_with_inputs).
 bool linearize_orbit(const RotorModel& rotor, const OperatingPoint& op, const OrbitStart& start,
                      const ShootingOptions& options, LinearizedRevolution& revolution,
-                     std::string& message, std::vector<State>* states = nullptr);
+                     std::string& message, std::vector<State>* states = nullptr,
+                     const InputPerturbations* inputs = nullptr);
+
+// y + dy in the tangent space, as the shooting's Newton updates its start: q retracted
+// (model.retract), v, vdot and a added; dy has 4 dof_count() entries.
+void shift_start(const Model& model, OrbitStart& start, const Eigen::VectorXd& dy);
+// A state moved by dq (retracted) and its rates by dv (dof_count() entries each).
+void shift_state(const Model& model, State& state, const Eigen::VectorXd& dq,
+                 const Eigen::VectorXd& dv);
 
 // Phi Y along a converged orbit (linearize_orbit, then apply), in `history` (when given)
 // the products after 0, 1, .., N steps.

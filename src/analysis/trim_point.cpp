@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "analysis/periodic_point.hpp"
+#include "analysis/trim_sensitivity.hpp"
 #include "rotor/operating_point.hpp"
 
 namespace colibri {
@@ -111,7 +112,7 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
   const std::vector<std::string> names = target_names(trim.targets);
   ShootingWorkspace factor;
   Eigen::MatrixXd J = Eigen::MatrixXd::Zero(n, n);  // d(errors)/d(unknowns)
-  bool have_jacobian = false;
+  Eigen::MatrixXd start_change;  // d(orbit start)/d(unknowns), from the sensitivity
   int shooting_iterations = 0, revolutions = 0, transition_revolutions = 0, krylov_iterations = 0;
 
   // A Jacobian column's orbit needs no more than its difference resolves: its error over
@@ -121,9 +122,10 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
   column_shooting.settle_revolutions = 0;
   ShootingOptions iterate_shooting = shooting;
   iterate_shooting.settle_revolutions = 0;  // continued from a converged orbit
-  // The orbit at `op` from `start`, its record and errors; false if it does not converge.
-  auto solve = [&](const OperatingPoint& op, const OrbitStart& start, Iterate& it,
-                   const ShootingOptions& options) {
+  // The orbit at `op` from `start` (a retry from `previous`, the last converged orbit's
+  // start), its record and errors; false if it does not converge.
+  auto solve = [&](const OperatingPoint& op, const OrbitStart& start, const OrbitStart& previous,
+                   Iterate& it, const ShootingOptions& options) {
     it.op = op;
     auto attempt = [&](const OrbitStart& from, const ShootingOptions& o) {
       it.orbit = solve_periodic_orbit(rotor, op, from, o, factor);
@@ -141,8 +143,8 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
       // a prescribed pitch bearing: steps of 1 to 4 deg of cyclic failed continued and
       // converged this way; the trim takes 24 s with this retry, 216 s without).
       OrbitStart cold;
-      cold.state = start.state;
-      turn_blades(rotor, start.state.controls, op.controls, cold.state);
+      cold.state = previous.state;
+      turn_blades(rotor, previous.state.controls, op.controls, cold.state);
       ShootingOptions settled = options;
       settled.settle_revolutions = std::max(1, options.settle_revolutions);
       const std::string first = it.orbit.message;
@@ -181,9 +183,7 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
     return static_cast<size_t>(k);
   };
 
-  // In a sweep, the previous trim's controls (and attitude) start this one (its Jacobian
-  // does not: a fresh difference Jacobian converged in fewer iterations than Broyden's
-  // update of the previous point's, measured on cases/rigid_rotor_trim_sweep.yaml).
+  // In a sweep, the previous trim's controls (and attitude) start this one.
   OperatingPoint start_op = op0;
   const bool warm_orbit = guess.accelerations.size() > 0;
   if (warm_orbit) {
@@ -194,7 +194,7 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
     }
   }
   Iterate current;
-  if (!solve(start_op, guess, current, warm_orbit ? iterate_shooting : shooting)) {
+  if (!solve(start_op, guess, guess, current, warm_orbit ? iterate_shooting : shooting)) {
     out.message = "periodic orbit at the starting controls: " + current.orbit.message;
     return out;
   }
@@ -205,23 +205,39 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
       return out;
     }
     if (iteration == trim.max_iterations) break;
-    const bool fresh_jacobian = !have_jacobian;
     const Eigen::VectorXd u = unknowns(current.op, n);
-    if (!have_jacobian) {  // forward differences, each column an orbit from the current one
+    // The Jacobian at every iterate, from the orbit's sensitivity (one revolution with the
+    // step transitions; measured: 3 iterations where Broyden's updates of one took 6 on
+    // cases/hingeless_rotor_trim.yaml); forward differences of whole orbits if that fails.
+    const TrimPointOf point_of = [&](const Eigen::VectorXd& v) {
+      return with_unknowns(current.op, v);
+    };
+    const TrimErrorsOf errors_of = [&](const OperatingPoint& p, const PeriodicOrbit& o) {
+      return target_errors(trim, rotor, p, orbit_record(rotor, p, o));
+    };
+    const OrbitSensitivity sensitivity = orbit_sensitivity(
+        rotor, u, point_of, errors_of, current.orbit, shooting, trim.perturbation, factor);
+    ++revolutions;
+    ++transition_revolutions;
+    krylov_iterations += sensitivity.krylov_iterations;
+    start_change.resize(0, 0);
+    if (sensitivity.ok) {
+      J = sensitivity.jacobian;
+      start_change = sensitivity.start;
+    } else {  // forward differences, each column an orbit from the current one
       for (int j = 0; j < n; ++j) {
         Eigen::VectorXd du = Eigen::VectorXd::Zero(n);
         du[j] = trim.perturbation;
         Iterate column;
-        if (!solve(with_unknowns(current.op, u + du), current.orbit.start, column,
-                   column_shooting)) {
+        if (!solve(with_unknowns(current.op, u + du), current.orbit.start, current.orbit.start,
+                   column, column_shooting)) {
           finish(current, false, iteration, condition);
-          out.message = "trim Jacobian: periodic orbit with a perturbed control: " +
-                        column.orbit.message;
+          out.message = "trim Jacobian (" + sensitivity.message +
+                        "): periodic orbit with a perturbed control: " + column.orbit.message;
           return out;
         }
         J.col(j) = (column.errors - current.errors) / trim.perturbation;
       }
-      have_jacobian = true;
     }
     const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J);
     const Eigen::VectorXd sv = svd.singularValues();
@@ -244,23 +260,17 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
     bool progress = false;
     std::string orbit_failure;  // why the last orbit of a step did not converge
     for (int halving = 0; halving < 4 && !progress; ++halving, du *= 0.5) {
-      if (!solve(with_unknowns(current.op, u + du), current.orbit.start, next,
+      // From the orbit moved to first order in du (the sensitivity's dy_0/du).
+      OrbitStart from = current.orbit.start;
+      if (start_change.cols() == n) shift_start(rotor.model, from, start_change * du);
+      if (!solve(with_unknowns(current.op, u + du), from, current.orbit.start, next,
                  iterate_shooting)) {
         orbit_failure = next.orbit.message;
         continue;
       }
       progress = next.errors.lpNorm<Eigen::Infinity>() < current.errors.lpNorm<Eigen::Infinity>();
-      if (progress) {
-        // Broyden's update of J with the step taken.
-        const Eigen::VectorXd de = next.errors - current.errors;
-        J += (de - J * du) * du.transpose() / du.squaredNorm();
-      }
     }
     if (!progress) {
-      if (!fresh_jacobian) {  // a stale Broyden Jacobian: rebuild it
-        have_jacobian = false;
-        continue;
-      }
       finish(current, false, iteration, condition);
       std::ostringstream os;
       const size_t worst = worst_target(current.errors);
@@ -271,12 +281,6 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
       out.message = os.str();
       return out;
     }
-    // A Broyden step that did not halve the error: its Jacobian has drifted from the
-    // derivative (measured on the free-flight trim at mu = 0.35: 12 slow iterations without
-    // this rebuild, against 7); rebuild it for the next step.
-    if (!fresh_jacobian && next.errors.lpNorm<Eigen::Infinity>() >
-                               0.5 * current.errors.lpNorm<Eigen::Infinity>())
-      have_jacobian = false;
     current = std::move(next);
   }
   finish(current, false, trim.max_iterations, condition);

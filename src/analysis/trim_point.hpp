@@ -1,9 +1,11 @@
 // Analysis "trim" (DESIGN.md: periodic trim): the controls (and in free flight the shaft's
 // attitude) that put a periodic orbit in balance. Nested: each iterate is a converged
 // periodic orbit (analysis/periodic_orbit.hpp, to periodic.tolerance), the unknowns u by
-// Newton on the target errors e(u) with a finite-difference Jacobian (a step of
-// trim.perturbation per unknown, each column an orbit continued from the current one),
-// updated by Broyden's rank-one rule between rebuilds. Converged when every |e_i| <=
+// Newton on the target errors e(u) with the Jacobian de/du of the orbit's sensitivity at
+// every iterate (analysis/trim_sensitivity.hpp; records differenced at +- trim.perturbation),
+// and each new orbit shot from the last one moved by dy_0/du du. If the sensitivity fails,
+// forward differences of whole orbits (a step of trim.perturbation per unknown, each column
+// an orbit continued from the current one) stand in. Converged when every |e_i| <=
 // trim.tolerance. A trim the rotor cannot reach (a singular Jacobian, no progress) stops with
 // the best iterate and names the target. The targets (spec/case_spec.hpp TrimTargets):
 //   wind tunnel, flapping: u = (theta0, theta1c, theta1s), e = ((T - T*)/T*, beta1c, beta1s)

@@ -767,7 +767,9 @@ std::vector<Section> build_schema() {
       number_key("perturbation", "rad", Range{0.0, 0.1, true, false})
           .defaults(1e-4)
           .example_value("1.0e-4")
-          .means("control (and shaft angle) step of the finite-difference trim Jacobian"),
+          .means("control (and shaft angle) step of the trim Jacobian's differences: of the "
+                 "orbit records along the orbit's sensitivity (central), or of whole orbits "
+                 "where the sensitivity fails (forward)"),
   }});
   s.push_back({"trim.free_flight", {
       number_key("weight", "N", positive())

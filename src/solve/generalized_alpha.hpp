@@ -91,6 +91,18 @@ class GeneralizedAlpha {
   // them was singular), substep_transition(i) the i-th, to be swapped into the caller's
   // storage (the pool keeps its storage either way).
   void set_capture_substeps(bool on) { capture_substeps_ = on; }
+  // Input sensitivities (the trim's Jacobian, analysis/trim_sensitivity.hpp): with
+  // `schedules` set (nullptr: off), every transition captured also carries the derivative of
+  // the end state y_{n+1} with respect to parameters p_j at fixed y_n, parameter j's inputs
+  // being those of schedules[j] (the inputs at p + step e_j): by a forward difference of the
+  // residual at the end of the step,
+  //   dy_{n+1}/dp_j = (the end rows of) -(dF/du)^-1 (r(end; p + step e_j) - r(end; p)) / step,
+  // the inputs entering the residual at t_{n+1} only (StepTransition::input_columns). One
+  // residual assembly and one solve per parameter and step.
+  void set_input_perturbations(const std::vector<const InputSchedule*>* schedules, double step) {
+    input_schedules_ = schedules;
+    input_step_ = step;
+  }
   int substep_transitions() const { return substep_count_; }
   StepTransition& substep_transition(int i) { return substep_pool_[static_cast<size_t>(i)]; }
   // The algorithmic state (vdot, a) the next step starts from, and a way to set it (with a
@@ -135,6 +147,10 @@ class GeneralizedAlpha {
   std::vector<int> dof_node_;  // node of each node dof
   bool capture_substeps_ = false;
   std::vector<StepTransition> substep_pool_;  // the sub-steps' transitions of a cut step
+  const std::vector<const InputSchedule*>* input_schedules_ = nullptr;
+  double input_step_ = 0.0;
+  State input_state_;               // the end of the step with a parameter's inputs
+  Eigen::VectorXd input_residual_;  // its residual
   int substep_count_ = 0;
   State base_;                  // state at t_n
   State start_;                 // state at the start of step(), for step cutting

@@ -117,6 +117,31 @@ bool GeneralizedAlpha::capture_transition(const State& end, double h, const Eige
     t.u_in_q_[d] = first_order ? 1.0 : q_u;
     t.u_in_v_[d] = first_order ? 2.0 / h : v_u;
   }
+  // The parameters' columns: du = -(dF/du)^-1 dr/dp_j, with r_ (of the M assembly,
+  // constraint rows unscaled) the residual at the end with the step's own inputs; the
+  // constraint rows of dr/dp scaled by 1 / q_u as dF/du's are (from K's).
+  const int m = input_schedules_ ? static_cast<int>(input_schedules_->size()) : 0;
+  t.inputs_.resize(4 * n, m);
+  if (m > 0) input_residual_.resize(n);
+  for (int j = 0; j < m; ++j) {
+    input_state_ = end;  // into the storage of the last copy: no allocation after the first
+    (*input_schedules_)[static_cast<size_t>(j)]->set(end.time, input_state_);
+    assembler_.assemble(input_state_, JacobianCoefficients{0.0, 0.0, 1.0}, input_residual_, nullptr);
+    Eigen::VectorXd& du = input_residual_;
+    du = (r_ - du) / input_step_;
+    for (Eigen::Index d = model_.node_dof_count(); d < n; ++d)
+      if (dofs.kind(static_cast<int>(d)) == DofKind::multiplier) du[d] /= q_u;
+    t.Fu_lu_.solve(du);
+    auto col = t.inputs_.col(j);
+    col.segment(0, n) = t.u_in_q_.cwiseProduct(du);
+    col.segment(n, n) = t.u_in_v_.cwiseProduct(du);
+    col.segment(2 * n, n) = du;
+    col.segment(3 * n, n) = t.s_ * du;
+    for (size_t i = 0; i < nodes; ++i) {  // rotations: q_u T du
+      const int d = model_.first_dof(static_cast<int>(i));
+      if (d >= 0) col.segment<3>(d + 3) = q_u * (T[i] * du.segment<3>(d + 3));
+    }
+  }
   t.model_ = &model_;
   return true;
 }

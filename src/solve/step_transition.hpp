@@ -33,6 +33,10 @@ class StepTransition {
   bool apply(const Eigen::MatrixXd& Y, Eigen::MatrixXd& PhiY, TransitionScratch& w) const;
   bool captured() const { return model_ != nullptr; }
   Eigen::Index rows() const;  // 4 dof_count() of the model (0 before a capture)
+  // dy_{n+1}/dp at fixed y_n for the parameters the integrator was given
+  // (GeneralizedAlpha::set_input_perturbations): 4 dof_count() rows, a column per parameter
+  // (none without them).
+  const Eigen::MatrixXd& input_columns() const { return inputs_; }
 
  private:
   friend class GeneralizedAlpha;
@@ -48,6 +52,7 @@ class StepTransition {
   Eigen::VectorXd u_in_q_, u_in_v_;
   SparseMatrix K_, C_;               // at the end of the step
   SparseLU Fu_lu_;                   // dF/du
+  Eigen::MatrixXd inputs_;           // dy_{n+1}/dp (input_columns)
 };
 
 }  // namespace colibri

@@ -309,7 +309,7 @@ struct TrimSpec {
   double tolerance = 1e-8;   // on |T - T*| / T* and on |beta1c|, |beta1s| [rad]; hub moments
                              // over T* R; free flight: forces over W, moments over W R
   int max_iterations = 12;   // Newton iterations on the controls
-  double perturbation = 1e-4;  // control step of the finite-difference Jacobian [rad]
+  double perturbation = 1e-4;  // control step of the trim Jacobian's differences [rad]
   SourceLines source;
 };
 
