@@ -14,6 +14,7 @@ namespace colibri {
 namespace {
 
 constexpr double kMaxStep = 5.0 * M_PI / 180.0;  // per Newton step and unknown [rad]
+constexpr int kSpeedHalvings = 3;  // of the forward speed in a cold start's continuation
 
 // What each target error measures, for the messages (index as in target_errors).
 std::vector<std::string> target_names(TrimTargets targets) {
@@ -96,10 +97,9 @@ struct Iterate {
   Eigen::VectorXd errors;
 };
 
-}  // namespace
-
-PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const OperatingPoint& op0,
-                        const WarmStart& warm, PointWorkspace& workspace) {
+// The trim at op0 from `warm` (see the header); without the continuation in forward speed.
+PointOutcome trim_from(const CaseSpec& spec, const RotorModel& rotor, const OperatingPoint& op0,
+                       const WarmStart& warm, PointWorkspace& workspace) {
   PointOutcome out;
   out.point.omega = op0.omega;
   out.point.collective = op0.controls.theta0;
@@ -292,6 +292,74 @@ PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const Ope
      << "; raise trim.max_iterations, or check that the target is reachable";
   out.message = os.str();
   return out;
+}
+
+// The counts of a trim that led to another, added to it.
+void add_work(const PointOutcome& before, PointOutcome& after) {
+  OrbitRecord& r = after.point.orbit;
+  const OrbitRecord& s = before.point.orbit;
+  r.iterations += s.iterations;
+  r.revolutions += s.revolutions;
+  r.transition_revolutions += s.transition_revolutions;
+  r.krylov_iterations += s.krylov_iterations;
+  r.trim_iterations += s.trim_iterations;
+}
+
+// The trim at op0 continued from `from`, the trim at a lower forward speed: directly, or
+// through the speed halfway when that fails (at most `splits` times).
+PointOutcome continue_in_speed(const CaseSpec& spec, const RotorModel& rotor,
+                               const OperatingPoint& op0, const PointOutcome& from,
+                               double from_speed, PointWorkspace& workspace, int splits) {
+  WarmStart warm(from.state, op0.omega, 1.0);
+  warm.accelerations = from.accelerations;
+  warm.algorithmic = from.algorithmic;
+  PointOutcome out = trim_from(spec, rotor, op0, warm, workspace);
+  if (out.status == PointStatus::converged || splits == 0) {
+    add_work(from, out);
+    return out;
+  }
+  OperatingPoint middle = op0;
+  middle.flight.forward_velocity = 0.5 * (from_speed + op0.flight.forward_velocity);
+  PointOutcome between =
+      continue_in_speed(spec, rotor, middle, from, from_speed, workspace, splits - 1);
+  if (between.status != PointStatus::converged) return between;
+  return continue_in_speed(spec, rotor, op0, between, middle.flight.forward_velocity, workspace,
+                           splits - 1);
+}
+
+// A cold start whose first orbit does not converge (an untrimmed elastic rotor at mu = 0.3
+// from the axial-flight equilibrium: steps whose Newton fails, cases/hingeless_rotor_trim.yaml
+// at 36 m/s) is trimmed at half the forward speed first (the same way) and continued from
+// that trim's orbit and controls, through intermediate speeds where a step fails (issue 13:
+// continuation in advance ratio from hover); kSpeedHalvings bounds both.
+PointOutcome trim_continued(const CaseSpec& spec, const RotorModel& rotor,
+                            const OperatingPoint& op0, const WarmStart& warm,
+                            PointWorkspace& workspace, int halvings) {
+  PointOutcome out = trim_from(spec, rotor, op0, warm, workspace);
+  const bool cold = warm.accelerations.size() == 0;
+  if (out.status == PointStatus::converged || out.point.orbit.present || !cold || halvings == 0 ||
+      op0.flight.forward_velocity == 0.0)
+    return out;
+  OperatingPoint half = op0;
+  half.flight.forward_velocity *= 0.5;
+  const PointOutcome slow = trim_continued(spec, rotor, half, warm, workspace, halvings - 1);
+  std::ostringstream at;
+  at << "the trim at half the forward speed (" << half.flight.forward_velocity << " m/s)";
+  if (slow.status != PointStatus::converged) {
+    out.message += "; " + at.str() + ": " + slow.message;
+    return out;
+  }
+  PointOutcome fast = continue_in_speed(spec, rotor, op0, slow, half.flight.forward_velocity,
+                                        workspace, kSpeedHalvings);
+  if (!fast.message.empty()) fast.message = "continued from " + at.str() + ": " + fast.message;
+  return fast;
+}
+
+}  // namespace
+
+PointOutcome trim_point(const CaseSpec& spec, const RotorModel& rotor, const OperatingPoint& op0,
+                        const WarmStart& warm, PointWorkspace& workspace) {
+  return trim_continued(spec, rotor, op0, warm, workspace, kSpeedHalvings);
 }
 
 }  // namespace colibri

@@ -5,7 +5,9 @@
 // every iterate (analysis/trim_sensitivity.hpp; records differenced at +- trim.perturbation),
 // and each new orbit shot from the last one moved by dy_0/du du. If the sensitivity fails,
 // forward differences of whole orbits (a step of trim.perturbation per unknown, each column
-// an orbit continued from the current one) stand in. Converged when every |e_i| <=
+// an orbit continued from the current one) stand in. A cold start whose first orbit does not
+// converge is continued in forward speed from a trim at half the speed (docs/formulation.md).
+// Converged when every |e_i| <=
 // trim.tolerance. A trim the rotor cannot reach (a singular Jacobian, no progress) stops with
 // the best iterate and names the target. The targets (spec/case_spec.hpp TrimTargets):
 //   wind tunnel, flapping: u = (theta0, theta1c, theta1s), e = ((T - T*)/T*, beta1c, beta1s)
