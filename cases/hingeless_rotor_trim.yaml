@@ -21,6 +21,8 @@
 # tests/data/summaries/hingeless_rotor_trim.json holds these numbers.
 # Run:  colibri run cases/hingeless_rotor_trim.yaml
 # Plot: /usr/bin/python3 postproc/periodic_orbit.py hingeless_rotor_trim.h5
+#       /usr/bin/python3 postproc/airloads_disc.py hingeless_rotor_trim.h5 (the lift fore and
+#       aft at the tip, the classic trimmed pattern)
 title: "Hingeless elastic rotor, wind-tunnel trim to zero hub moments at mu = 0.2"
 analysis: trim
 omega: 12.0                # rad/s

@@ -614,3 +614,38 @@ TEST(Floquet, ReportsLiouvillesCheckAtSecondOrder) {
   EXPECT_GE(difference[0] / difference[1], 3.5);
   EXPECT_LE(difference[0] / difference[1], 4.5);
 }
+
+// Blade 1's sectional airloads (OrbitRecord::airload_m2cn) on the elastic hingeless rotor of
+// cases/forward_flight_periodic.yaml in hover (no forward speed, shaft upright): the same at
+// every azimuth (within 1e-9 of their largest value: the orbit is the axisymmetric
+// equilibrium), and their normal force, integrated over radius by the trapezoidal rule over
+// the stations, (1/2) rho a^2 c M^2 c_n dr, equals the blade's share of the thrust within
+// 2 % (the normal force leans from the thrust by the difference of the pitch and inflow
+// angles, and by the drag's part: measured 0.13 % here; the trapezoid over 48 stations misses the
+// ends' 0.05 m).
+TEST(PeriodicOrbit, SectionalAirloadsInHoverAreAxisymmetricAndCarryTheThrust) {
+  CaseSpec spec = read_case("cases/forward_flight_periodic.yaml");
+  spec.aero.forward_velocity = 0.0;
+  spec.aero.shaft_tilt = 0.0;
+  const Results r = run_sweep(spec, case_analysis(spec), nullptr);
+  ASSERT_EQ(r.points.size(), 1u);
+  const OrbitRecord& o = r.points[0].orbit;
+  ASSERT_GT(o.airload_radius.size(), 10);
+  ASSERT_EQ(o.airload_m2cn.rows(), o.azimuth.size());
+  const double largest = o.airload_m2cn.cwiseAbs().maxCoeff();
+  double spread = 0.0;
+  for (Eigen::Index k = 1; k < o.airload_m2cn.rows(); ++k)
+    spread = std::max(spread, (o.airload_m2cn.row(k) - o.airload_m2cn.row(0)).cwiseAbs().maxCoeff());
+  const double rho = 1.225, a = 340.294, chord = 0.6;  // ISA sea level; the case's chord
+  double normal = 0.0;
+  for (Eigen::Index i = 1; i < o.airload_radius.size(); ++i)
+    normal += 0.5 * (o.airload_m2cn(0, i) + o.airload_m2cn(0, i - 1)) *
+              (o.airload_radius[i] - o.airload_radius[i - 1]);
+  normal *= 0.5 * rho * a * a * chord;
+  const double share = o.thrust / 4.0;
+  std::printf("hover airloads: spread over azimuth %.2e of the largest M^2 c_n %.4f; normal "
+              "force %.1f N against a quarter of the thrust %.1f N (%.2e)\n",
+              spread / largest, largest, normal, share, normal / share - 1.0);
+  EXPECT_LE(spread, 1e-9 * largest);
+  EXPECT_NEAR(normal, share, 0.02 * share);
+}

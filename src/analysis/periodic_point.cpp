@@ -158,6 +158,15 @@ OrbitRecord orbit_record(const RotorModel& rotor, const OperatingPoint& op,
     }
     r.tip_deflection.row(k) = rec.tip_deflection.row(0);
     r.root_loads.row(k) = rec.root_loads.row(0);
+    if (k == 0) {
+      r.airload_radius = rec.airload_radius;
+      r.airload_m2cn.resize(rows, rec.airload_m2cn.size());
+      r.airload_m2cm.resize(rows, rec.airload_m2cm.size());
+    }
+    if (rec.airload_m2cn.size() == r.airload_m2cn.cols()) {
+      r.airload_m2cn.row(k) = rec.airload_m2cn.transpose();
+      r.airload_m2cm.row(k) = rec.airload_m2cm.transpose();
+    }
     r.thrust_history[k] = rec.thrust;  // the record's rotor performance
     r.power_history[k] = rec.power;
     if (k + 1 < rows) {  // means and harmonics over the N distinct azimuths

@@ -87,6 +87,12 @@ struct OrbitRecord {
   Eigen::MatrixXd tip_deflection;  // rows x 3, blade 1, its root frame B [m]
   Eigen::MatrixXd root_loads;      // rows x 6, blade 1, B [N, N m] (NaN for rigid blades)
   Eigen::VectorXd thrust_history, power_history;  // [N, W]
+  // Blade 1's sectional airloads (elastic blades; empty for rigid ones): the stations'
+  // radii [m], root to tip, and rows x stations of M^2 c_n and M^2 c_m, M the station's
+  // Mach number and c_n = c_l cos(alpha) + c_d sin(alpha) the force coefficient normal to
+  // the chord (the airloads of test data, without the dynamic pressure's density).
+  Eigen::VectorXd airload_radius;
+  Eigen::MatrixXd airload_m2cn, airload_m2cm;
   // Loads of the rotor on the hub in the non-rotating shaft frame F (x downstream, y to
   // the advancing side, z along the shaft; moments about the hub centre), summed over the
   // blades' roots: rows x 6 [N, N m] (empty for rigid blades); their means, their
@@ -216,6 +222,8 @@ struct TimeRecord {
   Vec3 air_force = Vec3::Zero(), air_moment = Vec3::Zero();
   double induced_power = 0.0, parasite_power = 0.0, profile_power = 0.0;
   long mach_out_of_range = 0, bemt_unconverged = 0;  // counts since the model was built
+  // Blade 1's stations: radii [m], M^2 c_n, M^2 c_m (OrbitRecord; empty for rigid blades).
+  Eigen::VectorXd airload_radius, airload_m2cn, airload_m2cm;
 };
 
 }  // namespace colibri

@@ -1,5 +1,6 @@
 #include "analysis/time_record.hpp"
 
+#include <cmath>
 #include <limits>
 
 #include "math/rotation.hpp"
@@ -110,6 +111,19 @@ void fill_record(const RotorModel& rotor, const State& state, double omega, doub
     rec.parasite_power = p.parasite_power;
     rec.profile_power = p.profile_power;
     rec.mach_out_of_range = p.mach_out_of_range;
+    Eigen::Index count = 0;
+    for (const RotorPerformance::Station& st : p.stations) count += st.blade == 0 ? 1 : 0;
+    rec.airload_radius.resize(count);
+    rec.airload_m2cn.resize(count);
+    rec.airload_m2cm.resize(count);
+    Eigen::Index k = 0;
+    for (const RotorPerformance::Station& st : p.stations) {
+      if (st.blade != 0) continue;
+      const double m2 = st.mach * st.mach;
+      rec.airload_radius[k] = st.radius;
+      rec.airload_m2cn[k] = m2 * (st.cl * std::cos(st.alpha) + st.cd * std::sin(st.alpha));
+      rec.airload_m2cm[k++] = m2 * st.cm;
+    }
     rec.bemt_unconverged = p.bemt_unconverged;
   }
   if (!rotor.blades.empty() && rotor.blades[0].nodes.empty()) {

@@ -284,6 +284,11 @@ void ResultsWriter::Impl::write_point(const SweepPoint& p) {
     write_matrix(go, "root_loads", o.root_loads, 6);
     write_matrix(go, "thrust_history", o.thrust_history, 1);
     write_matrix(go, "power_history", o.power_history, 1);
+    if (o.airload_radius.size() > 0) {
+      write_matrix(go, "airload_radius", o.airload_radius, 1);
+      write_matrix(go, "airload_m2cn", o.airload_m2cn, static_cast<hsize_t>(o.airload_m2cn.cols()));
+      write_matrix(go, "airload_m2cm", o.airload_m2cm, static_cast<hsize_t>(o.airload_m2cm.cols()));
+    }
     if (o.hub_loads.rows() > 0) {
       write_matrix(go, "hub_loads", o.hub_loads, 6);
       write_attr(go, "ch", o.ch);

@@ -31,6 +31,7 @@ RotorPerformance rotor_performance(const RotorModel& rotor, const State& state) 
       st.mach = s.mach;
       st.cl = s.cl;
       st.cd = s.cd;
+      st.cm = s.cm;
       st.inflow = s.inflow;
       perf.stations.push_back(st);
     }

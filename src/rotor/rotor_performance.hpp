@@ -32,7 +32,7 @@ struct RotorPerformance {
     int blade = 0;
     double radius = 0.0;             // [m]
     double thrust_per_length = 0.0;  // n . f [N/m]
-    double alpha = 0.0, mach = 0.0, cl = 0.0, cd = 0.0, inflow = 0.0;
+    double alpha = 0.0, mach = 0.0, cl = 0.0, cd = 0.0, cm = 0.0, inflow = 0.0;
   };
   std::vector<Station> stations;
 };
