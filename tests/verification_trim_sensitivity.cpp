@@ -10,6 +10,10 @@
 //   aerodynamics: 1.9e-5 and 4.1e-5.
 // The differences' own error dominates (the orbits' residual 1e-9 over the step 1e-3, and
 // its truncation); the tolerances 2e-3 and 2e-4 leave a margin of 4 to 5 over it.
+// Beneath both, one step's input columns (the derivative of y_{n+1} in the controls at
+// fixed y_n, GeneralizedAlpha::set_input_perturbations) against central differences of the
+// step (+- 1e-4 rad) from the orbit's start: within 1e-5 of the largest scaled entry
+// (measured 1.7e-8 elastic, 1.0e-6 rigid).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,6 +23,7 @@
 #include "analysis/trim_sensitivity.hpp"
 #include "io/case_reader.hpp"
 #include "rotor/operating_point.hpp"
+#include "solve/generalized_alpha.hpp"
 #include "solve/newton.hpp"
 
 using namespace colibri;
@@ -45,6 +50,7 @@ Eigen::VectorXd start_difference(const Model& model, const OrbitStart& a, const 
 }
 
 struct Check {
+  double step_error = 0.0;      // of one step's input columns, relative
   double start_error = 0.0;     // largest scaled entry of dy_0/du's error, relative
   double jacobian_error = 0.0;  // of de/du, relative to its largest entry
 };
@@ -92,6 +98,58 @@ Check check_case(const std::string& path, double delta) {
   const double h = 2.0 * M_PI / op.omega / options.steps_per_revolution;
   const Eigen::VectorXd scale = entry_scales(model, h);
   Check c;
+
+  // One step's input columns (GeneralizedAlpha::set_input_perturbations) against central
+  // differences (+- 1e-4 rad) of the step from the orbit's start.
+  {
+    GeneralizedAlphaOptions ga;
+    ga.rho_inf = options.rho_inf;
+    ga.tolerance = options.step_tolerance;
+    ga.max_iterations = 40;
+    ga.exact_rotation_tangent = true;
+    auto step_at = [&](const Eigen::VectorXd& v, const std::vector<const InputSchedule*>* inputs,
+                       StepTransition* transition) {
+      GeneralizedAlpha g(model, ga);
+      const SteadySchedule schedule(*rotor, point_of(v));
+      OrbitStart end = orbit.start;
+      schedule.set(0.0, end.state);
+      g.set_algorithmic_state(orbit.start.accelerations, orbit.start.algorithmic);
+      g.set_input_perturbations(inputs, 1e-6);
+      const StepStatus st = g.step(end.state, h, schedule);
+      EXPECT_TRUE(st.converged) << st.message;
+      if (transition) {
+        EXPECT_TRUE(g.capture_last_step_transition(end.state, *transition));
+      }
+      end.accelerations = g.accelerations();
+      end.algorithmic = g.algorithmic_accelerations();
+      return end;
+    };
+    std::vector<SteadySchedule> perturbed;
+    for (int j = 0; j < 3; ++j) {
+      Eigen::VectorXd v = u;
+      v[j] += 1e-6;
+      perturbed.emplace_back(*rotor, point_of(v));
+    }
+    std::vector<const InputSchedule*> inputs;
+    for (const SteadySchedule& s : perturbed) inputs.push_back(&s);
+    StepTransition transition;
+    const OrbitStart end = step_at(u, &inputs, &transition);
+    const Eigen::MatrixXd& G = transition.input_columns();
+    EXPECT_EQ(G.cols(), 3);
+    for (int j = 0; j < 3 && G.cols() == 3; ++j) {
+      Eigen::VectorXd up = u, down = u;
+      up[j] += 1e-4;
+      down[j] -= 1e-4;
+      const Eigen::VectorXd fd = (start_difference(model, end, step_at(up, nullptr, nullptr)) -
+                                  start_difference(model, end, step_at(down, nullptr, nullptr))) /
+                                 2e-4;
+      const Eigen::VectorXd err = ((fd - G.col(j)).cwiseQuotient(scale))(kept);
+      const double ref = (fd.cwiseQuotient(scale))(kept).cwiseAbs().maxCoeff();
+      std::printf("control %d, one step: input column error %.2e of %.3e\n", j,
+                  err.cwiseAbs().maxCoeff(), ref);
+      c.step_error = std::max(c.step_error, err.cwiseAbs().maxCoeff() / ref);
+    }
+  }
   std::printf("%s\n", path.c_str());
   for (int j = 0; j < 3; ++j) {
     // Central differences of orbits converged to the periodicity tolerance 1e-9 (the map's
@@ -133,12 +191,14 @@ Check check_case(const std::string& path, double delta) {
 
 TEST(TrimSensitivity, ElasticRotorWithPrescribedPitchBearings) {
   const Check c = check_case("cases/hingeless_rotor_trim.yaml", 1e-3);
+  EXPECT_LE(c.step_error, 1e-5);
   EXPECT_LE(c.start_error, 2e-3);
   EXPECT_LE(c.jacobian_error, 2e-4);
 }
 
 TEST(TrimSensitivity, RigidBladesWithControlsInTheAerodynamics) {
   const Check c = check_case("cases/rigid_rotor_trim.yaml", 1e-3);
+  EXPECT_LE(c.step_error, 1e-5);
   EXPECT_LE(c.start_error, 2e-3);
   EXPECT_LE(c.jacobian_error, 2e-4);
 }
