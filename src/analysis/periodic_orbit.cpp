@@ -123,6 +123,24 @@ bool capture_step(GeneralizedAlpha& integrator, const State& end, const StepStat
 
 }  // namespace
 
+bool factor_periodicity_jacobian(const LinearizedRevolution& revolution,
+                                 const std::vector<int>& kept, const Eigen::VectorXd& scale,
+                                 ShootingWorkspace& workspace) {
+  const Eigen::Index k = static_cast<Eigen::Index>(kept.size());
+  Eigen::MatrixXd E = Eigen::MatrixXd::Zero(revolution.rows(), k), P;
+  for (Eigen::Index j = 0; j < k; ++j) E(kept[static_cast<size_t>(j)], j) = 1.0;
+  workspace.valid = false;
+  if (!revolution.apply(E, P)) return false;
+  // Factored in the scaled entries (S^-1 (Phi - I) S, S the entry sizes): unscaled, the
+  // stiff modes' entries span many decades and the condition estimate means nothing.
+  Eigen::MatrixXd A = scale.cwiseInverse().asDiagonal() * P(kept, Eigen::all) * scale.asDiagonal();
+  A.diagonal().array() -= 1.0;
+  workspace.lu.compute(A);
+  workspace.rcond = workspace.lu.rcond();
+  workspace.valid = workspace.rcond > 1e-14;
+  return true;
+}
+
 PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint& op,
                                    const OrbitStart& guess, const ShootingOptions& options,
                                    ShootingWorkspace& workspace) {
@@ -156,12 +174,6 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
                       (options.jacobian == ShootingJacobian::automatic &&
                        static_cast<int>(kept.size()) > kDenseShootingLimit);
   orbit.krylov = krylov;
-  // Dense: the kept entries' unit columns, for the monodromy P = Phi E.
-  Eigen::MatrixXd E, P;
-  if (!krylov) {
-    E = Eigen::MatrixXd::Zero(4 * n, static_cast<Eigen::Index>(kept.size()));
-    for (size_t j = 0; j < kept.size(); ++j) E(kept[j], static_cast<Eigen::Index>(j)) = 1.0;
-  }
   if (krylov) workspace.valid = workspace.revolution.complete();
   State state = start;
 
@@ -319,17 +331,10 @@ PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint
       continue;
     }
     if (fresh && !krylov) {
-      // Factored in the scaled entries (S^-1 (Phi - I) S, S the entry sizes): unscaled, the
-      // stiff modes' entries span many decades and the condition estimate means nothing.
-      if (!workspace.revolution.apply(E, P)) {
+      if (!factor_periodicity_jacobian(workspace.revolution, kept, scale, workspace)) {
         orbit.message = "the monodromy of the revolution is not finite";
         return orbit;
       }
-      Eigen::MatrixXd A = scale.cwiseInverse().asDiagonal() * P(kept, Eigen::all) * scale.asDiagonal();
-      A.diagonal().array() -= 1.0;
-      workspace.lu.compute(A);
-      workspace.rcond = workspace.lu.rcond();
-      workspace.valid = workspace.rcond > 1e-14;
       if (!workspace.valid) {
         std::ostringstream os;
         os << "Phi - I is singular (reciprocal condition " << workspace.rcond

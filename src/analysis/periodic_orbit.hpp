@@ -99,6 +99,14 @@ struct PeriodicOrbit {
   int krylov_iterations = 0; // GMRES iterations, all corrections (one application each)
 };
 
+// Phi - I of a linearized revolution on the fixed entries `kept`, in their scales `scale`
+// (S^-1 (Phi - I) S), formed from the stored transitions and factored into workspace.lu,
+// with its reciprocal condition (valid when above 1e-14): the dense correction. False when
+// the monodromy is not finite.
+bool factor_periodicity_jacobian(const LinearizedRevolution& revolution,
+                                 const std::vector<int>& kept, const Eigen::VectorXd& scale,
+                                 ShootingWorkspace& workspace);
+
 // The orbit at `op` from `guess` (an equilibrium frozen at azimuth 0, or a previous orbit).
 // `workspace` may carry a factorization from an earlier solve (reused while it works).
 PeriodicOrbit solve_periodic_orbit(const RotorModel& rotor, const OperatingPoint& op,

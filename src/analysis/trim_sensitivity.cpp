@@ -65,24 +65,17 @@ OrbitSensitivity orbit_sensitivity(const RotorModel& rotor, const Eigen::VectorX
     }
     workspace.valid = true;
   } else {
-    Eigen::MatrixXd E = Eigen::MatrixXd::Zero(4 * n, k), P;
-    for (Eigen::Index j = 0; j < k; ++j) E(kept[static_cast<size_t>(j)], j) = 1.0;
-    if (!revolution.apply(E, P)) {
+    if (!factor_periodicity_jacobian(revolution, kept, scale, workspace)) {
       out.message = "the monodromy of the revolution is not finite";
       return out;
     }
-    Eigen::MatrixXd A = scale.cwiseInverse().asDiagonal() * P(kept, Eigen::all) * scale.asDiagonal();
-    A.diagonal().array() -= 1.0;
-    workspace.lu.compute(A);
-    workspace.rcond = workspace.lu.rcond();
-    if (!(workspace.rcond > 1e-14)) {
+    if (!workspace.valid) {
       std::ostringstream os;
       os << "Phi - I is singular (reciprocal condition " << workspace.rcond
          << "): the orbit does not move with the unknowns in a unique way";
       out.message = os.str();
       return out;
     }
-    workspace.valid = true;
     for (Eigen::Index j = 0; j < m; ++j)
       out.start.col(j)(kept) =
           scale.cwiseProduct(workspace.lu.solve(-S.col(j)(kept).cwiseQuotient(scale)));
